@@ -1,0 +1,107 @@
+"""The one table of tunable parameters, and the validated `Params` built from it.
+
+Everything that shows or accepts a parameter (sliders, CLI flags, preset files,
+validation) reads `PARAM_SPECS`; adding a parameter is one row here.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    name: str
+    default: float | int
+    minimum: float | int
+    maximum: float | int
+    step: float | int
+    help: str
+
+    @property
+    def kind(self) -> type:
+        """`int` when the default is an int (iterations, substeps), else `float`."""
+        return int if isinstance(self.default, int) else float
+
+    @property
+    def decimals(self) -> int:
+        """Digits after the point needed to show a value on this parameter's grid."""
+        if self.kind is int:
+            return 0
+        text = repr(float(self.step))
+        return len(text.split(".")[1].rstrip("0")) if "e" not in text else 6
+
+    def describe_range(self) -> str:
+        return f"{self.format(self.minimum)} to {self.format(self.maximum)}"
+
+    def format(self, value: float | int) -> str:
+        return f"{value:.{self.decimals}f}"
+
+    def check(self, value: Any) -> float | int:
+        """Return `value` as this parameter's type, or raise ValueError saying why not."""
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(
+                f"{self.name} must be a number from {self.describe_range()}, "
+                f"got {value!r}"
+            )
+        if self.kind is int and float(value) != int(value):
+            raise ValueError(
+                f"{self.name} must be a whole number from {self.describe_range()}, "
+                f"got {value!r}"
+            )
+        if not math.isfinite(value) or not self.minimum <= value <= self.maximum:
+            raise ValueError(
+                f"{self.name} must be from {self.describe_range()}, got {value!r}"
+            )
+        return self.kind(value)
+
+
+# Defaults are the original program's constants; ranges are wide enough to play
+# with and still stable (see World.MAX_SPEED for the one safety net).
+PARAM_SPECS: tuple[ParamSpec, ...] = (
+    ParamSpec("damping", 0.99, 0.0, 1.0, 0.01, "Share of velocity kept each frame (1 = frictionless)"),
+    ParamSpec("bounce", 1.25, 0.0, 2.0, 0.05, "Floor bounce: rebound speed / impact speed (>1 pops)"),
+    ParamSpec("wall_bounce", 0.5, 0.0, 2.0, 0.05, "Side-wall bounce: rebound speed / impact speed"),
+    ParamSpec("gravity", 20.0, -50.0, 100.0, 1.0, "Downward acceleration in cells per time unit squared"),
+    ParamSpec("iterations", 5, 1, 50, 1, "Constraint passes per (sub)step: more is stiffer"),
+    ParamSpec("timestep", 0.16, 0.01, 0.5, 0.01, "Integrator time step per frame"),
+    ParamSpec("kick", 5.0, 0.0, 20.0, 0.5, "Arrow-key kick, in cells per frame"),
+    ParamSpec("compliance", 0.0, 0.0, 0.1, 0.001, "XPBD stick compliance: 0 is rigid, more is stretchier"),
+    ParamSpec("substeps", 1, 1, 20, 1, "Substeps per frame, each of timestep/substeps"),
+    ParamSpec("classic_bounce", 1, 0, 1, 1, "1: bounce on every relaxation pass, as the original (compounds at high iterations); 0: once per contact"),
+    ParamSpec("tear", 0.0, 0.0, 3.0, 0.05, "Stretch (fraction of rest length) that snaps a stick; 0 = never"),
+)
+
+SPECS_BY_NAME: dict[str, ParamSpec] = {spec.name: spec for spec in PARAM_SPECS}
+
+
+def _validate(self: Any) -> None:
+    for spec in PARAM_SPECS:
+        object.__setattr__(self, spec.name, spec.check(getattr(self, spec.name)))
+
+
+def _replace(self: Any, **changes: Any) -> Any:
+    """A copy with some fields changed, validated like a new `Params`."""
+    return dataclasses.replace(self, **changes)
+
+
+def _as_dict(self: Any) -> dict[str, float | int]:
+    return {spec.name: getattr(self, spec.name) for spec in PARAM_SPECS}
+
+
+Params = dataclasses.make_dataclass(
+    "Params",
+    [(spec.name, spec.kind, dataclasses.field(default=spec.default)) for spec in PARAM_SPECS],
+    namespace={
+        "__post_init__": _validate,
+        "replace": _replace,
+        "as_dict": _as_dict,
+        "__doc__": "Every tunable of the simulation; defaults are the original's.",
+    },
+    frozen=True,
+    kw_only=True,
+)
+Params.__module__ = __name__

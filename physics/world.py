@@ -1,0 +1,354 @@
+"""The simulation: Verlet points, distance sticks (PBD or XPBD), bounds, kicks, drags.
+
+State lives in flat lists indexed by point or stick number, because CPython
+pays dearly for attribute lookups on per-point objects in the inner loops.
+With default `Params` a frame is exactly the original program's frame
+(see shared/reference/original.md): kick, integrate, then `iterations` times
+every stick in creation order followed by every point's bounds.
+"""
+
+from __future__ import annotations
+
+import math
+from .params import Params
+
+
+class World:
+    # The one safety net for stability: no point moves faster than this many
+    # cells per frame. The classic square kicked every frame peaks far below it
+    # (tests/test_world.py measures it), so the original's behaviour is untouched.
+    MAX_SPEED = 120.0
+    # The original has no ceiling. This one stands far above the view (frantic
+    # kicking sends the classic square 30 heights up) so that nothing flung up,
+    # or falling up under negative gravity, is lost for ever.
+    CEILING_HEIGHTS = 50
+
+    def __init__(self, width: int = 40, height: int = 20, params: Params | None = None) -> None:
+        if width < 3 or height < 3:
+            raise ValueError(f"world size must be at least 3x3, got {width}x{height}")
+        self.width = width
+        self.height = height
+        self.params = params if params is not None else Params()
+        self.right = float(width - 2)
+        self.floor = float(height - 2)
+        self.ceiling = -float(height * self.CEILING_HEIGHTS)
+        self.xs: list[float] = []
+        self.ys: list[float] = []
+        self.old_xs: list[float] = []
+        self.old_ys: list[float] = []
+        self.inv_mass: list[float] = []
+        # Active sticks, in creation order; a torn stick leaves these lists.
+        self.stick_a: list[int] = []
+        self.stick_b: list[int] = []
+        self.rest: list[float] = []
+        self.broken = 0
+        self.frame = 0
+        self._solver_sticks: list[tuple[int, int, float, float, float]] | None = None
+        self._held: int | None = None
+        self._held_mass = 0.0
+        self._target = (0.0, 0.0)
+        # The substep count the stored velocities (x - old_x) are measured in.
+        self._velocity_substeps = self.params.substeps
+
+    # -- building ---------------------------------------------------------------
+
+    def add_point(self, x: float, y: float, pinned: bool = False) -> int:
+        self.xs.append(float(x))
+        self.ys.append(float(y))
+        self.old_xs.append(float(x))
+        self.old_ys.append(float(y))
+        self.inv_mass.append(0.0 if pinned else 1.0)
+        self._solver_sticks = None
+        return len(self.xs) - 1
+
+    def add_stick(self, a: int, b: int) -> int:
+        """Join points a and b at their current distance; returns the stick's index."""
+        n = len(self.xs)
+        if not (0 <= a < n and 0 <= b < n) or a == b:
+            raise ValueError(f"a stick needs two different points of 0..{n - 1}, got {a} and {b}")
+        self.stick_a.append(a)
+        self.stick_b.append(b)
+        self.rest.append(math.hypot(self.xs[b] - self.xs[a], self.ys[b] - self.ys[a]))
+        self._solver_sticks = None
+        return len(self.rest) - 1
+
+    # -- reading ----------------------------------------------------------------
+
+    @property
+    def point_count(self) -> int:
+        return len(self.xs)
+
+    @property
+    def stick_count(self) -> int:
+        return len(self.rest)
+
+    def positions(self) -> list[tuple[float, float]]:
+        return list(zip(self.xs, self.ys))
+
+    def sticks(self) -> list[tuple[int, int]]:
+        return list(zip(self.stick_a, self.stick_b))
+
+    def pinned(self, i: int) -> bool:
+        mass = self._held_mass if i == self._held else self.inv_mass[i]
+        return mass == 0.0
+
+    def strains(self) -> list[float]:
+        """|length - rest| / rest of every active stick, in stick order."""
+        xs, ys = self.xs, self.ys
+        hypot = math.hypot
+        return [
+            abs(hypot(xs[b] - xs[a], ys[b] - ys[a]) - r) / r if r > 0 else 0.0
+            for a, b, r in zip(self.stick_a, self.stick_b, self.rest)
+        ]
+
+    def is_finite(self) -> bool:
+        isfinite = math.isfinite
+        return all(isfinite(v) for v in self.xs) and all(isfinite(v) for v in self.ys)
+
+    @property
+    def substep_time(self) -> float:
+        return self.params.timestep / self.params.substeps
+
+    # -- input ------------------------------------------------------------------
+
+    def kick(self, direction: int, vertical: bool = False) -> None:
+        """Give every free point `params.kick` cells per frame of velocity.
+
+        `direction` +1 is right (or down when vertical), -1 left (or up): as the
+        original, the old position moves back so the next step sees the speed.
+        """
+        self._match_velocity_substeps()
+        amount = direction * self.params.kick / self.params.substeps
+        old = self.old_ys if vertical else self.old_xs
+        for i, w in enumerate(self.inv_mass):
+            if w != 0.0:
+                old[i] -= amount
+
+    def nearest_point(self, x: float, y: float, radius: float) -> int | None:
+        best, best_d2 = None, radius * radius
+        for i, (px, py) in enumerate(zip(self.xs, self.ys)):
+            d2 = (px - x) ** 2 + (py - y) ** 2
+            if d2 <= best_d2:
+                best, best_d2 = i, d2
+        return best
+
+    def set_pinned(self, i: int, pinned: bool) -> None:
+        """Pin point i where it is (at rest), or free it."""
+        if i == self._held:
+            self._held_mass = 0.0 if pinned else 1.0
+            return
+        self.inv_mass[i] = 0.0 if pinned else 1.0
+        self.old_xs[i], self.old_ys[i] = self.xs[i], self.ys[i]
+        self._solver_sticks = None
+
+    def grab(self, i: int) -> None:
+        """Hold point i: it follows `drag_to` targets and the sticks cannot pull it."""
+        self.release()
+        self._held = i
+        self._held_mass = self.inv_mass[i]
+        self._target = (self.xs[i], self.ys[i])
+        self.inv_mass[i] = 0.0
+        self._solver_sticks = None
+
+    def drag_to(self, x: float, y: float) -> None:
+        """Where the held point should be at the end of the next frame."""
+        self._target = (min(max(x, 0.0), self.right), min(max(y, self.ceiling), self.floor))
+
+    def release(self) -> None:
+        """Let go of the held point; it keeps the speed of its last frame's move."""
+        if self._held is None:
+            return
+        self.inv_mass[self._held] = self._held_mass
+        if self._held_mass == 0.0:
+            self.old_xs[self._held], self.old_ys[self._held] = self.xs[self._held], self.ys[self._held]
+        self._held = None
+        self._solver_sticks = None
+
+    @property
+    def held(self) -> int | None:
+        return self._held
+
+    # -- stepping ---------------------------------------------------------------
+
+    def step(self) -> None:
+        """Advance one frame: `substeps` times integrate then relax; then tear."""
+        params = self.params
+        self._match_velocity_substeps()
+        n = params.substeps
+        h = params.timestep / n
+        damping = params.damping if n == 1 else params.damping ** (1.0 / n)
+        cap = self.MAX_SPEED / n
+        sticks = self._sticks_for_solver()
+        held = self._held
+        if held is not None:
+            start_x, start_y = self.xs[held], self.ys[held]
+            target_x, target_y = self._target
+        for sub in range(1, n + 1):
+            self._integrate(damping, params.gravity * (h * h), cap)
+            if held is not None:
+                self._move_held(held, start_x + (target_x - start_x) * sub / n,
+                                start_y + (target_y - start_y) * sub / n)
+            if params.compliance > 0.0:
+                self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h))
+            else:
+                self._relax_pbd(sticks, params.iterations)
+        if params.tear > 0.0:
+            self._tear(params.tear)
+        self.frame += 1
+
+    def _match_velocity_substeps(self) -> None:
+        """Rescale stored velocities when the substep count changes, so that a
+        slider move changes accuracy, not speed."""
+        n = self.params.substeps
+        if n == self._velocity_substeps:
+            return
+        scale = self._velocity_substeps / n
+        xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
+        for i in range(len(xs)):
+            oxs[i] = xs[i] - (xs[i] - oxs[i]) * scale
+            oys[i] = ys[i] - (ys[i] - oys[i]) * scale
+        self._velocity_substeps = n
+
+    def _integrate(self, damping: float, gravity_step: float, cap: float) -> None:
+        xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
+        for i, w in enumerate(self.inv_mass):
+            if w == 0.0:
+                continue
+            x = xs[i]
+            y = ys[i]
+            vx = (x - oxs[i]) * damping
+            vy = (y - oys[i]) * damping
+            if vx > cap:
+                vx = cap
+            elif vx < -cap:
+                vx = -cap
+            if vy > cap:
+                vy = cap
+            elif vy < -cap:
+                vy = -cap
+            oxs[i] = x
+            oys[i] = y
+            xs[i] = x + vx
+            ys[i] = y + (vy + gravity_step)
+
+    def _move_held(self, i: int, x: float, y: float) -> None:
+        self.old_xs[i], self.old_ys[i] = self.xs[i], self.ys[i]
+        self.xs[i], self.ys[i] = x, y
+
+    def _sticks_for_solver(self) -> list[tuple[int, int, float, float, float]]:
+        """(a, b, rest, share of a, share of b) for every stick with a free end.
+
+        Shares are inverse-mass weights: 0.5/0.5 between free points (the
+        original's halves), 0/1 when one end is pinned. Rebuilt only when pins,
+        holds or sticks change.
+        """
+        if self._solver_sticks is None:
+            w = self.inv_mass
+            built = []
+            for a, b, r in zip(self.stick_a, self.stick_b, self.rest):
+                total = w[a] + w[b]
+                if total > 0.0:
+                    built.append((a, b, r, w[a] / total, w[b] / total))
+            self._solver_sticks = built
+        return self._solver_sticks
+
+    def _relax_pbd(self, sticks: list[tuple[int, int, float, float, float]], iterations: int) -> None:
+        xs, ys, w = self.xs, self.ys, self.inv_mass
+        sqrt = math.sqrt
+        right, floor, ceiling = self.right, self.floor, self.ceiling
+        bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
+        for _ in range(iterations):
+            for a, b, rest, share_a, share_b in sticks:
+                dx = xs[b] - xs[a]
+                dy = ys[b] - ys[a]
+                d = sqrt(dx * dx + dy * dy)
+                if d == 0.0:
+                    continue
+                difference = (rest - d) / d
+                off_x = dx * difference
+                off_y = dy * difference
+                xs[a] -= off_x * share_a
+                ys[a] -= off_y * share_a
+                xs[b] += off_x * share_b
+                ys[b] += off_y * share_b
+            self._bounds(w, right, floor, ceiling, bounce, wall_bounce)
+
+    def _relax_xpbd(self, sticks: list[tuple[int, int, float, float, float]],
+                    iterations: int, alpha_tilde: float) -> None:
+        """XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep."""
+        xs, ys, w = self.xs, self.ys, self.inv_mass
+        sqrt = math.sqrt
+        right, floor, ceiling = self.right, self.floor, self.ceiling
+        bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
+        lambdas = [0.0] * len(sticks)
+        for _ in range(iterations):
+            for k, (a, b, rest, _share_a, _share_b) in enumerate(sticks):
+                dx = xs[b] - xs[a]
+                dy = ys[b] - ys[a]
+                d = sqrt(dx * dx + dy * dy)
+                if d == 0.0:
+                    continue
+                wa = w[a]
+                wb = w[b]
+                lam = lambdas[k]
+                delta = (rest - d - alpha_tilde * lam) / (wa + wb + alpha_tilde)
+                lambdas[k] = lam + delta
+                nx = dx / d * delta
+                ny = dy / d * delta
+                xs[a] -= nx * wa
+                ys[a] -= ny * wa
+                xs[b] += nx * wb
+                ys[b] += ny * wb
+            self._bounds(w, right, floor, ceiling, bounce, wall_bounce)
+
+    def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
+                bounce: float, wall_bounce: float) -> None:
+        """The original's history-rewriting bounces: floor first, then one wall.
+
+        The original rewrites the old position on every relaxation pass that
+        finds a point outside, so a point the sticks push back out bounces
+        again, compounding `bounce` per pass. `classic_bounce=0` bounces only
+        a point still moving outwards, so a contact bounces once.
+        """
+        every_pass = self.params.classic_bounce == 1
+        xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
+        for i, wi in enumerate(w):
+            if wi == 0.0:
+                continue
+            y = ys[i]
+            if y > floor:
+                if every_pass or y > oys[i]:
+                    oys[i] = floor + (y - oys[i]) * bounce
+                ys[i] = floor
+            elif y < ceiling:
+                if every_pass or y < oys[i]:
+                    oys[i] = ceiling + (y - oys[i]) * wall_bounce
+                ys[i] = ceiling
+            x = xs[i]
+            if x > right:
+                if every_pass or x > oxs[i]:
+                    oxs[i] = right + (x - oxs[i]) * wall_bounce
+                xs[i] = right
+            elif x < 0.0:
+                if every_pass or x < oxs[i]:
+                    oxs[i] = (x - oxs[i]) * wall_bounce
+                xs[i] = 0.0
+
+    def _tear(self, threshold: float) -> None:
+        """Remove every stick stretched beyond `threshold` of its rest length."""
+        strains = self.strains()
+        if max(strains, default=0.0) <= threshold:
+            return
+        keep = [k for k, s in enumerate(strains) if s <= threshold]
+        self.broken += len(strains) - len(keep)
+        self.stick_a = [self.stick_a[k] for k in keep]
+        self.stick_b = [self.stick_b[k] for k in keep]
+        self.rest = [self.rest[k] for k in keep]
+        self._solver_sticks = None
+
+    def pinned_flags(self) -> list[bool]:
+        """Whether each point is pinned (a held point counts as it was before)."""
+        flags = [w == 0.0 for w in self.inv_mass]
+        if self._held is not None:
+            flags[self._held] = self._held_mass == 0.0
+        return flags
