@@ -14,9 +14,10 @@ from .params import Params
 
 
 class World:
-    # The one safety net for stability: no point moves faster than this many
-    # cells per frame. The classic square kicked every frame peaks far below it
-    # (tests/test_world.py measures it), so the original's behaviour is untouched.
+    # The one safety net for stability: no bounce sends a point off faster than
+    # this many cells per frame (so bounce > 1 cannot pump energy for ever).
+    # Frantic kicking sends the classic square at 60 at most, so the original's
+    # behaviour is untouched.
     MAX_SPEED = 120.0
     # The original has no ceiling. This one stands far above the view (frantic
     # kicking sends the classic square 30 heights up) so that nothing flung up,
@@ -43,7 +44,7 @@ class World:
         self.rest: list[float] = []
         self.broken = 0
         self.frame = 0
-        self._solver_sticks: list[tuple[int, int, float, float, float]] | None = None
+        self._solver_sticks: list[tuple[int, int, float, int]] | None = None
         self._held: int | None = None
         self._held_mass = 0.0
         self._target = (0.0, 0.0)
@@ -177,14 +178,13 @@ class World:
         n = params.substeps
         h = params.timestep / n
         damping = params.damping if n == 1 else params.damping ** (1.0 / n)
-        cap = self.MAX_SPEED / n
         sticks = self._sticks_for_solver()
         held = self._held
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
             target_x, target_y = self._target
         for sub in range(1, n + 1):
-            self._integrate(damping, params.gravity * (h * h), cap)
+            self._integrate(damping, params.gravity * (h * h))
             if held is not None:
                 self._move_held(held, start_x + (target_x - start_x) * sub / n,
                                 start_y + (target_y - start_y) * sub / n)
@@ -209,80 +209,86 @@ class World:
             oys[i] = ys[i] - (ys[i] - oys[i]) * scale
         self._velocity_substeps = n
 
-    def _integrate(self, damping: float, gravity_step: float, cap: float) -> None:
+    def _integrate(self, damping: float, gravity_step: float) -> None:
+        """Verlet for every point at once: comprehensions run far faster than
+        an indexed loop. Pinned points have old == position and get no gravity,
+        so they stay put; a held point is placed after this."""
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
-        for i, w in enumerate(self.inv_mass):
-            if w == 0.0:
-                continue
-            x = xs[i]
-            y = ys[i]
-            vx = (x - oxs[i]) * damping
-            vy = (y - oys[i]) * damping
-            if vx > cap:
-                vx = cap
-            elif vx < -cap:
-                vx = -cap
-            if vy > cap:
-                vy = cap
-            elif vy < -cap:
-                vy = -cap
-            oxs[i] = x
-            oys[i] = y
-            xs[i] = x + vx
-            ys[i] = y + (vy + gravity_step)
+        gravity = [gravity_step * w for w in self.inv_mass]
+        new_xs = [x + (x - ox) * damping for x, ox in zip(xs, oxs)]
+        new_ys = [y + ((y - oy) * damping + g) for y, oy, g in zip(ys, oys, gravity)]
+        oxs[:] = xs
+        oys[:] = ys
+        xs[:] = new_xs
+        ys[:] = new_ys
 
     def _move_held(self, i: int, x: float, y: float) -> None:
         self.old_xs[i], self.old_ys[i] = self.xs[i], self.ys[i]
         self.xs[i], self.ys[i] = x, y
 
-    def _sticks_for_solver(self) -> list[tuple[int, int, float, float, float]]:
-        """(a, b, rest, share of a, share of b) for every stick with a free end.
+    def _sticks_for_solver(self) -> list[tuple[int, int, float, int]]:
+        """(a, b, rest, which end moves) for every stick with a free end.
 
-        Shares are inverse-mass weights: 0.5/0.5 between free points (the
-        original's halves), 0/1 when one end is pinned. Rebuilt only when pins,
-        holds or sticks change.
+        Which end: 0 both, half the correction each (the original's equal
+        masses); 1 only b, 2 only a, by the whole correction (inverse-mass
+        weights with a pinned or held end). Rebuilt only when pins, holds or
+        sticks change.
         """
         if self._solver_sticks is None:
             w = self.inv_mass
-            built = []
-            for a, b, r in zip(self.stick_a, self.stick_b, self.rest):
-                total = w[a] + w[b]
-                if total > 0.0:
-                    built.append((a, b, r, w[a] / total, w[b] / total))
-            self._solver_sticks = built
+            self._solver_sticks = [
+                (a, b, r, 0 if w[a] and w[b] else 1 if w[b] else 2)
+                for a, b, r in zip(self.stick_a, self.stick_b, self.rest)
+                if w[a] or w[b]
+            ]
         return self._solver_sticks
 
-    def _relax_pbd(self, sticks: list[tuple[int, int, float, float, float]], iterations: int) -> None:
+    def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int) -> None:
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
+        cap = self.MAX_SPEED / self.params.substeps
         for _ in range(iterations):
-            for a, b, rest, share_a, share_b in sticks:
-                dx = xs[b] - xs[a]
-                dy = ys[b] - ys[a]
+            for a, b, rest, moving in sticks:
+                xa = xs[a]
+                ya = ys[a]
+                xb = xs[b]
+                yb = ys[b]
+                dx = xb - xa
+                dy = yb - ya
                 d = sqrt(dx * dx + dy * dy)
                 if d == 0.0:
                     continue
-                difference = (rest - d) / d
-                off_x = dx * difference
-                off_y = dy * difference
-                xs[a] -= off_x * share_a
-                ys[a] -= off_y * share_a
-                xs[b] += off_x * share_b
-                ys[b] += off_y * share_b
-            self._bounds(w, right, floor, ceiling, bounce, wall_bounce)
+                # The original's (rest - d) / d * 0.5, term for term: the classic
+                # square is chaotic enough that one ulp grows into a visible drift.
+                half = (rest - d) / d * 0.5
+                off_x = dx * half
+                off_y = dy * half
+                if not moving:
+                    xs[a] = xa - off_x
+                    ys[a] = ya - off_y
+                    xs[b] = xb + off_x
+                    ys[b] = yb + off_y
+                elif moving == 1:
+                    xs[b] = xb + off_x + off_x
+                    ys[b] = yb + off_y + off_y
+                else:
+                    xs[a] = xa - off_x - off_x
+                    ys[a] = ya - off_y - off_y
+            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap)
 
-    def _relax_xpbd(self, sticks: list[tuple[int, int, float, float, float]],
+    def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
                     iterations: int, alpha_tilde: float) -> None:
         """XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
+        cap = self.MAX_SPEED / self.params.substeps
         lambdas = [0.0] * len(sticks)
         for _ in range(iterations):
-            for k, (a, b, rest, _share_a, _share_b) in enumerate(sticks):
+            for k, (a, b, rest, _moving) in enumerate(sticks):
                 dx = xs[b] - xs[a]
                 dy = ys[b] - ys[a]
                 d = sqrt(dx * dx + dy * dy)
@@ -299,10 +305,10 @@ class World:
                 ys[a] -= ny * wa
                 xs[b] += nx * wb
                 ys[b] += ny * wb
-            self._bounds(w, right, floor, ceiling, bounce, wall_bounce)
+            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap)
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
-                bounce: float, wall_bounce: float) -> None:
+                bounce: float, wall_bounce: float, cap: float) -> None:
         """The original's history-rewriting bounces: floor first, then one wall.
 
         The original rewrites the old position on every relaxation pass that
@@ -310,28 +316,31 @@ class World:
         again, compounding `bounce` per pass. `classic_bounce=0` bounces only
         a point still moving outwards, so a contact bounces once.
         """
-        every_pass = self.params.classic_bounce == 1
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
+        # Most passes find every point inside; min/max run in C and say so fast.
+        if max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0:
+            return
+        every_pass = self.params.classic_bounce == 1
         for i, wi in enumerate(w):
             if wi == 0.0:
                 continue
             y = ys[i]
             if y > floor:
                 if every_pass or y > oys[i]:
-                    oys[i] = floor + (y - oys[i]) * bounce
+                    oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
                 ys[i] = floor
             elif y < ceiling:
                 if every_pass or y < oys[i]:
-                    oys[i] = ceiling + (y - oys[i]) * wall_bounce
+                    oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
                 ys[i] = ceiling
             x = xs[i]
             if x > right:
                 if every_pass or x > oxs[i]:
-                    oxs[i] = right + (x - oxs[i]) * wall_bounce
+                    oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = right
             elif x < 0.0:
                 if every_pass or x < oxs[i]:
-                    oxs[i] = (x - oxs[i]) * wall_bounce
+                    oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = 0.0
 
     def _tear(self, threshold: float) -> None:
@@ -352,3 +361,7 @@ class World:
         if self._held is not None:
             flags[self._held] = self._held_mass == 0.0
         return flags
+
+
+def _capped(speed: float, cap: float) -> float:
+    return cap if speed > cap else -cap if speed < -cap else speed
