@@ -40,22 +40,21 @@ class ParamSpec:
     def format(self, value: float | int) -> str:
         return f"{value:.{self.decimals}f}"
 
+    def problem(self, value: Any) -> str | None:
+        """What is wrong with `value` for this parameter ("must be ..."), or None."""
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return f"must be a number from {self.describe_range()}"
+        if not math.isfinite(value) or not self.minimum <= value <= self.maximum:
+            return f"must be from {self.describe_range()}"
+        if self.kind is int and value != int(value):
+            return f"must be a whole number from {self.describe_range()}"
+        return None
+
     def check(self, value: Any) -> float | int:
         """Return `value` as this parameter's type, or raise ValueError saying why not."""
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ValueError(
-                f"{self.name} must be a number from {self.describe_range()}, "
-                f"got {value!r}"
-            )
-        if self.kind is int and float(value) != int(value):
-            raise ValueError(
-                f"{self.name} must be a whole number from {self.describe_range()}, "
-                f"got {value!r}"
-            )
-        if not math.isfinite(value) or not self.minimum <= value <= self.maximum:
-            raise ValueError(
-                f"{self.name} must be from {self.describe_range()}, got {value!r}"
-            )
+        problem = self.problem(value)
+        if problem is not None:
+            raise ValueError(f"{self.name} {problem}, got {value!r}")
         return self.kind(value)
 
 

@@ -1,0 +1,152 @@
+"""The command line: `verlet-tui [options]` runs the app, `verlet-tui record`
+writes SVG screenshots headless. One flag per row of the parameter table.
+
+Bad input ends with one line on stderr naming the flag and what is allowed,
+and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, NoReturn
+
+from physics import PARAM_SPECS, SCENES, ParamSpec
+
+from . import presets
+from .render import STYLES
+
+
+class UsageError(Exception):
+    """Bad command-line input: its message is the one line the user sees."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(message)
+
+
+def _number_parser(spec: ParamSpec):
+    def parse(text: str) -> float | int:
+        try:
+            value = float(text)
+        except ValueError:
+            value = text
+        problem = spec.problem(value)
+        if problem is not None:
+            raise argparse.ArgumentTypeError(f"{problem}, got {text!r}")
+        return spec.kind(value)
+
+    parse.__name__ = spec.name  # argparse names the type in some messages
+    return parse
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        cols, rows = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be COLSxROWS such as 40x20, got {text!r}") from None
+    if not (10 <= cols <= 400 and 5 <= rows <= 200):
+        raise argparse.ArgumentTypeError(f"must be from 10x5 to 400x200, got {text!r}")
+    return cols, rows
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number of at least 1, got {text!r}")
+    return value
+
+
+def flag(spec: ParamSpec) -> str:
+    return "--" + spec.name.replace("_", "-")
+
+
+def _add_common(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scene", choices=list(SCENES), default=None,
+                        help="scene to start with: " + ", ".join(f"{n} ({s.description})" for n, s in SCENES.items()))
+    parser.add_argument("--style", choices=STYLES, default=STYLES[0],
+                        help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
+    parser.add_argument("--world", type=_size, default=(40, 20), metavar="WxH",
+                        help="world size in cells (default 40x20, the original's view)")
+    parser.add_argument("--params", type=Path, metavar="FILE.toml",
+                        help="preset file: a scene and any parameters")
+    group = parser.add_argument_group("parameters (the scene's recommendations apply to any not given)")
+    for spec in PARAM_SPECS:
+        group.add_argument(flag(spec), dest=spec.name, type=_number_parser(spec), metavar="X",
+                           help=f"{spec.help} [{spec.describe_range()}, default {spec.format(spec.default)}]")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    common = _Parser(add_help=False)
+    _add_common(common)
+    parser = _Parser(prog="verlet-tui", parents=[common],
+                     description="A Verlet / position-based-dynamics sandbox in the terminal.")
+    parser.add_argument("--screenshot-dir", type=Path, default=Path("screenshots"), metavar="DIR",
+                        help="where 's' saves SVG screenshots (default ./screenshots)")
+    commands = parser.add_subparsers(dest="command", metavar="{record}")
+    record = commands.add_parser("record", parents=[common],
+                                 help="run the app headless and write SVG screenshots")
+    record.add_argument("--frames", type=_positive, required=True, metavar="N", help="frames to step")
+    record.add_argument("--every", type=_positive, default=1, metavar="K", help="write every K-th frame (default 1)")
+    record.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the SVGs")
+    record.add_argument("--keys", default="", metavar="FRAME:KEY,...",
+                        help="keys to press before given frames, e.g. '10:right,40:space'")
+    record.add_argument("--size", type=_size, default=(80, 24), metavar="COLSxROWS",
+                        help="terminal size of the screenshots (default 80x24)")
+    return parser
+
+
+@dataclass(frozen=True)
+class Launch:
+    """What the command line asked for, validated."""
+    scene: str
+    overrides: dict[str, float | int]
+    style: str
+    world_size: tuple[int, int]
+
+
+def resolve(args: argparse.Namespace) -> Launch:
+    """Layer the preset file under the flags; raise UsageError on a bad preset."""
+    scene, overrides = "square", {}
+    if args.params is not None:
+        try:
+            preset = presets.load(args.params)
+        except presets.PresetError as error:
+            raise UsageError(f"argument --params: {error}") from None
+        scene = preset.scene or scene
+        overrides.update(preset.params)
+    overrides.update({spec.name: getattr(args, spec.name) for spec in PARAM_SPECS
+                      if getattr(args, spec.name) is not None})
+    return Launch(args.scene or scene, overrides, args.style, args.world)
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        launch = resolve(args)
+        if args.command == "record":
+            from .recorder import parse_keys, record
+
+            keys = parse_keys(args.keys, args.frames)
+    except UsageError as error:
+        _fail(parser, str(error))
+    if args.command == "record":
+        for path in record(launch, args.frames, args.every, args.out, keys, args.size):
+            print(path)
+        return
+    from .tui import VerletApp
+
+    VerletApp(launch, screenshot_dir=args.screenshot_dir).run()
+
+
+def _fail(parser: argparse.ArgumentParser, message: str) -> NoReturn:
+    print(f"{parser.prog}: error: {message}", file=sys.stderr)
+    raise SystemExit(2)

@@ -1,0 +1,42 @@
+"""Command palette entries: scenes, styles, presets, screenshots."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from functools import partial
+from pathlib import Path
+
+from textual.command import DiscoveryHit, Hit, Hits, Provider
+
+from physics import SCENES
+
+from .render import STYLES
+
+
+class VerletCommands(Provider):
+    """Everything the keys do that benefits from a name, plus loading presets
+    (the `*.toml` files in the current folder)."""
+
+    def _commands(self) -> Iterator[tuple[str, Callable[[], object], str]]:
+        app = self.app
+        for name, scene in SCENES.items():
+            yield f"Scene: {name}", partial(app.switch_scene, name), scene.description
+        for style in STYLES:
+            yield f"Style: {style}", partial(app.set_style, style), f"Draw the world in {style} style"
+        yield "Export parameters", app.action_export_params, "Write the current parameters to a TOML preset"
+        for path in sorted(Path.cwd().glob("*.toml")):
+            if path.name != "pyproject.toml":
+                yield f"Load preset: {path.name}", partial(app.load_preset, path), str(path)
+        yield "Reset all parameters", app.action_reset_all, "Back to the scene's defaults"
+        yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
+
+    async def discover(self) -> Hits:
+        for title, callback, help_text in self._commands():
+            yield DiscoveryHit(title, callback, help=help_text)
+
+    async def search(self, query: str) -> Hits:
+        matcher = self.matcher(query)
+        for title, callback, help_text in self._commands():
+            score = matcher.match(title)
+            if score > 0:
+                yield Hit(score, matcher.highlight(title), callback, help=help_text)

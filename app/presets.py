@@ -1,0 +1,90 @@
+"""Preset files: a scene and any subset of parameters, in TOML.
+
+    scene = "cloth"
+    gravity = 12.0
+    iterations = 20
+
+Read with the standard library's tomllib and checked against the parameter
+table; written by `dump` (a flat file of numbers needs no TOML library).
+"""
+
+from __future__ import annotations
+
+import difflib
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params
+
+
+class PresetError(ValueError):
+    """A preset that cannot be used; the message names the file and the problem."""
+
+
+@dataclass(frozen=True)
+class Preset:
+    scene: str | None = None
+    params: dict[str, float | int] = field(default_factory=dict)
+
+
+ALLOWED_KEYS = ("scene", *SPECS_BY_NAME)
+
+
+def parse(text: str, source: str = "<preset>") -> Preset:
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise PresetError(f"{source}: TOML syntax error: {error}") from None
+    return from_mapping(data, source)
+
+
+def from_mapping(data: dict[str, Any], source: str) -> Preset:
+    scene = data.get("scene")
+    if scene is not None and scene not in SCENES:
+        raise PresetError(f"{source}: unknown scene {scene!r}; choose from {', '.join(SCENES)}")
+    params: dict[str, float | int] = {}
+    for key, value in data.items():
+        if key == "scene":
+            continue
+        spec = SPECS_BY_NAME.get(key)
+        if spec is None:
+            raise PresetError(f"{source}: {_unknown_key(key)}")
+        problem = spec.problem(value)
+        if problem is not None:
+            raise PresetError(f"{source}: {key} {problem}, got {value!r}")
+        params[key] = spec.kind(value)
+    return Preset(scene, params)
+
+
+def _unknown_key(key: str) -> str:
+    near = difflib.get_close_matches(key.replace("-", "_"), ALLOWED_KEYS, n=1, cutoff=0.6)
+    hint = f" (did you mean {near[0]!r}?)" if near else ""
+    return f"unknown key {key!r}{hint}; allowed keys: {', '.join(ALLOWED_KEYS)}"
+
+
+def load(path: str | Path) -> Preset:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise PresetError(f"{path}: no such preset file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise PresetError(f"{path}: cannot read preset: {error}") from None
+    return parse(text, str(path))
+
+
+def dump(params: Params, scene: str) -> str:
+    """Every parameter, with repr() floats so that loading gives the same values."""
+    lines = ["# verlet-tui preset", f'scene = "{scene}"']
+    for spec in PARAM_SPECS:
+        lines.append(f"{spec.name} = {getattr(params, spec.name)!r}  # {spec.help}")
+    return "\n".join(lines) + "\n"
+
+
+def save(path: str | Path, params: Params, scene: str) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(dump(params, scene), encoding="utf-8")
+    return path

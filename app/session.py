@@ -1,0 +1,117 @@
+"""What the user is doing, apart from how it is shown: the scene, the world,
+the parameters they chose, stepping and recovery. No Textual here, so the
+command line, the recorder and tests drive it directly.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, World, measure
+from physics.metrics import Metrics
+
+
+class Session:
+    """A scene, its world, and the parameters in force.
+
+    Parameters come in layers: the defaults, then the scene's recommendations
+    (the cloth tears, the wheel is soft), then the user's own choices
+    (`overrides`: flags, presets, sliders). Switching scenes swaps the middle
+    layer and keeps the user's choices.
+    """
+
+    def __init__(self, scene: str = "square", overrides: dict[str, Any] | None = None,
+                 world_size: tuple[int, int] = (40, 20)) -> None:
+        if scene not in SCENES:
+            raise ValueError(f"unknown scene {scene!r}; choose from {', '.join(SCENES)}")
+        self.scene = scene
+        self.world_size = world_size
+        self.overrides: dict[str, float | int] = {}
+        self.params = self._layered(scene, self.overrides)
+        self.physics_ms = 0.0
+        self.world = self._build()
+        if overrides:
+            self.update(overrides)
+
+    # -- parameters ---------------------------------------------------------
+
+    @staticmethod
+    def _layered(scene: str, overrides: dict[str, float | int]) -> Params:
+        return SCENES[scene].params().replace(**overrides)
+
+
+    @property
+    def defaults(self) -> Params:
+        """What the parameters are without the user's choices: the scene's."""
+        return SCENES[self.scene].params()
+
+    def update(self, changes: dict[str, Any]) -> Params:
+        """Apply the user's parameter choices, all or none (ValueError names the bad one).
+
+        A choice equal to the scene's own value is no choice: it is dropped,
+        so it does not follow the user into the next scene.
+        """
+        unknown = set(changes) - set(SPECS_BY_NAME)
+        if unknown:
+            raise ValueError(f"unknown parameter {min(unknown)!r}; choose from {', '.join(SPECS_BY_NAME)}")
+        params = self._layered(self.scene, {**self.overrides, **changes})
+        defaults = self.defaults
+        self.overrides = {
+            spec.name: getattr(params, spec.name) for spec in PARAM_SPECS
+            if getattr(params, spec.name) != getattr(defaults, spec.name)
+        }
+        self._apply(params)
+        return params
+
+    def set_param(self, name: str, value: float | int) -> Params:
+        return self.update({name: value})
+
+    def reset_param(self, name: str) -> Params:
+        """Back to what the scene recommends (or the default)."""
+        self.overrides.pop(name, None)
+        self._apply(self._layered(self.scene, self.overrides))
+        return self.params
+
+    def reset_all(self) -> Params:
+        self.overrides.clear()
+        self._apply(self._layered(self.scene, self.overrides))
+        return self.params
+
+    def _apply(self, params: Params) -> None:
+        self.params = params
+        self.world.params = params  # takes effect on the next frame
+
+    # -- scenes ---------------------------------------------------------------
+
+    def switch_scene(self, name: str) -> None:
+        if name not in SCENES:
+            raise ValueError(f"unknown scene {name!r}; choose from {', '.join(SCENES)}")
+        self.scene = name
+        self.params = self._layered(name, self.overrides)
+        self.world = self._build()
+
+    def restart(self) -> None:
+        """The current scene from its start, with the parameters in force."""
+        self.world = self._build()
+
+    def _build(self) -> World:
+        width, height = self.world_size
+        return SCENES[self.scene](self.params, width, height)
+
+    # -- running ------------------------------------------------------------
+
+    def step(self) -> bool:
+        """One frame. False when the world went non-finite and was restarted."""
+        start = time.perf_counter()
+        self.world.step()
+        elapsed_ms = (time.perf_counter() - start) * 1000.0
+        # A short moving average: steady enough to read, quick to follow a change.
+        self.physics_ms += (elapsed_ms - self.physics_ms) * 0.1
+        if self.world.is_finite():
+            return True
+        self.restart()
+        return False
+
+    def metrics(self) -> Metrics:
+        return measure(self.world)

@@ -1,0 +1,77 @@
+"""The live readout under the canvas: speed, energy, strain, counts."""
+
+from __future__ import annotations
+
+from collections import deque
+
+from textual.app import ComposeResult
+from textual.containers import Vertical
+from textual.reactive import reactive
+from textual.widgets import Sparkline, Static
+
+from physics import Metrics
+
+ENERGY_HISTORY = 48  # samples kept for the sparkline: bounded, so memory stays flat
+
+
+class Readout(Vertical):
+    """Shows what the app sets on it; it measures nothing itself."""
+
+    fps: reactive[float | None] = reactive(None)
+    physics_ms: reactive[float] = reactive(0.0)
+    metrics: reactive[Metrics | None] = reactive(None)
+    paused: reactive[bool] = reactive(False)
+    frame: reactive[int] = reactive(0)
+
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._energy: deque[float] = deque(maxlen=ENERGY_HISTORY)
+
+    def compose(self) -> ComposeResult:
+        yield Static(id="readout-speed")
+        yield Sparkline([], id="energy")
+        yield Static(id="readout-counts")
+
+    def watch_metrics(self, metrics: Metrics | None) -> None:
+        if metrics is None:
+            return
+        self._energy.append(metrics.energy)
+        self.query_one(Sparkline).data = list(self._energy)
+
+    def clear_history(self) -> None:
+        self._energy.clear()
+
+    def _speed_text(self) -> str:
+        if self.paused:
+            text = f"[b reverse] PAUSED [/] frame {self.frame}"
+        elif self.fps is None:
+            text = f"frame {self.frame} · {self.physics_ms:.2f} ms"
+        else:
+            text = f"{self.fps:2.0f} fps · {self.physics_ms:.2f} ms"
+        if self.metrics is not None:
+            text += f" · strain {self.metrics.max_strain * 100:.1f}%"
+        return text
+
+    def _counts_text(self) -> str:
+        m = self.metrics
+        if m is None:
+            return ""
+        return f"E {_compact(m.energy)} · {m.points} pts · {m.sticks} sticks · {m.broken} torn"
+
+
+    def _refresh_texts(self) -> None:
+        self.query_one("#readout-speed", Static).update(self._speed_text())
+        self.query_one("#readout-counts", Static).update(self._counts_text())
+
+    def on_mount(self) -> None:
+        for name in ("fps", "physics_ms", "metrics", "paused", "frame"):
+            self.watch(self, name, self._refresh_texts, init=False)
+        self._refresh_texts()
+
+
+def _compact(value: float) -> str:
+    """A number in at most six characters: 812, 20.0k, 3.1M."""
+    for limit, suffix in ((1e6, "M"), (1e3, "k")):
+        if abs(value) >= limit:
+            return f"{value / limit:.1f}{suffix}"
+    return f"{value:.0f}"
