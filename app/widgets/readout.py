@@ -56,7 +56,7 @@ class Readout(Vertical):
         m = self.metrics
         if m is None:
             return ""
-        return f"E {_compact(m.energy)} · {m.points} pts · {m.sticks} sticks · {m.broken} torn"
+        return f"E {_compact(m.energy)}  {m.points} pts  {m.sticks} sticks  {m.broken} torn"
 
 
     def _refresh_texts(self) -> None:

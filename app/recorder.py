@@ -1,0 +1,64 @@
+"""`verlet-tui record`: the real app, headless, stepped frame by frame, with
+its own SVG screenshots written every K-th frame. No terminal, no clock: the
+same command writes the same pictures.
+"""
+
+from __future__ import annotations
+
+import asyncio
+from pathlib import Path
+
+from .cli import Launch, UsageError
+from .tui import VerletApp
+from .widgets.canvas import Canvas
+from .widgets.slider import Slider
+
+# Every key something in the app is bound to, plus focus movement.
+KNOWN_KEYS = frozenset(
+    key.strip()
+    for widget in (VerletApp, Canvas, Slider)
+    for binding in widget.BINDINGS
+    for key in binding.key.split(",")
+) | {"tab", "shift+tab"}
+
+
+def parse_keys(text: str, frames: int) -> dict[int, list[str]]:
+    """'10:right,40:space' -> {10: ['right'], 40: ['space']}: keys pressed
+    before the given frame is stepped."""
+    script: dict[int, list[str]] = {}
+    for item in filter(None, (part.strip() for part in text.split(","))):
+        frame_text, _, key = item.partition(":")
+        try:
+            frame = int(frame_text)
+        except ValueError:
+            frame = 0
+        if not 1 <= frame <= frames or not key:
+            raise UsageError(f"argument --keys: {item!r} must be FRAME:KEY with FRAME from 1 to {frames}")
+        if key not in KNOWN_KEYS:
+            raise UsageError(f"argument --keys: unknown key {key!r} in {item!r}; "
+                             f"known keys: {', '.join(sorted(KNOWN_KEYS))}")
+        script.setdefault(frame, []).append(key)
+    return script
+
+
+def record(launch: Launch, frames: int, every: int, out: Path,
+           keys: dict[int, list[str]], size: tuple[int, int]) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    return asyncio.run(_record(launch, frames, every, out, keys, size))
+
+
+async def _record(launch: Launch, frames: int, every: int, out: Path,
+                  keys: dict[int, list[str]], size: tuple[int, int]) -> list[Path]:
+    app = VerletApp(launch, screenshot_dir=out, realtime=False)
+    written = []
+    async with app.run_test(headless=True, size=size) as pilot:
+        for frame in range(1, frames + 1):
+            for key in keys.get(frame, ()):
+                await pilot.press(key)
+            app.advance()
+            if frame % every == 0:
+                await pilot.pause()
+                path = out / f"{launch.scene}-{app.style_name}-{frame:04d}.svg"
+                path.write_text(app.export_screenshot(), encoding="utf-8")
+                written.append(path)
+    return written

@@ -1,0 +1,404 @@
+"""Turn a `physics.World` into terminal cells: pure functions, no Textual.
+
+Three styles, `STYLES = ("braille", "classic", "strain")`:
+
+- **classic**: the original program's picture, character for character
+  (`classic_frame`): `.` along every stick, `X` at every point.
+- **braille**: every cell is a 2×4 grid of braille dots, so a W×H world is
+  drawn on a 2W×4H dot grid. Sticks are lines on that grid; free points are a
+  2×2 blob, pinned and held points fill their whole cell.
+- **strain**: the braille picture with every stick tinted by its strain, from
+  blue (relaxed) through green and yellow to red (about to tear).
+
+Data model. `render_rows(world, style)` returns `world.height` rows; a row is a
+list of runs `(text, colour)`: consecutive cells sharing one colour, whose
+texts add up to exactly `world.width` cells (every character here is one cell
+wide). `colour` is a "#rrggbb" string, or None for blank cells. A run is one
+Rich `Segment` (`row_segments` builds them with cached styles), so a row is a
+handful of segments and a Textual `Strip` is cheap to build from it.
+
+Coordinates. A world unit is one cell. In braille, world (x, y) falls in dot
+(floor(2x), floor(4y)): dot k covers [k/2, (k+1)/2) across and [k/4, (k+1)/4)
+down, so a point is always in the same cell as its classic `X`. Sticks are
+clipped to the view; points outside it are clamped to its edge, as the
+original clamps its `X`s, so a body flung off screen still shows where it is.
+Non-finite coordinates are skipped rather than drawn.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import lru_cache
+
+from rich.segment import Segment
+from rich.style import Style
+
+__all__ = [
+    "STYLES", "Run", "Row",
+    "CLASSIC_DOT_COLOUR", "CLASSIC_POINT_COLOUR", "STICK_COLOUR", "POINT_COLOUR",
+    "PINNED_COLOUR", "HELD_COLOUR", "STRAIN_LEVELS", "STRAIN_PALETTE", "RELAXED_STRAIN_SCALE",
+    "classic_frame", "classic_rows", "braille_rows", "strain_rows", "render_rows",
+    "strain_scale", "strain_colour", "row_text", "row_segments",
+]
+
+STYLES: tuple[str, ...] = ("braille", "classic", "strain")
+
+Run = tuple[str, str | None]
+Row = list[Run]
+
+# The original's `.` is ConsoleColor.DarkGray (#767676 in the Windows console).
+CLASSIC_DOT_COLOUR = "#767676"
+CLASSIC_POINT_COLOUR = "#ffffff"
+STICK_COLOUR = "#8c9bb0"      # braille sticks: a soft steel grey
+POINT_COLOUR = "#f4f4f4"      # free points
+PINNED_COLOUR = "#c792ff"     # lavender: outside the strain palette
+HELD_COLOUR = "#ff5fd7"       # hot pink: the point under the mouse
+
+# Strain 0.10 (10 % stretch or squash) is full red when sticks never tear.
+RELAXED_STRAIN_SCALE = 0.10
+STRAIN_LEVELS = 32
+_STRAIN_STOPS = (
+    (0.00, (0x3a, 0x86, 0xff)),   # blue: relaxed
+    (0.22, (0x00, 0xc8, 0xd8)),   # cyan
+    (0.45, (0x3d, 0xdc, 0x84)),   # green
+    (0.68, (0xff, 0xd6, 0x0a)),   # yellow
+    (0.85, (0xff, 0x8c, 0x00)),   # orange
+    (1.00, (0xff, 0x24, 0x24)),   # red: at the tear threshold
+)
+
+
+def _gradient(f: float) -> str:
+    for (f0, c0), (f1, c1) in zip(_STRAIN_STOPS, _STRAIN_STOPS[1:]):
+        if f <= f1:
+            u = (f - f0) / (f1 - f0)
+            r, g, b = (round(p + (q - p) * u) for p, q in zip(c0, c1))
+            return f"#{r:02x}{g:02x}{b:02x}"
+    r, g, b = _STRAIN_STOPS[-1][1]
+    return f"#{r:02x}{g:02x}{b:02x}"
+
+
+# STRAIN_PALETTE[k] is the colour of strain fraction k / (STRAIN_LEVELS - 1).
+STRAIN_PALETTE: tuple[str, ...] = tuple(_gradient(k / (STRAIN_LEVELS - 1)) for k in range(STRAIN_LEVELS))
+
+
+def strain_scale(world) -> float:
+    """The strain that is full red: the tear threshold, or 0.10 if sticks never tear."""
+    tear = world.params.tear
+    return tear if tear > 0.0 else RELAXED_STRAIN_SCALE
+
+
+def _level(fraction: float) -> int:
+    if not fraction > 0.0:      # also NaN
+        return 0
+    if fraction >= 1.0:
+        return STRAIN_LEVELS - 1
+    return int(fraction * (STRAIN_LEVELS - 1) + 0.5)
+
+
+def strain_colour(fraction: float) -> str:
+    """The palette colour of `fraction` = strain / `strain_scale`, clamped to 0..1."""
+    return STRAIN_PALETTE[_level(fraction)]
+
+
+# -- classic ----------------------------------------------------------------------
+
+
+def _classic_grid(world) -> list[str]:
+    """The original's picture as a flat list of W*H characters."""
+    W, H = world.width, world.height
+    grid = [" "] * (W * H)
+    xs, ys = world.xs, world.ys
+    sqrt, isfinite, floor, ceil = math.sqrt, math.isfinite, math.floor, math.ceil
+    for a, b in zip(world.stick_a, world.stick_b):
+        x1 = xs[a]
+        y1 = ys[a]
+        dx = xs[b] - x1
+        dy = ys[b] - y1
+        d = sqrt(dx * dx + dy * dy)
+        if not d >= 2.0 or not isfinite(d) or not isfinite(x1) or not isfinite(y1):
+            continue            # fewer than 2 segments draws nothing; NaN/inf draws nothing
+        segments = int(d)
+        first, last = 1, segments - 1
+        if not (-1.0 <= x1 <= W and -1.0 <= y1 <= H and -1.0 <= x1 + dx <= W and -1.0 <= y1 + dy <= H):
+            # Part of the stick is off screen: only samples with x in
+            # [-1, W] and y in [-1, H] can round into the view, so skip the
+            # rest (a stick flung far up can be a thousand cells long). The
+            # samples themselves are computed and tested exactly as below.
+            t0, t1 = 0.0, 1.0
+            for p, q in ((-dx, x1 + 1.0), (dx, W - x1), (-dy, y1 + 1.0), (dy, H - y1)):
+                if p == 0.0:
+                    if q < 0.0:
+                        t1 = -1.0
+                        break
+                else:
+                    r = q / p
+                    if p < 0.0:
+                        if r > t0:
+                            t0 = r
+                    elif r < t1:
+                        t1 = r
+            if t0 > t1:
+                continue
+            first = max(first, floor(t0 * segments) - 1)
+            last = min(last, ceil(t1 * segments) + 1)
+        for i in range(first, last + 1):
+            t = i / segments
+            x = round(x1 + dx * t)
+            y = round(y1 + dy * t)
+            if 0 <= x < W and 0 <= y < H:
+                grid[y * W + x] = "."
+    wmax, hmax = W - 1, H - 1
+    for x, y in zip(xs, ys):
+        if x != x or y != y:    # NaN: nowhere to draw it
+            continue
+        cx = int(min(max(x, 0), wmax))
+        cy = int(min(max(y, 0), hmax))
+        grid[cy * W + cx] = "X"
+    return grid
+
+
+def classic_frame(world) -> list[str]:
+    """The original's picture: `world.height` strings of `world.width` characters.
+
+    Spaces; `.` along every stick (samples i = 1 … int(d) − 1 at t = i / int(d),
+    rounded half-to-even, drawn when in the view); then `X` at every point's
+    truncated, clamped position, over the dots.
+    """
+    W = world.width
+    grid = _classic_grid(world)
+    return ["".join(grid[r:r + W]) for r in range(0, len(grid), W)]
+
+
+def classic_rows(world) -> list[Row]:
+    """`classic_frame` as runs: dots dark grey, `X` white (pinned lavender, held pink)."""
+    W, H = world.width, world.height
+    grid = _classic_grid(world)
+    colours = [CLASSIC_DOT_COLOUR if ch == "." else None for ch in grid]
+    point_colours = (CLASSIC_POINT_COLOUR, PINNED_COLOUR, HELD_COLOUR)
+    for kind, x, y in _point_cells(world):
+        colours[int(min(max(y, 0), H - 1)) * W + int(min(max(x, 0), W - 1))] = point_colours[kind]
+    return _runs(grid, colours, W, H)
+
+
+_FREE, _PINNED, _HELD = 0, 1, 2
+
+
+def _point_cells(world) -> list[tuple[int, float, float]]:
+    """(kind, x, y) of every point with finite-or-infinite (not NaN) coordinates,
+    in drawing order: free points, then pinned ones, then the held one on top."""
+    xs, ys = world.xs, world.ys
+    held = world.held
+    free, pinned = [], []
+    for i, (x, y, p) in enumerate(zip(xs, ys, world.pinned_flags())):
+        if x != x or y != y or i == held:
+            continue
+        if p:
+            pinned.append((_PINNED, x, y))
+        else:
+            free.append((_FREE, x, y))
+    free += pinned
+    if held is not None and 0 <= held < len(xs) and xs[held] == xs[held] and ys[held] == ys[held]:
+        free.append((_HELD, xs[held], ys[held]))
+    return free
+
+
+# -- braille ----------------------------------------------------------------------
+
+# Bit of the dot in column c (0, 1) and row r (0..3) of a cell, indexed r * 2 + c.
+_DOT_BIT = (0x01, 0x08, 0x02, 0x10, 0x04, 0x20, 0x40, 0x80)
+_BRAILLE = (" ",) + tuple(chr(0x2800 + b) for b in range(1, 256))
+_BLOB_TOP = 0x01 | 0x08 | 0x02 | 0x10      # ⠛: rows 0-1, both columns
+_BLOB_BOTTOM = 0x04 | 0x20 | 0x40 | 0x80   # ⣤: rows 2-3, both columns
+_FULL = 0xFF                               # ⣿
+BLOB_SPACING = 2.5  # cells between points needed for free points to be drawn as blobs
+# Lines are stepped in fixed point: dot coordinate * 2**_FIX as an int.
+_FIX = 20
+_ONE = 1 << _FIX
+
+
+@lru_cache(maxsize=8)
+def _dot_tables(W: int, H: int) -> tuple[list[int], list[int], list[int], list[int]]:
+    """Per dot row and column, shifted by one: index k is dot k - 1.
+
+    Row tables give the cell row's first cell index and the dot's row within
+    the cell (as r * 2); column tables the cell column and the dot's column.
+    The padding entries (dot -1 and dot 2W or 4H) send a sample that the clip
+    or float rounding left just off the grid to a spare cell, index >= W * H.
+    """
+    spare = W * H
+    row_base = [spare] + [(iy >> 2) * W for iy in range(4 * H)] + [spare]
+    row_sel = [0] + [(iy & 3) << 1 for iy in range(4 * H)] + [0]
+    col_cell = [spare] + [ix >> 1 for ix in range(2 * W)] + [spare]
+    col_sel = [0] + [ix & 1 for ix in range(2 * W)] + [0]
+    return row_base, row_sel, col_cell, col_sel
+
+
+def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
+    W, H = world.width, world.height
+    DW, DH = 2 * W, 4 * H
+    xmax, ymax = float(DW), float(DH)
+    n = W * H
+    bits = [0] * (2 * n + 1)    # cells n and up are spares (see _dot_tables)
+    level = [-1] * (2 * n + 1)
+    row_base, row_sel, col_cell, col_sel = _dot_tables(W, H)
+    xs, ys = world.xs, world.ys
+    dot_bit = _DOT_BIT
+    sqrt, isfinite, ceil = math.sqrt, math.isfinite, math.ceil
+    fix, one = _FIX, float(_ONE)
+    if strain:
+        rests = world.rest
+        to_level = (STRAIN_LEVELS - 1) / strain_scale(world)
+        top = STRAIN_LEVELS - 1
+    lv = 0
+    for k, (a, b) in enumerate(zip(world.stick_a, world.stick_b)):
+        x0 = xs[a] * 2.0
+        y0 = ys[a] * 4.0
+        x1 = xs[b] * 2.0
+        y1 = ys[b] * 4.0
+        if strain:
+            r = rests[k]
+            ex = xs[b] - xs[a]
+            ey = ys[b] - ys[a]
+            s = abs(sqrt(ex * ex + ey * ey) - r) / r if r > 0.0 else 0.0
+            s = s * to_level + 0.5
+            lv = top if s >= top else (int(s) if s > 0.0 else 0)     # NaN -> 0
+        ddx = x1 - x0
+        ddy = y1 - y0
+        if not (0.0 <= x0 < xmax and 0.0 <= y0 < ymax and 0.0 <= x1 < xmax and 0.0 <= y1 < ymax):
+            if not (isfinite(x0) and isfinite(y0) and isfinite(x1) and isfinite(y1)):
+                continue
+            # Liang-Barsky: keep the part of the line inside the grid.
+            t0, t1 = 0.0, 1.0
+            for p, q in ((-ddx, x0), (ddx, xmax - x0), (-ddy, y0), (ddy, ymax - y0)):
+                if p == 0.0:
+                    if q < 0.0:
+                        t1 = -1.0
+                        break
+                else:
+                    r = q / p
+                    if p < 0.0:
+                        if r > t0:
+                            t0 = r
+                    elif r < t1:
+                        t1 = r
+            if t0 > t1:
+                continue
+            x0, y0, x1, y1 = x0 + ddx * t0, y0 + ddy * t0, x0 + ddx * t1, y0 + ddy * t1
+            ddx = x1 - x0
+            ddy = y1 - y0
+        # DDA: at most one dot per step along the major axis, so the dots of
+        # a line always touch (8-connected), end points included. Fixed point
+        # (offset by one dot for the padded tables) spares two int() calls a dot.
+        span = abs(ddx) if abs(ddx) > abs(ddy) else abs(ddy)
+        steps = ceil(span) or 1
+        sx = round(ddx * one / steps)
+        sy = round(ddy * one / steps)
+        x = int((x0 + 1.0) * one)
+        y = int((y0 + 1.0) * one)
+        if strain:
+            for _ in range(steps + 1):
+                ix = x >> fix
+                iy = y >> fix
+                c = row_base[iy] + col_cell[ix]
+                bits[c] |= dot_bit[row_sel[iy] | col_sel[ix]]
+                if lv > level[c]:
+                    level[c] = lv
+                x += sx
+                y += sy
+        else:
+            for _ in range(steps + 1):
+                ix = x >> fix
+                iy = y >> fix
+                bits[row_base[iy] + col_cell[ix]] |= dot_bit[row_sel[iy] | col_sel[ix]]
+                x += sx
+                y += sy
+    del bits[n:], level[n:]
+    if strain:
+        palette = STRAIN_PALETTE
+        colours = [palette[v] if v >= 0 else None for v in level]
+    else:
+        colours = [STICK_COLOUR if v else None for v in bits]
+    dmax_x, dmax_y = DW - 1, DH - 1
+    # A blob wider than the gaps between points would smother the sticks
+    # (rope, cloth): there a free point is its own dot in a brighter cell.
+    blobs = min(world.rest, default=BLOB_SPACING) >= BLOB_SPACING
+    for kind, x, y in _point_cells(world):
+        ix = int(min(max(x * 2.0, 0.0), dmax_x))
+        iy = int(min(max(y * 4.0, 0.0), dmax_y))
+        c = (iy >> 2) * W + (ix >> 1)
+        if kind == _FREE:
+            if blobs:
+                bits[c] |= _BLOB_TOP if (iy & 3) < 2 else _BLOB_BOTTOM
+            else:
+                bits[c] |= dot_bit[((iy & 3) << 1) | (ix & 1)]
+            colours[c] = POINT_COLOUR
+        else:
+            bits[c] = _FULL
+            colours[c] = PINNED_COLOUR if kind == _PINNED else HELD_COLOUR
+    braille = _BRAILLE
+    return [braille[v] for v in bits], colours
+
+
+def braille_rows(world) -> list[Row]:
+    """Sticks as braille lines in one grey, points as blobs (pinned/held: full cells)."""
+    chars, colours = _braille_grid(world, strain=False)
+    return _runs(chars, colours, world.width, world.height)
+
+
+def strain_rows(world) -> list[Row]:
+    """The braille picture, each cell tinted by its most strained stick."""
+    chars, colours = _braille_grid(world, strain=True)
+    return _runs(chars, colours, world.width, world.height)
+
+
+# -- runs and segments ------------------------------------------------------------
+
+
+def _runs(chars: list[str], colours: list[str | None], W: int, H: int) -> list[Row]:
+    rows: list[Row] = []
+    join = "".join
+    for base in range(0, W * H, W):
+        end = base + W
+        row: Row = []
+        start = base
+        current = colours[base]
+        for c in range(base + 1, end):
+            colour = colours[c]
+            if colour != current:
+                row.append((join(chars[start:c]), current))
+                start = c
+                current = colour
+        row.append((join(chars[start:end]), current))
+        rows.append(row)
+    return rows
+
+
+_RENDERERS = {"braille": braille_rows, "classic": classic_rows, "strain": strain_rows}
+
+
+def render_rows(world, style: str = "braille") -> list[Row]:
+    """`world.height` rows of (text, colour) runs in the named style (one of STYLES)."""
+    try:
+        renderer = _RENDERERS[style]
+    except (KeyError, TypeError):
+        raise ValueError(f"unknown render style {style!r}; expected one of: {', '.join(STYLES)}") from None
+    return renderer(world)
+
+
+def row_text(row: Row) -> str:
+    """The characters of a row, without colours."""
+    return "".join(text for text, _ in row)
+
+
+@lru_cache(maxsize=256)
+def _style(colour: str | None) -> Style:
+    if colour is None:
+        return Style.null()
+    bold = colour in (CLASSIC_POINT_COLOUR, POINT_COLOUR, PINNED_COLOUR, HELD_COLOUR)
+    return Style(color=colour, bold=bold or None)
+
+
+def row_segments(row: Row) -> list[Segment]:
+    """A row as Rich segments (points bold), ready for `textual.strip.Strip(segments, width)`."""
+    style = _style
+    return [Segment(text, style(colour)) for text, colour in row]
