@@ -13,11 +13,13 @@ from .tui import VerletApp
 from .widgets.canvas import Canvas
 from .widgets.slider import Slider
 
-# Every key something in the app is bound to, plus focus movement.
+# Every key something in the app is bound to, plus focus movement; not quit,
+# which would end the recording early.
 KNOWN_KEYS = frozenset(
     key.strip()
     for widget in (VerletApp, Canvas, Slider)
     for binding in widget.BINDINGS
+    if binding.action != "quit"
     for key in binding.key.split(",")
 ) | {"tab", "shift+tab"}
 

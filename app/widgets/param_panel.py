@@ -11,10 +11,10 @@ from physics import PARAM_SPECS, SCENES, Params
 from .param_row import ParamRow
 
 KEYS_HELP = (
-    "tab sliders   esc canvas   ←→ adjust\n"
-    "d default   D all defaults   e export\n"
-    f"1-{len(SCENES)} scenes   ^p palette\n"
-    "drag pulls a point   right-click pins"
+    "tab sliders  esc canvas  ←→ adjust\n"
+    "d default  D all defaults  e export\n"
+    f"1-{len(SCENES)} scenes  ^p palette\n"
+    "drag pulls  right-click pins"
 )
 
 
