@@ -8,6 +8,7 @@ and exit status 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -18,6 +19,9 @@ from physics import PARAM_SPECS, SCENES, ParamSpec
 
 from . import presets
 from .render import STYLES
+
+
+FRAME_RATE = 60  # physics frames a second, each painted
 
 
 class UsageError(Exception):
@@ -142,6 +146,11 @@ def main(argv: Sequence[str] | None = None) -> None:
         for path in record(launch, args.frames, args.every, args.out, keys, args.size):
             print(path)
         return
+    # Textual repaints at most TEXTUAL_FPS times a second, on its own clock; at
+    # the frame rate, two frames landing in one repaint slot lose one (55 fps
+    # measured). Twice the rate paints every frame, and costs nothing extra:
+    # Textual repaints only what changed. Read when Textual is first imported.
+    os.environ.setdefault("TEXTUAL_FPS", str(2 * FRAME_RATE))
     from .tui import VerletApp
 
     VerletApp(launch, screenshot_dir=args.screenshot_dir).run()

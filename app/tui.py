@@ -16,7 +16,7 @@ from textual.widgets import Footer, Static
 from physics import SCENES
 
 from . import presets
-from .cli import Launch
+from .cli import FRAME_RATE, Launch
 from .commands import VerletCommands
 from .render import STYLES, render_rows
 from .session import Session
@@ -25,7 +25,6 @@ from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
 from .widgets.readout import Readout
 
-FRAME_RATE = 60
 READOUT_RATE = 4
 PANEL_WIDTH = 40
 GRAB_RADIUS = 2.5  # cells: near enough to a point to pick it up

@@ -68,7 +68,7 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("iterations", 5, 1, 50, 1, "Constraint passes per (sub)step: more is stiffer"),
     ParamSpec("timestep", 0.16, 0.01, 0.5, 0.01, "Integrator time step per frame"),
     ParamSpec("kick", 5.0, 0.0, 20.0, 0.5, "Arrow-key kick, in cells per frame"),
-    ParamSpec("compliance", 0.0, 0.0, 0.1, 0.001, "XPBD stick compliance: 0 is rigid, more is stretchier"),
+    ParamSpec("compliance", 0.0, 0.0, 0.1, 0.0005, "XPBD stick compliance: 0 is rigid, more is stretchier"),
     ParamSpec("substeps", 1, 1, 20, 1, "Substeps per frame, each of timestep/substeps"),
     ParamSpec("classic_bounce", 1, 0, 1, 1, "1: bounce on every relaxation pass, as the original (compounds at high iterations); 0: once per contact"),
     ParamSpec("tear", 0.0, 0.0, 3.0, 0.05, "Stretch (fraction of rest length) that snaps a stick; 0 = never"),

@@ -101,14 +101,18 @@ def layout_bridge(world: World) -> None:
 
 
 def layout_wheel(world: World) -> None:
-    """A soft tyre: a rim of points braced to a hub by spokes, dropped to bounce."""
-    spokes = 12
-    radius = min(world.floor, world.right) * 0.25
-    cx, cy = world.right * 0.35, radius + 1
+    """A soft tyre: a rim of points braced to a hub by spokes, dropped to bounce.
+
+    Twice as wide as tall in cells, so that it looks round: a cell is about
+    twice as tall as it is wide.
+    """
+    spokes = 16
+    ry = min(world.floor / 4, world.right / 8)
+    cx, cy = world.right * 0.35, ry + 1
     hub = world.add_point(cx, cy)
     rim = [
-        world.add_point(cx + radius * math.cos(2 * math.pi * k / spokes),
-                        cy + radius * math.sin(2 * math.pi * k / spokes))
+        world.add_point(cx + 2 * ry * math.cos(2 * math.pi * k / spokes),
+                        cy + ry * math.sin(2 * math.pi * k / spokes))
         for k in range(spokes)
     ]
     for k in range(spokes):
@@ -150,9 +154,9 @@ SCENES: dict[str, Scene] = {
         Scene("cloth", "A grid pinned along its top; drag it hard to tear it", layout_cloth,
               {"classic_bounce": 0, "tear": 0.9, "iterations": 10}),
         Scene("bridge", "A truss bridge carrying a crate; strain shows the load path", layout_bridge,
-              {"classic_bounce": 0, "iterations": 30}),
+              {"classic_bounce": 0, "iterations": 5, "substeps": 10}),
         Scene("wheel", "A soft tyre: XPBD compliance makes it squash and bounce", layout_wheel,
-              {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.002, "iterations": 10}),
+              {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.0005, "iterations": 5, "substeps": 4}),
         Scene("ragdoll", "A stick figure with free joints", layout_ragdoll,
               {"classic_bounce": 0, "bounce": 0.6}),
     )

@@ -18,7 +18,7 @@ KEYS_HELP = (
 )
 
 
-class ParamPanel(VerticalScroll):
+class ParamPanel(VerticalScroll, can_focus=False):
     """Rows in table order; `show(params, defaults)` keeps them in step with the session."""
 
     def __init__(self, params: Params, *, id: str | None = None) -> None:
