@@ -7,10 +7,11 @@ from datetime import datetime
 from pathlib import Path
 from typing import ClassVar
 
-from textual import on
+from textual import events, on
 from textual.app import App, ComposeResult
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
+from textual.geometry import Size
 from textual.widgets import Footer, Static
 
 from physics import SCENES
@@ -95,19 +96,20 @@ class VerletApp(App):
         if self.realtime:
             self._frame_timer = self.set_interval(1 / FRAME_RATE, self._tick)
             self._readout_timer = self.set_interval(1 / READOUT_RATE, self._update_readout)
-        self._check_size()
+        self._check_size(self.size)
 
-    def on_resize(self) -> None:
-        self._check_size()
+    def on_resize(self, event: events.Resize) -> None:
+        # The event carries the new size; self.size is still the old one here.
+        self._check_size(event.size)
 
-    def _check_size(self) -> None:
+    def _check_size(self, size: Size) -> None:
         need_w, need_h = self.needed_size
-        small = self.size.width < need_w or self.size.height < need_h
+        small = size.width < need_w or size.height < need_h
         self.screen.set_class(small, "-too-small")
         if small:
             self.query_one("#too-small", Static).update(
                 f"verlet-tui needs a terminal of at least {need_w}×{need_h}; "
-                f"this one is {self.size.width}×{self.size.height}.\n"
+                f"this one is {size.width}×{size.height}.\n"
                 "Make it larger to carry on (q quits)."
             )
 

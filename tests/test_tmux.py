@@ -1,0 +1,91 @@
+"""Smoke test of the installed command in a real terminal: tmux runs it, keys go
+in with send-keys, and the screen comes back with capture-pane."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import pytest
+
+COMMAND = Path(sys.executable).parent / "verlet-tui"
+
+pytestmark = pytest.mark.skipif(shutil.which("tmux") is None, reason="tmux is not installed")
+
+
+# A server of our own, so that no other tmux user (or test run) shares options or windows.
+SOCKET = f"verlet-test-{uuid.uuid4().hex[:8]}"
+
+
+# pytest exports COLUMNS and LINES; the app would take them over the real terminal size.
+ENV = {key: value for key, value in os.environ.items() if key not in ("COLUMNS", "LINES")}
+
+
+def tmux(*args: str) -> str:
+    return subprocess.run(["tmux", "-L", SOCKET, *args], check=True, capture_output=True,
+                          text=True, env=ENV).stdout
+
+
+def wait_for(session: str, predicate, timeout: float = 15.0) -> str:
+    deadline = time.monotonic() + timeout
+    screen = ""
+    while time.monotonic() < deadline:
+        screen = tmux("capture-pane", "-p", "-t", session)
+        if predicate(screen):
+            return screen
+        time.sleep(0.2)
+    size = tmux("display", "-p", "-t", session, "#{window_width}x#{window_height}").strip()
+    raise AssertionError(f"timed out; the {size} screen was:\n{screen}")
+
+
+def canvas_rows(screen: str) -> list[str]:
+    return [line[:40] for line in screen.splitlines()[:20]]
+
+
+def x_positions(screen: str) -> list[int]:
+    return [col for row in canvas_rows(screen) for col, ch in enumerate(row) if ch == "X"]
+
+
+@pytest.fixture
+def session(tmp_path):
+    name = f"verlet-{uuid.uuid4().hex[:8]}"
+    tmux("new-session", "-d", "-x", "100", "-y", "30", "-s", name, "-c", str(tmp_path),
+         f"{COMMAND} --style classic; echo EXITED $?; sleep 30")
+    yield name
+    subprocess.run(["tmux", "-L", SOCKET, "kill-session", "-t", name], capture_output=True, env=ENV)
+
+
+def test_installed_command_draws_kicks_pauses_and_quits(session):
+    screen = wait_for(session, lambda s: "fps" in s and "pause" in s and len(x_positions(s)) == 4)
+    assert "parameters" in screen and "damping" in screen and "pause" in screen
+
+    # Pause, note where the square is, kick right and step: it moved right.
+    tmux("send-keys", "-t", session, "space")
+    paused = wait_for(session, lambda s: "PAUSED" in s)
+    before = sum(x_positions(paused))
+    tmux("send-keys", "-t", session, "Right")
+    for _ in range(3):
+        tmux("send-keys", "-t", session, ".")
+    after = sum(x_positions(wait_for(session, lambda s: sum(x_positions(s)) != before)))
+    assert after > before
+
+    tmux("send-keys", "-t", session, "q")
+    final = wait_for(session, lambda s: "EXITED" in s)
+    assert "EXITED 0" in final
+    assert "Traceback" not in final
+    assert "parameters" not in final  # the alternate screen is gone: the terminal is as it was
+
+
+def test_too_small_terminal_explains_and_recovers(session):
+    wait_for(session, lambda s: "fps" in s)
+    time.sleep(1)  # a resize while Textual is still starting up can go unseen
+    tmux("resize-window", "-t", session, "-x", "60", "-y", "20")
+    small = wait_for(session, lambda s: "needs a terminal" in s)
+    assert "80×24" in small
+    tmux("resize-window", "-t", session, "-x", "100", "-y", "30")
+    wait_for(session, lambda s: "parameters" in s and "needs a terminal" not in s)
