@@ -72,38 +72,43 @@ def flag(spec: ParamSpec) -> str:
     return "--" + spec.name.replace("_", "-")
 
 
-def _add_common(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--scene", choices=list(SCENES), default=None,
+def _add_common(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
+    """The options of both the app and `record`. The subcommand's copies get no
+    defaults, or they would overwrite what was given before `record`."""
+
+    def default(value: Any) -> Any:
+        return value if defaults else argparse.SUPPRESS
+
+    parser.add_argument("--scene", choices=list(SCENES), default=default(None),
                         help="scene to start with: " + ", ".join(f"{n} ({s.description})" for n, s in SCENES.items()))
-    parser.add_argument("--style", choices=STYLES, default=STYLES[0],
+    parser.add_argument("--style", choices=STYLES, default=default(STYLES[0]),
                         help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
-    parser.add_argument("--world", type=_size, default=(40, 20), metavar="WxH",
+    parser.add_argument("--world", type=_size, default=default((40, 20)), metavar="WxH",
                         help="world size in cells (default 40x20, the original's view)")
-    parser.add_argument("--params", type=Path, metavar="FILE.toml",
+    parser.add_argument("--params", type=Path, default=default(None), metavar="FILE.toml",
                         help="preset file: a scene and any parameters")
     group = parser.add_argument_group("parameters (the scene's recommendations apply to any not given)")
     for spec in PARAM_SPECS:
         group.add_argument(flag(spec), dest=spec.name, type=_number_parser(spec), metavar="X",
+                           default=default(None),
                            help=f"{spec.help} [{spec.describe_range()}, default {spec.format(spec.default)}]")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    common = _Parser(add_help=False)
-    _add_common(common)
-    parser = _Parser(prog="verlet-tui", parents=[common],
-                     description="A Verlet / position-based-dynamics sandbox in the terminal.")
+    parser = _Parser(prog="verlet-tui", description="A Verlet / position-based-dynamics sandbox in the terminal.")
+    _add_common(parser)
     parser.add_argument("--screenshot-dir", type=Path, default=Path("screenshots"), metavar="DIR",
                         help="where 's' saves SVG screenshots (default ./screenshots)")
     commands = parser.add_subparsers(dest="command", metavar="{record}")
-    record = commands.add_parser("record", parents=[common],
-                                 help="run the app headless and write SVG screenshots")
+    record = commands.add_parser("record", help="run the app headless and write SVG screenshots")
+    _add_common(record, defaults=False)
     record.add_argument("--frames", type=_positive, required=True, metavar="N", help="frames to step")
     record.add_argument("--every", type=_positive, default=1, metavar="K", help="write every K-th frame (default 1)")
     record.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the SVGs")
     record.add_argument("--keys", default="", metavar="FRAME:KEY,...",
                         help="keys to press before given frames, e.g. '10:right,40:space'")
-    record.add_argument("--size", type=_size, default=(80, 24), metavar="COLSxROWS",
-                        help="terminal size of the screenshots (default 80x24)")
+    record.add_argument("--size", type=_size, default=None, metavar="COLSxROWS",
+                        help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
     return parser
 
 
@@ -143,7 +148,11 @@ def main(argv: Sequence[str] | None = None) -> None:
     except UsageError as error:
         _fail(parser, str(error))
     if args.command == "record":
-        for path in record(launch, args.frames, args.every, args.out, keys, args.size):
+        try:
+            written = record(launch, args.frames, args.every, args.out, keys, args.size)
+        except UsageError as error:
+            _fail(parser, str(error))
+        for path in written:
             print(path)
         return
     # Textual repaints at most TEXTUAL_FPS times a second, on its own clock; at

@@ -9,17 +9,17 @@ import asyncio
 from pathlib import Path
 
 from .cli import Launch, UsageError
-from .tui import VerletApp
+from .tui import VerletApp, needed_size
 from .widgets.canvas import Canvas
 from .widgets.slider import Slider
 
-# Every key something in the app is bound to, plus focus movement; not quit,
-# which would end the recording early.
+# Every key something in the app is bound to, plus focus movement; not those
+# that would end the recording early or write files of their own.
 KNOWN_KEYS = frozenset(
     key.strip()
     for widget in (VerletApp, Canvas, Slider)
     for binding in widget.BINDINGS
-    if binding.action != "quit"
+    if binding.action not in ("quit", "screenshot", "export_params")
     for key in binding.key.split(",")
 ) | {"tab", "shift+tab"}
 
@@ -44,8 +44,14 @@ def parse_keys(text: str, frames: int) -> dict[int, list[str]]:
 
 
 def record(launch: Launch, frames: int, every: int, out: Path,
-           keys: dict[int, list[str]], size: tuple[int, int]) -> list[Path]:
-    out.mkdir(parents=True, exist_ok=True)
+           keys: dict[int, list[str]], size: tuple[int, int] | None = None) -> list[Path]:
+    """Write the SVGs; `size` is the terminal's, by default just what the world needs."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"argument --out: cannot create {out}: {error.strerror or error}") from None
+    if size is None:
+        size = needed_size(launch.world_size)
     return asyncio.run(_record(launch, frames, every, out, keys, size))
 
 
@@ -60,7 +66,7 @@ async def _record(launch: Launch, frames: int, every: int, out: Path,
             app.advance()
             if frame % every == 0:
                 await pilot.pause()
-                path = out / f"{launch.scene}-{app.style_name}-{frame:04d}.svg"
+                path = out / f"{app.session.scene}-{app.style_name}-{frame:04d}.svg"
                 path.write_text(app.export_screenshot(), encoding="utf-8")
                 written.append(path)
     return written

@@ -331,7 +331,10 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
                 bits[c] |= _BLOB_TOP if (iy & 3) < 2 else _BLOB_BOTTOM
             else:
                 bits[c] |= dot_bit[((iy & 3) << 1) | (ix & 1)]
-            colours[c] = POINT_COLOUR
+            # In the strain style a free point keeps its sticks' tint: white
+            # points would hide the very strain the style is there to show.
+            if not strain or colours[c] is None:
+                colours[c] = POINT_COLOUR
         else:
             bits[c] = _FULL
             colours[c] = PINNED_COLOUR if kind == _PINNED else HELD_COLOUR

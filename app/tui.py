@@ -31,6 +31,12 @@ PANEL_WIDTH = 40
 GRAB_RADIUS = 2.5  # cells: near enough to a point to pick it up
 
 
+def needed_size(world_size: tuple[int, int]) -> tuple[int, int]:
+    """The smallest terminal that shows a world of this size, panel and all."""
+    width, height = world_size
+    return width + PANEL_WIDTH, height + 4  # readout (3) and footer (1)
+
+
 class VerletApp(App):
     CSS_PATH = "app.tcss"
     TITLE = "verlet-tui"
@@ -85,8 +91,7 @@ class VerletApp(App):
 
     @property
     def needed_size(self) -> tuple[int, int]:
-        width, height = self.session.world_size
-        return width + PANEL_WIDTH, height + 4  # readout (3) and footer (1)
+        return needed_size(self.session.world_size)
 
     def on_mount(self) -> None:
         self.canvas.focus()
@@ -141,7 +146,8 @@ class VerletApp(App):
                 readout.fps = (painted - painted_then) / (now - then)
             self._last_readout = (now, painted)
         readout.frame = self.session.world.frame
-        readout.physics_ms = self.session.physics_ms
+        if self.realtime:
+            readout.physics_ms = self.session.physics_ms
         readout.metrics = self.session.metrics()
         readout.paused = self.paused
         self.query_one(ParamPanel).border_subtitle = f"{self.session.scene} · {self.style_name}"

@@ -44,7 +44,8 @@ class ParamSpec:
         """What is wrong with `value` for this parameter ("must be ..."), or None."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             return f"must be a number from {self.describe_range()}"
-        if not math.isfinite(value) or not self.minimum <= value <= self.maximum:
+        # Compare before isfinite(): an int too large for a float would overflow.
+        if not self.minimum <= value <= self.maximum or not math.isfinite(value):
             return f"must be from {self.describe_range()}"
         if self.kind is int and value != int(value):
             return f"must be a whole number from {self.describe_range()}"

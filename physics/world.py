@@ -184,10 +184,18 @@ class World:
             start_x, start_y = self.xs[held], self.ys[held]
             target_x, target_y = self._target
         for sub in range(1, n + 1):
+            if held is not None:
+                from_x, from_y = self.xs[held], self.ys[held]
             self._integrate(damping, params.gravity * (h * h))
             if held is not None:
-                self._move_held(held, start_x + (target_x - start_x) * sub / n,
-                                start_y + (target_y - start_y) * sub / n)
+                # Along the drag in equal parts, ending exactly on the target,
+                # so that the speed kept on release is the drag's own.
+                if sub < n:
+                    to_x = start_x + (target_x - start_x) * sub / n
+                    to_y = start_y + (target_y - start_y) * sub / n
+                else:
+                    to_x, to_y = target_x, target_y
+                self._place_held(held, from_x, from_y, to_x, to_y)
             if params.compliance > 0.0:
                 self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h))
             else:
@@ -222,8 +230,8 @@ class World:
         xs[:] = new_xs
         ys[:] = new_ys
 
-    def _move_held(self, i: int, x: float, y: float) -> None:
-        self.old_xs[i], self.old_ys[i] = self.xs[i], self.ys[i]
+    def _place_held(self, i: int, from_x: float, from_y: float, x: float, y: float) -> None:
+        self.old_xs[i], self.old_ys[i] = from_x, from_y
         self.xs[i], self.ys[i] = x, y
 
     def _sticks_for_solver(self) -> list[tuple[int, int, float, int]]:
@@ -318,7 +326,7 @@ class World:
         """
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
         # Most passes find every point inside; min/max run in C and say so fast.
-        if max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0:
+        if not ys or (max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0):
             return
         every_pass = self.params.classic_bounce == 1
         for i, wi in enumerate(w):

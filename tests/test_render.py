@@ -287,8 +287,10 @@ def test_pinned_and_held_points_fill_their_cell():
         text, colours = cell_chars(rows), cell_colours(rows)
         assert text[3][3] == braille(0xFF) and colours[3][3] == PINNED_COLOUR
         assert text[9][20] == braille(0xFF) and colours[9][20] == HELD_COLOUR
-        assert colours[3][10] == POINT_COLOUR
         assert ord(text[3][10]) - 0x2800 & 0x1B == 0x1B     # the free point's blob
+    # A free point is white in braille, but keeps its sticks' tint in strain.
+    assert cell_colours(render_rows(world, "braille"))[3][10] == POINT_COLOUR
+    assert cell_colours(render_rows(world, "strain"))[3][10] in STRAIN_PALETTE
 
 
 def test_points_outside_the_view_do_not_crash_and_clamp():

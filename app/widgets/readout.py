@@ -44,8 +44,8 @@ class Readout(Vertical):
     def _speed_text(self) -> str:
         if self.paused:
             text = f"[b reverse] PAUSED [/] frame {self.frame}"
-        elif self.fps is None:
-            text = f"frame {self.frame} · {self.physics_ms:.2f} ms"
+        elif self.fps is None:  # stepped by hand (recording): no clock to show
+            text = f"frame {self.frame}"
         else:
             text = f"{self.fps:2.0f} fps · {self.physics_ms:.2f} ms"
         if self.metrics is not None:

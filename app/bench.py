@@ -1,0 +1,76 @@
+"""Benchmark the app's own per-frame work, headless, and its memory over a
+long run:
+
+    python -m app.bench [--frames N] [--scene NAME]
+
+For each style it prints the milliseconds per frame spent stepping the
+physics, turning the world into rows (`render_rows`), and painting the canvas
+(Strips built by `render_line`); then, in a second run under tracemalloc
+(which slows everything, so it is not timed), the memory in use after a
+tenth of the frames and at the end: it must stay flat, since nothing keeps a
+growing history.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import time
+import tracemalloc
+
+from physics import SCENES
+
+from .cli import Launch
+from .render import STYLES, render_rows
+from .tui import VerletApp
+
+
+async def _run(scene: str, style: str, frames: int, trace: bool) -> tuple[float, float, float, int, int]:
+    app = VerletApp(Launch(scene, {}, style, (40, 20)), realtime=False)
+    async with app.run_test(headless=True, size=(80, 24)) as pilot:
+        world_time = render_time = paint_time = 0.0
+        if trace:
+            tracemalloc.start()
+        start_memory = end_memory = 0
+        for frame in range(frames):
+            if trace and frame == frames // 10:  # after the warm-up: caches filled, sparkline full
+                start_memory = tracemalloc.get_traced_memory()[0]
+            t0 = time.perf_counter()
+            app.session.step()
+            t1 = time.perf_counter()
+            rows = render_rows(app.session.world, style)
+            t2 = time.perf_counter()
+            canvas = app.canvas
+            canvas.show(rows)
+            for y in range(len(rows)):
+                canvas.render_line(y)
+            t3 = time.perf_counter()
+            world_time += t1 - t0
+            render_time += t2 - t1
+            paint_time += t3 - t2
+            if frame % 15 == 0:  # the readout's rate at 60 fps
+                app._update_readout()
+                await pilot.pause()
+        if trace:
+            end_memory = tracemalloc.get_traced_memory()[0]
+            tracemalloc.stop()
+    scale = 1000.0 / frames
+    return world_time * scale, render_time * scale, paint_time * scale, start_memory, end_memory
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m app.bench", description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=3000, help="frames per style (default 3000)")
+    parser.add_argument("--scene", choices=list(SCENES), default="cloth")
+    args = parser.parse_args(argv)
+    print(f"{args.scene}, {args.frames} frames a style")
+    print(f"{'style':<9}{'physics':>9}{'render':>9}{'paint':>9}{'total ms':>10}{'memory start':>14}{'end':>10}")
+    for style in STYLES:
+        physics, render, paint, _, _ = asyncio.run(_run(args.scene, style, args.frames, trace=False))
+        _, _, _, start, end = asyncio.run(_run(args.scene, style, args.frames, trace=True))
+        print(f"{style:<9}{physics:>9.3f}{render:>9.3f}{paint:>9.3f}{physics + render + paint:>10.3f}"
+              f"{start / 1024:>12.0f}KB{end / 1024:>8.0f}KB")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,783 @@
+"""Pilot tests of the tuner app (issue 3): every key, slider and mouse action,
+screenshots, export/load of presets, recovery, the readout and the palette.
+
+The app runs with `realtime=False`: no timers, so nothing moves unless a test
+calls `app.advance()`, and every assertion is about state, never timing.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+from textual.widgets import Label, Sparkline, Static
+
+from app import presets
+from app.cli import Launch
+from app.commands import VerletCommands
+from app.render import STYLES, classic_frame
+from app.tui import VerletApp
+from app.widgets.canvas import Canvas
+from app.widgets.param_panel import ParamPanel
+from app.widgets.param_row import ParamRow
+from app.widgets.readout import ENERGY_HISTORY, Readout
+from app.widgets.slider import Slider, snap
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params
+
+SIZE = (80, 24)
+
+
+def make_app(scene: str = "square", overrides: dict | None = None, style: str = "braille",
+             **kwargs) -> VerletApp:
+    return VerletApp(Launch(scene, dict(overrides or {}), style, (40, 20)), realtime=False, **kwargs)
+
+
+def velocities(world) -> tuple[list[float], list[float]]:
+    return ([x - ox for x, ox in zip(world.xs, world.old_xs)],
+            [y - oy for y, oy in zip(world.ys, world.old_ys)])
+
+
+def notifications(app: VerletApp, severity: str | None = None) -> list:
+    return [n for n in app._notifications if severity is None or n.severity == severity]
+
+
+def text_of(app: VerletApp, selector: str) -> str:
+    return str(app.query_one(selector, Static).render())
+
+
+def slider(app: VerletApp, name: str) -> Slider:
+    return app.query_one(f"#slider-{name}", Slider)
+
+
+def value_label(app: VerletApp, name: str) -> str:
+    return str(app.query_one(f"#row-{name} .param-value", Label).render())
+
+
+async def focus_slider(app: VerletApp, pilot, name: str) -> Slider:
+    widget = slider(app, name)
+    widget.focus()
+    await pilot.pause()
+    assert app.focused is widget
+    return widget
+
+
+# -- launch and keys on the canvas ---------------------------------------------------
+
+
+async def test_canvas_has_focus_at_launch():
+    app = make_app()
+    async with app.run_test(size=SIZE):
+        assert isinstance(app.focused, Canvas)
+        assert app.focused.id == "canvas"
+
+
+@pytest.mark.parametrize(("key", "direction"), [("right", 1), ("left", -1)])
+async def test_arrow_kicks_like_world_kick(key, direction):
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(3):
+            app.advance()
+        world = app.session.world
+        expected = copy.deepcopy(world)
+        expected.kick(direction)
+        vx_before, vy_before = velocities(world)
+        await pilot.press(key)
+        assert world.old_xs == expected.old_xs
+        assert world.old_ys == expected.old_ys
+        vx_after, vy_after = velocities(world)
+        kick = app.session.params.kick
+        assert [a - b for a, b in zip(vx_after, vx_before)] == pytest.approx([direction * kick] * 4)
+        assert vy_after == vy_before
+        # ... and the next frame moves the square that way.
+        xs = list(world.xs)
+        app.advance()
+        assert all((x1 - x0) * direction > 0 for x0, x1 in zip(xs, world.xs))
+
+
+async def test_up_kicks_vertically():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        expected = copy.deepcopy(world)
+        expected.kick(-1, vertical=True)
+        vx_before, vy_before = velocities(world)
+        await pilot.press("up")
+        vx_after, vy_after = velocities(world)
+        assert world.old_ys == expected.old_ys
+        assert vx_after == vx_before
+        assert [a - b for a, b in zip(vy_after, vy_before)] == pytest.approx([-app.session.params.kick] * 4)
+
+
+async def test_kick_respects_the_kick_parameter_and_skips_pinned_points():
+    app = make_app("rope", {"kick": 2.0})
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        before = list(world.old_xs)
+        await pilot.press("right")
+        for i, (old, new) in enumerate(zip(before, world.old_xs)):
+            assert new == (old if world.pinned(i) else old - 2.0)
+
+
+async def test_space_pauses_and_resumes():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        assert app.paused is False
+        await pilot.press("space")
+        assert app.paused is True
+        assert "PAUSED" in text_of(app, "#readout-speed")
+        await pilot.press("space")
+        assert app.paused is False
+        assert "PAUSED" not in text_of(app, "#readout-speed")
+
+
+async def test_full_stop_steps_one_frame_only_while_paused():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        # Not paused: the binding is not available and nothing happens.
+        assert not app.check_action("step_once", ())
+        ys = list(world.ys)
+        await pilot.press("full_stop")
+        assert world.frame == 0
+        assert world.ys == ys
+        await pilot.press("space")
+        assert app.check_action("step_once", ())
+        await pilot.press("full_stop")
+        assert world.frame == 1
+        assert world.ys != ys
+        await pilot.press("full_stop", "full_stop")
+        assert world.frame == 3
+        assert "frame 3" in text_of(app, "#readout-speed")
+
+
+async def test_r_restarts_the_scene():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        initial = app.session.world.positions()
+        await pilot.press("right")
+        for _ in range(15):
+            app.advance()
+        assert app.session.world.positions() != initial
+        await pilot.press("r")
+        assert app.session.world.positions() == initial
+        assert app.session.world.frame == 0
+        assert velocities(app.session.world) == ([0.0] * 4, [0.0] * 4)
+
+
+async def test_r_keeps_the_users_parameters():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        app.session.set_param("gravity", 3.0)
+        await pilot.press("r")
+        assert app.session.world.params.gravity == 3.0
+
+
+@pytest.mark.parametrize(("key", "scene"), [(str(n), name) for n, name in enumerate(SCENES, start=1)])
+async def test_number_keys_switch_scene(key, scene):
+    app = make_app("square" if scene != "square" else "rope")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press(key)
+        assert app.session.scene == scene
+        world = app.session.world
+        fresh = SCENES[scene](SCENES[scene].params(), 40, 20)
+        assert world.positions() == fresh.positions()
+        assert world.params == SCENES[scene].params()
+        # The panel shows the scene's recommendations.
+        for spec in PARAM_SPECS:
+            assert slider(app, spec.name).value == pytest.approx(getattr(world.params, spec.name))
+        assert scene in app.query_one(ParamPanel).border_subtitle
+
+
+async def test_cloth_scene_key_shows_its_recommended_tear_on_the_slider():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        assert slider(app, "tear").value == 0.0
+        await pilot.press("3")
+        assert app.session.scene == "cloth"
+        assert app.session.params.tear == 0.9
+        assert slider(app, "tear").value == 0.9
+        assert value_label(app, "tear") == "0.90"
+        # A scene's recommendation is not a user change, so the row is not "modified".
+        assert not app.query_one("#row-tear", ParamRow).has_class("-modified")
+        assert slider(app, "tear").default == 0.9
+
+
+async def test_scene_switch_keeps_user_override_on_panel():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("end")
+        await pilot.press("escape", "4")
+        assert app.session.scene == "bridge"
+        assert app.session.params.gravity == 100.0
+        assert slider(app, "gravity").value == 100.0
+        assert app.query_one("#row-gravity", ParamRow).has_class("-modified")
+
+
+async def test_v_cycles_styles():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        seen = [app.style_name]
+        for _ in range(3):
+            await pilot.press("v")
+            seen.append(app.style_name)
+        assert seen == ["braille", "classic", "strain", "braille"]
+        assert tuple(seen[:3]) == STYLES
+
+
+async def test_classic_style_draws_the_classic_frame_on_the_canvas():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("v")
+        await pilot.pause()
+        canvas = app.canvas
+        lines = [canvas.render_line(y).text for y in range(20)]
+        assert lines == classic_frame(app.session.world)
+        assert "X" in "".join(lines)
+
+
+# -- focus and the panel -------------------------------------------------------------
+
+
+async def test_tab_moves_into_panel_and_escape_back():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        panel = app.query_one(ParamPanel)
+        await pilot.press("tab")
+        assert app.focused is not app.canvas
+        assert app.focused in panel.walk_children() or app.focused is panel
+        await pilot.press("escape")
+        assert app.focused is app.canvas
+
+
+async def test_first_tab_lands_on_a_slider_so_arrows_adjust_at_once():
+    # Issue 3: "Tab moves into the panel ... ←/→ adjust". One Tab from the
+    # canvas should reach the first slider; the panel container itself is not
+    # a useful stop (←/→ there neither adjust nor kick).
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("tab")
+        assert app.focused is slider(app, "damping")
+        await pilot.press("left")
+        assert app.session.params.damping == 0.98
+
+
+async def test_tab_walks_through_every_slider_in_table_order():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        seen = []
+        for _ in range(len(PARAM_SPECS) + 2):
+            await pilot.press("tab")
+            if isinstance(app.focused, Slider):
+                seen.append(app.focused.id)
+        assert seen[: len(PARAM_SPECS)] == [f"slider-{spec.name}" for spec in PARAM_SPECS]
+
+
+async def test_escape_from_a_slider_returns_to_canvas_and_arrows_kick_again():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "damping")
+        await pilot.press("escape")
+        assert app.focused is app.canvas
+        before = list(app.session.world.old_xs)
+        await pilot.press("right")
+        assert app.session.world.old_xs != before
+        assert app.session.params.damping == 0.99
+
+
+@pytest.mark.parametrize(
+    ("name", "keys", "expected"),
+    [
+        ("gravity", ("end",), 100.0),
+        ("gravity", ("home",), -50.0),
+        ("gravity", ("right",), 21.0),
+        ("gravity", ("left", "left"), 18.0),
+        ("gravity", ("pageup",), 30.0),
+        ("damping", ("left",), 0.98),
+        ("damping", ("right",), 1.0),
+        ("timestep", ("right", "right", "right"), 0.19),
+        ("iterations", ("end",), 50),
+        ("iterations", ("home",), 1),
+        ("compliance", ("right",), "one step"),
+        ("tear", ("right",), "one step"),
+        ("kick", ("left",), "one step down"),
+    ],
+)
+async def test_slider_keys_change_the_parameter(name, keys, expected):
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, name)
+        world_before = list(app.session.world.old_xs)
+        spec = SPECS_BY_NAME[name]
+        if expected == "one step":
+            expected = round(getattr(app.session.params, name) + spec.step, spec.decimals)
+        elif expected == "one step down":
+            expected = round(getattr(app.session.params, name) - spec.step, spec.decimals)
+        await pilot.press(*keys)
+        value = getattr(app.session.params, name)
+        assert value == expected
+        assert type(value) is SPECS_BY_NAME[name].kind
+        assert app.session.overrides[name] == expected
+        assert value_label(app, name) == SPECS_BY_NAME[name].format(expected)
+        assert app.query_one(f"#row-{name}", ParamRow).has_class("-modified")
+        # ←/→ went to the slider, not to the canvas as kicks.
+        assert app.session.world.old_xs == world_before
+
+
+async def test_d_resets_focused_slider_to_scene_default():
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "tear")
+        await pilot.press("end")
+        assert app.session.params.tear == 3.0
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("end")
+        await focus_slider(app, pilot, "tear")
+        await pilot.press("d")
+        # The cloth's recommendation (0.9), not the table's default (0.0).
+        assert app.session.params.tear == 0.9
+        assert slider(app, "tear").value == 0.9
+        assert "tear" not in app.session.overrides
+        assert not app.query_one("#row-tear", ParamRow).has_class("-modified")
+        # Only the focused one.
+        assert app.session.params.gravity == 100.0
+
+
+async def test_shift_d_resets_every_parameter():
+    app = make_app("wheel")
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("home")
+        await focus_slider(app, pilot, "compliance")
+        await pilot.press("end")
+        await focus_slider(app, pilot, "iterations")
+        await pilot.press("left")
+        assert len(app.session.overrides) == 3
+        await pilot.press("D")
+        scene_params = SCENES["wheel"].params()
+        assert app.session.params == scene_params
+        assert app.session.world.params == scene_params
+        assert app.session.overrides == {}
+        for spec in PARAM_SPECS:
+            assert slider(app, spec.name).value == pytest.approx(getattr(scene_params, spec.name))
+            assert not app.query_one(f"#row-{spec.name}", ParamRow).has_class("-modified")
+
+
+async def test_slider_change_takes_effect_on_the_next_frame():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("end")
+        assert app.session.world.params.gravity == 100.0
+        app.advance()
+        reference = SCENES["square"](Params(gravity=100.0))
+        reference.step()
+        assert app.session.world.positions() == reference.positions()
+
+
+async def test_click_on_slider_track_sets_value():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        damping = slider(app, "damping")
+        width = damping.content_size.width
+        assert width > 2
+        await pilot.click("#slider-damping", offset=(0, 0))
+        assert app.session.params.damping == 0.0
+        await pilot.click("#slider-damping", offset=(width - 1, 0))
+        assert app.session.params.damping == 1.0
+        middle = width // 2
+        await pilot.click("#slider-damping", offset=(middle, 0))
+        expected = snap(middle / (width - 1), 0.0, 1.0, 0.01, 2)
+        assert app.session.params.damping == expected
+        assert app.session.world.params.damping == expected
+        assert value_label(app, "damping") == f"{expected:.2f}"
+
+
+async def test_drag_on_slider_track_follows_the_pointer():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        gravity = slider(app, "gravity")
+        width = gravity.content_size.width
+        await pilot.mouse_down("#slider-gravity", offset=(0, 0))
+        assert app.session.params.gravity == -50.0
+        await pilot.hover("#slider-gravity", offset=(width - 1, 0))
+        assert app.session.params.gravity == 100.0
+        await pilot.mouse_up("#slider-gravity", offset=(width - 1, 0))
+        assert app.session.params.gravity == 100.0
+
+
+# -- the mouse on the canvas -----------------------------------------------------------
+
+
+def cell_of(world, i: int) -> tuple[int, int]:
+    return int(world.xs[i]), int(world.ys[i])
+
+
+async def test_drag_grabs_moves_and_throws_a_point():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        start = cell_of(world, 0)
+        assert start == (10, 5)
+        await pilot.mouse_down("#canvas", offset=start)
+        assert world.held == 0
+        assert app.focused is app.canvas
+        target = (16, 9)
+        await pilot.hover("#canvas", offset=target)
+        assert world.held == 0
+        app.advance()
+        # The held point is exactly where the pointer is (cell centre).
+        assert (world.xs[0], world.ys[0]) == (16.5, 9.5)
+        await pilot.mouse_up("#canvas", offset=target)
+        assert world.held is None
+        assert not world.pinned(0)
+        # It keeps the speed of the last frame's move: the throw.
+        vx, vy = velocities(world)
+        assert vx[0] == pytest.approx(16.5 - 10.0)
+        assert vy[0] == pytest.approx(9.5 - 5.0)
+        app.advance()
+        assert world.xs[0] > 16.5
+
+
+async def test_drag_with_posted_messages_when_pointer_moves():
+    # The same through Canvas messages, for positions the Pilot cannot reach.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        canvas = app.canvas
+        canvas.post_message(Canvas.Pressed(20.4, 15.3, 1))
+        await pilot.pause()
+        assert world.held == 2
+        canvas.post_message(Canvas.Dragged(30.0, 3.0))
+        await pilot.pause()
+        app.advance()
+        assert (world.xs[2], world.ys[2]) == (30.0, 3.0)
+        canvas.post_message(Canvas.Released())
+        await pilot.pause()
+        assert world.held is None
+        assert velocities(world)[0][2] == pytest.approx(10.0)
+
+
+async def test_press_far_from_every_point_grabs_nothing():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        await pilot.mouse_down("#canvas", offset=(35, 1))
+        assert world.held is None
+        await pilot.mouse_up("#canvas", offset=(35, 1))
+        assert world.held is None
+
+
+async def test_right_click_toggles_pin():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        await pilot.click("#canvas", offset=cell_of(world, 1), button=3)
+        assert world.pinned(1)
+        assert world.held is None
+        position = (world.xs[1], world.ys[1])
+        for _ in range(10):
+            app.advance()
+        assert (world.xs[1], world.ys[1]) == position
+        assert not world.pinned(0)
+        await pilot.click("#canvas", offset=cell_of(world, 1), button=3)
+        assert not world.pinned(1)
+        app.advance()
+        assert (world.xs[1], world.ys[1]) != position
+
+
+async def test_dragging_cloth_hard_tears_it():
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        world = app.session.world
+        assert world.broken == 0
+        # A free point in the bottom row, in the middle.
+        bottom = max(world.ys)
+        row = [i for i in range(world.point_count) if world.ys[i] == bottom]
+        i = row[len(row) // 2]
+        await pilot.mouse_down("#canvas", offset=cell_of(world, i))
+        assert world.held == i
+        await pilot.hover("#canvas", offset=(1, 18))
+        for _ in range(30):
+            app.advance()
+        assert world.broken > 0
+        assert world.stick_count < SCENES["cloth"]().stick_count
+        await pilot.mouse_up("#canvas", offset=(1, 18))
+        assert world.held is None
+        await pilot.pause()
+        assert f"{world.broken} torn" in text_of(app, "#readout-counts")
+
+
+# -- screenshots and presets -----------------------------------------------------------
+
+
+async def test_s_saves_svg_screenshot(tmp_path):
+    shots = tmp_path / "shots" / "deeper"
+    app = make_app("rope", screenshot_dir=shots)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("s")
+        files = list(shots.glob("*.svg"))
+        assert len(files) == 1
+        assert "rope" in files[0].name
+        root = ET.parse(files[0]).getroot()
+        assert root.tag.endswith("svg")
+        saved = [n for n in notifications(app) if str(files[0]) in str(n.message)]
+        assert saved and saved[0].severity == "information"
+        await pilot.press("s")
+        assert len(list(shots.glob("*.svg"))) == 2  # never overwrites
+
+
+async def test_s_into_unwritable_folder_notifies_error_and_carries_on(tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    app = make_app(screenshot_dir=blocker / "shots")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("s")
+        errors = notifications(app, "error")
+        assert len(errors) == 1
+        assert str(blocker / "shots") in errors[0].message
+        assert app.is_running
+        before = list(app.session.world.old_xs)
+        await pilot.press("right")
+        assert app.session.world.old_xs != before
+
+
+async def test_e_exports_params_that_load_back_identically(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "timestep")
+        await pilot.press("right", "right", "right")  # 0.19: not exactly representable sums
+        await focus_slider(app, pilot, "compliance")
+        await pilot.press("right", "right", "right")
+        await pilot.press("escape", "e")
+        files = list(tmp_path.glob("*.toml"))
+        assert len(files) == 1
+        assert "cloth" in files[0].name
+        preset = presets.load(files[0])
+        assert preset.scene == "cloth"
+        assert preset.params == app.session.params.as_dict()
+        assert Params(**preset.params) == app.session.params
+        assert any(str(files[0]) in str(n.message) for n in notifications(app, "information"))
+
+
+async def test_load_bad_preset_notifies_and_changes_nothing(tmp_path):
+    bad_files = {
+        "syntax.toml": "gravity = = 3\n",
+        "unknown.toml": "gravty = 3.0\n",
+        "range.toml": 'scene = "rope"\ngravity = 1e9\n',
+        "scene.toml": 'scene = "nope"\n',
+        "type.toml": 'damping = "high"\n',
+    }
+    app = make_app("cloth", {"gravity": 7.0})
+    async with app.run_test(size=SIZE) as pilot:
+        before = (app.session.scene, app.session.params, dict(app.session.overrides))
+        for count, (name, text) in enumerate(bad_files.items(), start=1):
+            path = tmp_path / name
+            path.write_text(text)
+            app.load_preset(path)
+            await pilot.pause()
+            errors = notifications(app, "error")
+            assert len(errors) == count, name
+            assert name in errors[-1].message
+            assert (app.session.scene, app.session.params, app.session.overrides) == before
+            assert app.session.world.params == before[1]
+            assert slider(app, "gravity").value == 7.0
+        app.load_preset(tmp_path / "missing.toml")
+        await pilot.pause()
+        assert "missing.toml" in notifications(app, "error")[-1].message
+        assert app.session.params == before[1]
+
+
+async def test_load_good_preset_applies_and_updates_panel(tmp_path):
+    path = tmp_path / "good.toml"
+    path.write_text('scene = "rope"\ngravity = 12\niterations = 7\n')
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        app.load_preset(path)
+        await pilot.pause()
+        assert app.session.scene == "rope"
+        assert app.session.params.gravity == 12.0
+        assert app.session.params.iterations == 7
+        assert app.session.world.params == app.session.params
+        assert slider(app, "gravity").value == 12.0
+        assert value_label(app, "gravity") == "12"
+        assert slider(app, "iterations").value == 7
+        assert app.query_one("#row-gravity", ParamRow).has_class("-modified")
+        assert not notifications(app, "error")
+
+
+# -- robustness ------------------------------------------------------------------------
+
+
+async def test_non_finite_world_warns_and_resets():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(5):
+            app.advance()
+        app.session.world.xs[0] = math.nan
+        app.advance()
+        await pilot.pause()
+        warnings = notifications(app, "warning")
+        assert len(warnings) == 1
+        world = app.session.world
+        assert world.is_finite()
+        assert world.frame == 0
+        assert world.positions() == SCENES["square"]().positions()
+        assert app.is_running
+        app.advance()
+        assert app.session.world.frame == 1
+
+
+async def test_too_small_terminal_shows_needed_size_then_recovers():
+    app = make_app()
+    async with app.run_test(size=(60, 20)) as pilot:
+        await pilot.pause()
+        assert app.screen.has_class("-too-small")
+        message = text_of(app, "#too-small")
+        assert "80×24" in message
+        assert "60×20" in message
+        assert app.query_one("#too-small").display
+        assert app.query_one("#too-small").region.width > 0
+        assert app.query_one("#main").region.area == 0
+        await pilot.resize_terminal(80, 24)
+        await pilot.pause()
+        assert not app.screen.has_class("-too-small")
+        assert app.query_one("#too-small").region.area == 0
+        assert app.canvas.region.width == 40 and app.canvas.region.height == 20
+
+
+async def test_shrinking_terminal_shows_the_message():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        assert not app.screen.has_class("-too-small")
+        await pilot.resize_terminal(70, 24)
+        await pilot.pause()
+        assert app.screen.has_class("-too-small")
+        assert "this one is 70×24" in text_of(app, "#too-small")
+
+
+async def test_larger_world_needs_a_larger_terminal():
+    app = VerletApp(Launch("square", {}, "braille", (60, 30)), realtime=False)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        assert app.screen.has_class("-too-small")
+        assert "100×34" in text_of(app, "#too-small")
+
+
+# -- command palette -------------------------------------------------------------------
+
+
+async def search(app: VerletApp, query: str) -> list:
+    provider = VerletCommands(app.screen)
+    return [hit async for hit in provider.search(query)]
+
+
+async def test_palette_provider_offers_scenes_and_styles(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        provider = VerletCommands(app.screen)
+        titles = [hit.text async for hit in provider.discover()]
+        for name in SCENES:
+            assert f"Scene: {name}" in titles
+        for style in STYLES:
+            assert f"Style: {style}" in titles
+        hits = await search(app, "Scene: bridge")
+        best = max(hits, key=lambda hit: hit.score)
+        assert best.text == "Scene: bridge"
+        best.command()
+        await pilot.pause()
+        assert app.session.scene == "bridge"
+        hits = await search(app, "Style: strain")
+        max(hits, key=lambda hit: hit.score).command()
+        assert app.style_name == "strain"
+
+
+async def test_palette_offers_presets_in_cwd(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "soft.toml").write_text("gravity = 5\n")
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        hits = await search(app, "Load preset: soft")
+        best = max(hits, key=lambda hit: hit.score)
+        assert best.text == "Load preset: soft.toml"
+        best.command()
+        await pilot.pause()
+        assert app.session.params.gravity == 5.0
+
+
+async def test_command_palette_ui_switches_scene():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*"Scene: ragdoll")
+        for _ in range(20):
+            await pilot.pause(0.05)
+        await pilot.press("down", "enter")
+        for _ in range(10):
+            await pilot.pause(0.05)
+            if app.session.scene == "ragdoll":
+                break
+        assert app.session.scene == "ragdoll"
+
+
+# -- quitting --------------------------------------------------------------------------
+
+
+async def test_q_quits():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("q")
+        await pilot.pause()
+    assert not app.is_running
+    assert app.return_code == 0
+
+
+# -- the readout -----------------------------------------------------------------------
+
+
+async def test_readout_shows_frame_strain_and_counts():
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(7):
+            app.advance()
+        await pilot.pause()
+        world = app.session.world
+        metrics = app.session.metrics()
+        speed = text_of(app, "#readout-speed")
+        assert "frame 7" in speed
+        assert f"strain {metrics.max_strain * 100:.1f}%" in speed
+        counts = text_of(app, "#readout-counts")
+        assert f"{world.point_count} pts" in counts
+        assert f"{world.stick_count} sticks" in counts
+        assert "0 torn" in counts
+        assert app.readout.frame == 7
+
+
+async def test_energy_history_is_bounded():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(ENERGY_HISTORY * 3):
+            app.advance()
+        await pilot.pause()
+        readout = app.query_one(Readout)
+        assert len(readout._energy) == ENERGY_HISTORY
+        data = app.query_one(Sparkline).data
+        assert len(data) == ENERGY_HISTORY
+        assert data[-1] == pytest.approx(app.session.metrics().energy)
+
+
+async def test_scene_switch_clears_energy_history():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(10):
+            app.advance()
+        await pilot.press("2")
+        readout = app.query_one(Readout)
+        assert len(readout._energy) <= 1

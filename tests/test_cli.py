@@ -1,0 +1,337 @@
+"""The command line (issues 3 and 4): one flag per parameter, --help, presets
+layered under flags, and bad input ending in exit 2 with one clear line."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from app.cli import Launch, UsageError, build_parser, flag, main, resolve
+from app.render import STYLES
+from physics import PARAM_SPECS, SCENES
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run_main_expecting_usage_error(capsys, argv: list[str]) -> str:
+    """main(argv) must exit 2 and print exactly one line on stderr; returns it."""
+    with pytest.raises(SystemExit) as exit_info:
+        main(argv)
+    assert exit_info.value.code == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    lines = captured.err.splitlines()
+    assert len(lines) == 1, captured.err
+    assert "Traceback" not in captured.err
+    assert lines[0].startswith("verlet-tui: error: ")
+    return lines[0]
+
+
+@pytest.fixture(autouse=True)
+def no_app_run(monkeypatch):
+    """No test here may start the real TUI: main() with good input would."""
+    import app.tui
+
+    def refuse(self, *args, **kwargs):
+        raise AssertionError("VerletApp.run() called from a CLI test")
+
+    monkeypatch.setattr(app.tui.VerletApp, "run", refuse)
+    # main() sets TEXTUAL_FPS for the real app; keep it out of the test process.
+    monkeypatch.delenv("TEXTUAL_FPS", raising=False)
+
+
+# -- bad input -------------------------------------------------------------------------
+
+
+def test_gravity_not_a_number(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--gravity", "abc"])
+    assert "--gravity" in line
+    assert "must be a number from -50 to 100" in line
+    assert "'abc'" in line
+
+
+def test_gravity_out_of_range(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--gravity", "1e9"])
+    assert "--gravity" in line
+    assert "-50 to 100" in line
+    assert "1e9" in line
+
+
+def test_iterations_zero(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--iterations", "0"])
+    assert "--iterations" in line
+    assert "1 to 50" in line
+
+
+def test_iterations_not_whole(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--iterations", "2.5"])
+    assert "--iterations" in line
+    assert "whole number" in line
+
+
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf"])
+def test_timestep_not_finite(capsys, value):
+    if value == "nan":
+        line = run_main_expecting_usage_error(capsys, ["--timestep", "nan"])
+        assert "--timestep" in line and "0.01 to 0.50" in line
+    # "--timestep=-inf": argparse would take a bare "-inf" for an option.
+    line = run_main_expecting_usage_error(capsys, [f"--timestep={value}"])
+    assert "--timestep" in line
+    assert "0.01 to 0.50" in line
+
+
+def test_unknown_scene_lists_real_scenes(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--scene", "nope"])
+    assert "--scene" in line
+    assert "nope" in line
+    for name in SCENES:
+        assert name in line
+
+
+def test_unknown_style_lists_styles(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--style", "ascii"])
+    assert "--style" in line
+    for name in STYLES:
+        assert name in line
+
+
+def test_missing_preset_file(capsys, tmp_path):
+    missing = tmp_path / "missing.toml"
+    line = run_main_expecting_usage_error(capsys, ["--params", str(missing)])
+    assert "--params" in line
+    assert str(missing) in line
+    assert "no such" in line
+
+
+def test_preset_with_toml_syntax_error_names_file_and_line(capsys, tmp_path):
+    path = tmp_path / "broken.toml"
+    path.write_text('scene = "cloth"\ngravity = 12.0\niterations = = 3\n')
+    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
+    assert "--params" in line
+    assert str(path) in line
+    assert "line 3" in line
+
+
+def test_preset_with_unknown_key_suggests_near_name(capsys, tmp_path):
+    path = tmp_path / "typo.toml"
+    path.write_text("gravty = 3.0\n")
+    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
+    assert str(path) in line
+    assert "'gravty'" in line
+    assert "did you mean 'gravity'" in line
+
+
+def test_preset_with_value_out_of_range(capsys, tmp_path):
+    path = tmp_path / "far.toml"
+    path.write_text("damping = 3.5\n")
+    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
+    assert str(path) in line
+    assert "damping" in line
+    assert "0.00 to 1.00" in line
+    assert "3.5" in line
+
+
+def test_preset_with_unknown_scene(capsys, tmp_path):
+    path = tmp_path / "scene.toml"
+    path.write_text('scene = "nope"\n')
+    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
+    assert str(path) in line
+    for name in SCENES:
+        assert name in line
+
+
+def test_record_negative_frames(capsys, tmp_path):
+    line = run_main_expecting_usage_error(
+        capsys, ["record", "--frames", "-5", "--out", str(tmp_path / "out")])
+    assert "--frames" in line
+    assert "at least 1" in line
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("keys", ["0:right", "99:right", "3", "x:right", "3:warp", "3:q"])
+def test_record_bad_keys(capsys, tmp_path, keys):
+    line = run_main_expecting_usage_error(
+        capsys, ["record", "--frames", "10", "--out", str(tmp_path / "out"), "--keys", keys])
+    assert "--keys" in line
+    assert not (tmp_path / "out").exists()
+
+
+def test_record_into_unwritable_folder_is_a_usage_error(capsys, tmp_path):
+    # Issue 4: bad input never ends in a traceback. A path under a regular file
+    # cannot be a folder.
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    line = run_main_expecting_usage_error(
+        capsys, ["record", "--frames", "2", "--out", str(blocker / "out")])
+    assert "--out" in line
+    assert str(blocker / "out") in line
+
+
+@pytest.mark.parametrize("size", ["3x3", "abc", "80"])
+def test_bad_world_size(capsys, size):
+    line = run_main_expecting_usage_error(capsys, ["--world", size])
+    assert "--world" in line
+
+
+# -- help ------------------------------------------------------------------------------
+
+
+def help_text(capsys, argv: list[str]) -> str:
+    with pytest.raises(SystemExit) as exit_info:
+        main(argv)
+    assert exit_info.value.code in (0, None)
+    # argparse wraps lines: compare with single spaces.
+    return " ".join(capsys.readouterr().out.split())
+
+
+def test_help_lists_scenes_styles_and_every_parameter(capsys):
+    text = help_text(capsys, ["--help"])
+    for name, scene in SCENES.items():
+        assert name in text
+        assert " ".join(scene.description.split()) in text
+    for style in STYLES:
+        assert style in text
+    for spec in PARAM_SPECS:
+        assert flag(spec) in text
+        assert f"[{spec.describe_range()}, default {spec.format(spec.default)}]" in text
+        assert " ".join(spec.help.split()) in text
+    assert "record" in text
+
+
+def test_record_help_lists_its_options(capsys):
+    text = help_text(capsys, ["record", "--help"])
+    for option in ("--frames", "--every", "--out", "--keys", "--size", "--scene", "--style"):
+        assert option in text
+    for spec in PARAM_SPECS:
+        assert flag(spec) in text
+
+
+# -- the flags -------------------------------------------------------------------------
+
+
+def test_a_flag_for_every_parameter():
+    parser = build_parser()
+    options = parser._option_string_actions
+    for spec in PARAM_SPECS:
+        assert flag(spec) in options, spec.name
+        assert options[flag(spec)].dest == spec.name
+
+
+@pytest.mark.parametrize("spec", PARAM_SPECS, ids=lambda spec: spec.name)
+def test_each_flag_parses_its_range_ends(spec):
+    for value in (spec.minimum, spec.maximum):
+        args = build_parser().parse_args([flag(spec), str(value)])
+        launch = resolve(args)
+        assert launch.overrides == {spec.name: value}
+        assert type(launch.overrides[spec.name]) is spec.kind
+
+
+@pytest.mark.parametrize("spec", PARAM_SPECS, ids=lambda spec: spec.name)
+def test_each_flag_rejects_just_outside_its_range(spec):
+    parser = build_parser()
+    with pytest.raises(UsageError, match=re.escape(flag(spec))):
+        parser.parse_args([flag(spec), str(spec.maximum + spec.step)])
+    with pytest.raises(UsageError, match=re.escape(flag(spec))):
+        parser.parse_args([flag(spec), str(spec.minimum - spec.step)])
+
+
+def test_defaults_without_flags():
+    launch = resolve(build_parser().parse_args([]))
+    assert launch == Launch("square", {}, STYLES[0], (40, 20))
+
+
+def test_scene_style_world_flags():
+    launch = resolve(build_parser().parse_args(["--scene", "wheel", "--style", "strain", "--world", "60x30"]))
+    assert launch == Launch("wheel", {}, "strain", (60, 30))
+
+
+def test_preset_under_flags(tmp_path):
+    path = tmp_path / "mine.toml"
+    path.write_text('scene = "cloth"\ngravity = 12.0\niterations = 7\n')
+    launch = resolve(build_parser().parse_args(["--params", str(path)]))
+    assert launch.scene == "cloth"
+    assert launch.overrides == {"gravity": 12.0, "iterations": 7}
+
+    launch = resolve(build_parser().parse_args(["--params", str(path), "--gravity", "30"]))
+    assert launch.scene == "cloth"
+    assert launch.overrides == {"gravity": 30.0, "iterations": 7}
+
+    # Order on the command line does not matter: flags win.
+    launch = resolve(build_parser().parse_args(["--gravity", "30", "--scene", "rope", "--params", str(path)]))
+    assert launch.scene == "rope"
+    assert launch.overrides == {"gravity": 30.0, "iterations": 7}
+
+
+def test_main_launches_app_with_resolved_launch(monkeypatch, tmp_path):
+    import app.tui
+
+    launched = {}
+
+    def fake_run(self, *args, **kwargs):
+        launched["scene"] = self.session.scene
+        launched["params"] = self.session.params
+        launched["style"] = self.style_name
+        launched["dir"] = self.screenshot_dir
+
+    monkeypatch.setattr(app.tui.VerletApp, "run", fake_run)
+    main(["--scene", "cloth", "--gravity", "9", "--style", "classic", "--screenshot-dir", str(tmp_path)])
+    assert launched["scene"] == "cloth"
+    assert launched["params"].gravity == 9.0
+    assert launched["params"].tear == SCENES["cloth"].params().tear
+    assert launched["style"] == "classic"
+    assert launched["dir"] == tmp_path
+
+
+def test_record_keeps_flags_given_before_the_subcommand(tmp_path):
+    # `verlet-tui --scene cloth --gravity 5 record ...` is accepted by the
+    # parser, so the scene and the gravity must not be silently dropped.
+    args = build_parser().parse_args(
+        ["--scene", "cloth", "--gravity", "5", "record", "--frames", "2", "--out", str(tmp_path)])
+    launch = resolve(args)
+    assert launch.scene == "cloth"
+    assert launch.overrides == {"gravity": 5.0}
+
+
+# -- real processes --------------------------------------------------------------------
+
+
+def test_python_dash_m_app_help():
+    result = subprocess.run([sys.executable, "-m", "app", "--help"], cwd=ROOT,
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("usage: verlet-tui")
+    text = " ".join(result.stdout.split())
+    for spec in PARAM_SPECS:
+        assert flag(spec) in text
+
+
+def installed_command() -> str:
+    found = shutil.which("verlet-tui") or str(Path(sys.executable).parent / "verlet-tui")
+    assert Path(found).exists(), "the verlet-tui console script is not installed"
+    return found
+
+
+def test_installed_command_bad_flag_exits_2_without_traceback(tmp_path):
+    result = subprocess.run([installed_command(), "--gravity", "abc"], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert result.stderr.strip().splitlines() == [
+        "verlet-tui: error: argument --gravity: must be a number from -50 to 100, got 'abc'"
+    ]
+    assert result.stdout == ""
+
+
+def test_installed_command_bad_preset_exits_2_without_traceback(tmp_path):
+    (tmp_path / "p.toml").write_text("[table\n")
+    result = subprocess.run([installed_command(), "--params", "p.toml"], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert "p.toml" in result.stderr and "line 1" in result.stderr

@@ -1,0 +1,137 @@
+"""`verlet-tui record` (issue 4): the real app headless, stepped frame by frame,
+SVGs every K-th frame, scripted keys, deterministic output."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from app.cli import UsageError, main
+from app.recorder import KNOWN_KEYS, parse_keys
+
+ARGS = ["record", "--scene", "cloth", "--frames", "20", "--every", "5", "--keys", "3:right,10:v"]
+NAMES = ["cloth-braille-0005.svg", "cloth-classic-0010.svg", "cloth-classic-0015.svg",
+         "cloth-classic-0020.svg"]
+
+
+def record(capsys, out: Path, args: list[str] = ARGS) -> list[Path]:
+    main([*args, "--out", str(out)])
+    printed = capsys.readouterr().out.split()
+    return [Path(line) for line in printed]
+
+
+@pytest.fixture(scope="module")
+def two_runs(tmp_path_factory):
+    """The same recording twice, into two folders (module scope: ~2 s each)."""
+    import contextlib
+    import io
+
+    outs = []
+    for name in ("first", "second"):
+        out = tmp_path_factory.mktemp(name)
+        buffer = io.StringIO()
+        with contextlib.redirect_stdout(buffer):
+            main([*ARGS, "--out", str(out)])
+        outs.append((out, [Path(line) for line in buffer.getvalue().split()]))
+    return outs
+
+
+def test_record_writes_exactly_every_kth_frame_and_prints_paths(two_runs):
+    out, printed = two_runs[0]
+    assert sorted(p.name for p in out.iterdir()) == NAMES
+    assert printed == [out / name for name in NAMES]
+
+
+def test_recorded_svgs_are_valid_xml(two_runs):
+    out, printed = two_runs[0]
+    for path in printed:
+        root = ET.parse(path).getroot()
+        assert root.tag == "{http://www.w3.org/2000/svg}svg"
+        text = path.read_text()
+        assert "verlet-tui" in text  # the app's own screenshot, with its title
+
+
+def test_successive_svgs_differ_as_the_simulation_moves(two_runs):
+    _, printed = two_runs[0]
+    texts = [path.read_text() for path in printed]
+    for a, b in zip(texts, texts[1:]):
+        assert a != b
+
+
+def test_recording_is_deterministic(two_runs):
+    (first, first_paths), (second, second_paths) = two_runs
+    assert [p.name for p in first_paths] == [p.name for p in second_paths]
+    for a, b in zip(first_paths, second_paths):
+        assert a.read_bytes() == b.read_bytes(), f"{a.name} differs between two identical recordings"
+
+
+def test_key_changes_the_style_in_file_names(two_runs):
+    _, printed = two_runs[0]
+    assert "braille" in printed[0].name
+    assert all("classic" in p.name for p in printed[1:])
+
+
+def test_scene_key_changes_the_scene_in_file_names(capsys, tmp_path):
+    # Like the style, the scene in a file name is the one in the picture.
+    printed = record(capsys, tmp_path, ["record", "--scene", "square", "--frames", "4", "--every", "2",
+                                        "--keys", "3:2"])
+    assert [p.name for p in printed] == ["square-braille-0002.svg", "rope-braille-0004.svg"]
+    assert "rope" in printed[1].read_text()
+
+
+def test_style_flag_and_every_one(capsys, tmp_path):
+    printed = record(capsys, tmp_path, ["record", "--scene", "rope", "--frames", "3", "--style", "strain"])
+    assert [p.name for p in printed] == ["rope-strain-0001.svg", "rope-strain-0002.svg", "rope-strain-0003.svg"]
+    assert all(p.exists() for p in printed)
+
+
+def test_record_shows_the_frame_number_in_the_readout(capsys, tmp_path):
+    printed = record(capsys, tmp_path, ["record", "--scene", "square", "--frames", "4", "--every", "4"])
+    assert len(printed) == 1
+    assert "frame&#160;4" in printed[0].read_text()
+
+
+def test_keys_reach_the_app_pause_stops_the_simulation(capsys, tmp_path):
+    # Frames are stepped by the recorder itself, so a pause does not stop them;
+    # but the readout shows the pause marker from the key on.
+    printed = record(capsys, tmp_path, ["record", "--scene", "square", "--frames", "4", "--every", "2",
+                                        "--keys", "3:space"])
+    texts = [p.read_text() for p in printed]
+    assert "PAUSED" not in texts[0]
+    assert "PAUSED" in texts[1]
+
+
+def test_record_with_size(capsys, tmp_path):
+    printed = record(capsys, tmp_path, ["record", "--frames", "1", "--size", "100x30"])
+    small = record(capsys, tmp_path / "small", ["record", "--frames", "1"])
+    big_root, small_root = ET.parse(printed[0]).getroot(), ET.parse(small[0]).getroot()
+    assert float(big_root.get("viewBox").split()[2]) > float(small_root.get("viewBox").split()[2])
+
+
+@pytest.mark.parametrize("keys", ["0:right", "21:right", "x:right", "3", "3:", "3:nonsense", "3:q", "3:ctrl+c"])
+def test_bad_keys_exit_2(capsys, tmp_path, keys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["record", "--frames", "20", "--out", str(tmp_path / "out"), "--keys", keys])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1
+    assert "--keys" in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_parse_keys():
+    assert parse_keys("", 10) == {}
+    assert parse_keys("10:right, 4:space,4:v", 10) == {10: ["right"], 4: ["space", "v"]}
+    with pytest.raises(UsageError, match="1 to 10"):
+        parse_keys("11:right", 10)
+
+
+def test_known_keys_cover_the_bindings_but_not_quit_or_file_writers():
+    for key in ("left", "right", "up", "space", "full_stop", "r", "v", "D", "d",
+                "home", "end", "tab", "escape", "1", "6"):
+        assert key in KNOWN_KEYS
+    # Quitting would end the recording; s and e would write files it does not report.
+    for key in ("q", "ctrl+c", "s", "e"):
+        assert key not in KNOWN_KEYS
