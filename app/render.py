@@ -103,6 +103,25 @@ def strain_colour(fraction: float) -> str:
 # -- classic ----------------------------------------------------------------------
 
 
+def _clip(x: float, y: float, dx: float, dy: float, x_lo: float, x_hi: float,
+          y_lo: float, y_hi: float) -> tuple[float, float] | None:
+    """Liang-Barsky: the range [t0, t1] of t in [0, 1] for which (x, y) + t(dx, dy)
+    is inside the box, or None when no part of the segment is."""
+    t0, t1 = 0.0, 1.0
+    for p, q in ((-dx, x - x_lo), (dx, x_hi - x), (-dy, y - y_lo), (dy, y_hi - y)):
+        if p == 0.0:
+            if q < 0.0:
+                return None
+        else:
+            r = q / p
+            if p < 0.0:
+                if r > t0:
+                    t0 = r
+            elif r < t1:
+                t1 = r
+    return (t0, t1) if t0 <= t1 else None
+
+
 def _classic_grid(world) -> list[str]:
     """The original's picture as a flat list of W*H characters."""
     W, H = world.width, world.height
@@ -124,21 +143,10 @@ def _classic_grid(world) -> list[str]:
             # [-1, W] and y in [-1, H] can round into the view, so skip the
             # rest (a stick flung far up can be a thousand cells long). The
             # samples themselves are computed and tested exactly as below.
-            t0, t1 = 0.0, 1.0
-            for p, q in ((-dx, x1 + 1.0), (dx, W - x1), (-dy, y1 + 1.0), (dy, H - y1)):
-                if p == 0.0:
-                    if q < 0.0:
-                        t1 = -1.0
-                        break
-                else:
-                    r = q / p
-                    if p < 0.0:
-                        if r > t0:
-                            t0 = r
-                    elif r < t1:
-                        t1 = r
-            if t0 > t1:
+            span = _clip(x1, y1, dx, dy, -1.0, W, -1.0, H)
+            if span is None:
                 continue
+            t0, t1 = span
             first = max(first, floor(t0 * segments) - 1)
             last = min(last, ceil(t1 * segments) + 1)
         for i in range(first, last + 1):
@@ -267,22 +275,10 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
         if not (0.0 <= x0 < xmax and 0.0 <= y0 < ymax and 0.0 <= x1 < xmax and 0.0 <= y1 < ymax):
             if not (isfinite(x0) and isfinite(y0) and isfinite(x1) and isfinite(y1)):
                 continue
-            # Liang-Barsky: keep the part of the line inside the grid.
-            t0, t1 = 0.0, 1.0
-            for p, q in ((-ddx, x0), (ddx, xmax - x0), (-ddy, y0), (ddy, ymax - y0)):
-                if p == 0.0:
-                    if q < 0.0:
-                        t1 = -1.0
-                        break
-                else:
-                    r = q / p
-                    if p < 0.0:
-                        if r > t0:
-                            t0 = r
-                    elif r < t1:
-                        t1 = r
-            if t0 > t1:
+            span = _clip(x0, y0, ddx, ddy, 0.0, xmax, 0.0, ymax)
+            if span is None:
                 continue
+            t0, t1 = span
             x0, y0, x1, y1 = x0 + ddx * t0, y0 + ddy * t0, x0 + ddx * t1, y0 + ddy * t1
             ddx = x1 - x0
             ddy = y1 - y0
