@@ -266,11 +266,13 @@ class World:
                 dx = xb - xa
                 dy = yb - ya
                 d = sqrt(dx * dx + dy * dy)
-                if d == 0.0:
+                try:
+                    # The original's (rest - d) / d * 0.5, term for term: the
+                    # classic square is chaotic enough that one ulp grows into a
+                    # visible drift. (A try costs nothing until d is 0.)
+                    half = (rest - d) / d * 0.5
+                except ZeroDivisionError:
                     continue
-                # The original's (rest - d) / d * 0.5, term for term: the classic
-                # square is chaotic enough that one ulp grows into a visible drift.
-                half = (rest - d) / d * 0.5
                 off_x = dx * half
                 off_y = dy * half
                 if not moving:
