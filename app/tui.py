@@ -285,7 +285,11 @@ class VerletApp(App):
 
     @on(Canvas.Dragged)
     def _canvas_dragged(self, event: Canvas.Dragged) -> None:
-        self.session.world.drag_to(event.x, event.y)
+        world = self.session.world
+        world.drag_to(event.x, event.y)
+        if self.paused:
+            world.place_held()
+            self._draw()
 
     @on(Canvas.Released)
     def _canvas_released(self) -> None:

@@ -155,6 +155,13 @@ class World:
         """Where the held point should be at the end of the next frame."""
         self._target = (min(max(x, 0.0), self.right), min(max(y, self.ceiling), self.floor))
 
+    def place_held(self) -> None:
+        """Put the held point on its target at once, at rest: how a drag
+        moves it while time stands still."""
+        if self._held is not None:
+            x, y = self._target
+            self._place_held(self._held, x, y, x, y)
+
     def release(self) -> None:
         """Let go of the held point; it keeps the speed of its last frame's move."""
         if self._held is None:

@@ -461,6 +461,23 @@ async def test_drag_with_posted_messages_when_pointer_moves():
         assert velocities(world)[0][2] == pytest.approx(10.0)
 
 
+async def test_drag_while_paused_moves_the_point_at_once_and_redraws():
+    app = make_app(style="classic")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("space")
+        world = app.session.world
+        frame = world.frame
+        await pilot.mouse_down("#canvas", offset=cell_of(world, 0))
+        await pilot.hover("#canvas", offset=(3, 2))
+        await pilot.pause()
+        assert (world.xs[0], world.ys[0]) == (3.5, 2.5)
+        assert world.frame == frame  # no time passed
+        assert classic_frame(world)[2][3] == "X"
+        assert app.canvas.render_line(2).text == classic_frame(world)[2]
+        await pilot.mouse_up("#canvas", offset=(3, 2))
+        assert velocities(world)[0][0] == 0.0  # placed, not thrown
+
+
 async def test_press_far_from_every_point_grabs_nothing():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

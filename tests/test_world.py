@@ -890,3 +890,18 @@ def test_bad_construction_is_rejected():
     with pytest.raises(ValueError):
         world.add_stick(-1, 1)
     assert world.stick_count == 0
+
+
+def test_place_held_moves_the_held_point_at_once_and_at_rest():
+    world = World(40, 20, Params(gravity=0.0))
+    i = world.add_point(10, 10)
+    world.place_held()  # nothing held: nothing happens
+    assert world.positions() == [(10.0, 10.0)]
+    world.grab(i)
+    world.drag_to(15, 12)
+    world.place_held()
+    assert world.positions() == [(15.0, 12.0)]
+    assert (world.old_xs[i], world.old_ys[i]) == (15.0, 12.0)
+    world.release()
+    world.step()
+    assert world.positions() == [(15.0, 12.0)]
