@@ -22,7 +22,7 @@ class VerletCommands(Provider):
         for name, scene in SCENES.items():
             yield f"Scene: {name}", partial(app.switch_scene, name), scene.description
         for style in STYLES:
-            yield f"Style: {style}", partial(app.set_style, style), f"Draw the world in {style} style"
+            yield f"Style: {style}", partial(setattr, app, "style_name", style), f"Draw the world in {style} style"
         yield "Export parameters", app.action_export_params, "Write the current parameters to a TOML preset"
         for path in sorted(Path.cwd().glob("*.toml")):
             if path.name != "pyproject.toml":

@@ -12,6 +12,7 @@ from textual.app import App, ComposeResult
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.geometry import Size
+from textual.reactive import reactive
 from textual.widgets import Footer, Static
 
 from physics import SCENES
@@ -42,6 +43,9 @@ class VerletApp(App):
     TITLE = "verlet-tui"
     COMMANDS = App.COMMANDS | {VerletCommands}
 
+    paused: reactive[bool] = reactive(False, init=False)
+    style_name: reactive[str] = reactive(STYLES[0], init=False)
+
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("space", "toggle_pause", "pause"),
         Binding("full_stop", "step_once", "step"),
@@ -62,12 +66,11 @@ class VerletApp(App):
         super().__init__()
         launch = launch or Launch("square", {}, STYLES[0], (40, 20))
         self.session = Session(launch.scene, launch.overrides, launch.world_size)
-        self.style_name = launch.style
+        self.set_reactive(VerletApp.style_name, launch.style)
         self.screenshot_dir = screenshot_dir
         # Recording and snapshot tests step frames themselves, so that what
         # they capture does not depend on the wall clock.
         self.realtime = realtime
-        self.paused = False
         self._last_readout = (time.perf_counter(), 0)
 
     # -- layout ---------------------------------------------------------------
@@ -165,11 +168,13 @@ class VerletApp(App):
 
     def action_toggle_pause(self) -> None:
         self.paused = not self.paused
+
+    def watch_paused(self, paused: bool) -> None:
         self.refresh_bindings()
         if self.realtime:
             # Paused, nothing ticks at all: no CPU spent on an unchanging picture.
             for timer in (self._frame_timer, self._readout_timer):
-                timer.pause() if self.paused else timer.resume()
+                timer.pause() if paused else timer.resume()
             self._last_readout = (time.perf_counter(), self.canvas.frames_painted)
         self._update_readout()
 
@@ -201,10 +206,9 @@ class VerletApp(App):
         self.notify(SCENES[name].description, title=f"Scene: {name}", timeout=3)
 
     def action_cycle_style(self) -> None:
-        self.set_style(STYLES[(STYLES.index(self.style_name) + 1) % len(STYLES)])
+        self.style_name = STYLES[(STYLES.index(self.style_name) + 1) % len(STYLES)]
 
-    def set_style(self, name: str) -> None:
-        self.style_name = name
+    def watch_style_name(self) -> None:
         self._draw()
         self._update_readout()
 
