@@ -5,18 +5,18 @@ long run:
 
 For each style it prints the milliseconds per frame spent stepping the
 physics, turning the world into rows (`render_rows`), and painting the canvas
-(Strips built by `render_line`); then, in a second run under tracemalloc
-(which slows everything, so it is not timed), the memory in use after a
-tenth of the frames and at the end: it must stay flat, since nothing keeps a
-growing history.
+(Strips built by `render_line`); then the live Python objects and the
+resident memory after a tenth of the frames and at the end: both must stay
+flat, since nothing keeps a growing history.
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
+import gc
 import time
-import tracemalloc
+from pathlib import Path
 
 from physics import SCENES
 
@@ -25,16 +25,21 @@ from .render import STYLES, render_rows
 from .tui import VerletApp
 
 
-async def _run(scene: str, style: str, frames: int, trace: bool) -> tuple[float, float, float, int, int]:
+def _memory() -> tuple[int, int]:
+    """(live objects after a collection, resident KB; 0 where /proc is missing)."""
+    gc.collect()
+    statm = Path("/proc/self/statm")
+    resident = int(statm.read_text().split()[1]) * 4 if statm.exists() else 0
+    return len(gc.get_objects()), resident
+
+
+async def _run(scene: str, style: str, frames: int) -> tuple[float, float, float, tuple[int, int], tuple[int, int]]:
     app = VerletApp(Launch(scene, {}, style, (40, 20)), realtime=False)
     async with app.run_test(headless=True, size=(80, 24)) as pilot:
         world_time = render_time = paint_time = 0.0
-        if trace:
-            tracemalloc.start()
-        start_memory = end_memory = 0
         for frame in range(frames):
-            if trace and frame == frames // 10:  # after the warm-up: caches filled, sparkline full
-                start_memory = tracemalloc.get_traced_memory()[0]
+            if frame == frames // 10:  # after the warm-up: caches filled, sparkline full
+                start_memory = _memory()
             t0 = time.perf_counter()
             app.session.step()
             t1 = time.perf_counter()
@@ -51,9 +56,7 @@ async def _run(scene: str, style: str, frames: int, trace: bool) -> tuple[float,
             if frame % 15 == 0:  # the readout's rate at 60 fps
                 app._update_readout()
                 await pilot.pause()
-        if trace:
-            end_memory = tracemalloc.get_traced_memory()[0]
-            tracemalloc.stop()
+        end_memory = _memory()
     scale = 1000.0 / frames
     return world_time * scale, render_time * scale, paint_time * scale, start_memory, end_memory
 
@@ -64,12 +67,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--scene", choices=list(SCENES), default="cloth")
     args = parser.parse_args(argv)
     print(f"{args.scene}, {args.frames} frames a style")
-    print(f"{'style':<9}{'physics':>9}{'render':>9}{'paint':>9}{'total ms':>10}{'memory start':>14}{'end':>10}")
+    print(f"{'style':<9}{'physics':>9}{'render':>9}{'paint':>9}{'total ms':>10}"
+          f"{'objects':>17}{'resident KB':>18}")
     for style in STYLES:
-        physics, render, paint, _, _ = asyncio.run(_run(args.scene, style, args.frames, trace=False))
-        _, _, _, start, end = asyncio.run(_run(args.scene, style, args.frames, trace=True))
+        physics, render, paint, start, end = asyncio.run(_run(args.scene, style, args.frames))
         print(f"{style:<9}{physics:>9.3f}{render:>9.3f}{paint:>9.3f}{physics + render + paint:>10.3f}"
-              f"{start / 1024:>12.0f}KB{end / 1024:>8.0f}KB")
+              f"{start[0]:>9} → {end[0]:<6}{start[1]:>9} → {end[1]:<6}")
 
 
 if __name__ == "__main__":

@@ -787,7 +787,7 @@ async def test_energy_history_is_bounded():
         assert len(readout._energy) == ENERGY_HISTORY
         data = app.query_one(Sparkline).data
         assert len(data) == ENERGY_HISTORY
-        assert data[-1] == pytest.approx(app.session.metrics().energy)
+        assert data[-1] == pytest.approx(app.session.metrics().energy, rel=1e-3)  # 3 digits kept
 
 
 async def test_scene_switch_clears_energy_history():

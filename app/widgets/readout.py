@@ -35,7 +35,9 @@ class Readout(Vertical):
     def watch_metrics(self, metrics: Metrics | None) -> None:
         if metrics is None:
             return
-        self._energy.append(metrics.energy)
+        # Three significant digits: the sparkline stretches its data to full
+        # height, and a body at rest must not show its rounding noise as waves.
+        self._energy.append(float(f"{metrics.energy:.3g}"))
         self.query_one(Sparkline).data = list(self._energy)
 
     def clear_history(self) -> None:
