@@ -107,6 +107,8 @@ def build_parser() -> argparse.ArgumentParser:
     record.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the SVGs")
     record.add_argument("--keys", default="", metavar="FRAME:KEY,...",
                         help="keys to press before given frames, e.g. '10:right,40:space'")
+    record.add_argument("--flipbook", action="store_true",
+                        help="also write one animated SVG of all the frames, at real-time speed")
     record.add_argument("--size", type=_size, default=None, metavar="COLSxROWS",
                         help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
     return parser
@@ -142,9 +144,12 @@ def main(argv: Sequence[str] | None = None) -> None:
         args = parser.parse_args(argv)
         launch = resolve(args)
         if args.command == "record":
-            from .recorder import parse_keys, record
+            from .recorder import parse_keys, record, write_flipbook
 
             keys = parse_keys(args.keys, args.frames)
+            if args.every > args.frames:
+                raise UsageError(f"argument --every: must be at most --frames ({args.frames}), "
+                                 f"got {args.every}: nothing would be written")
     except UsageError as error:
         _fail(parser, str(error))
     if args.command == "record":
@@ -152,6 +157,8 @@ def main(argv: Sequence[str] | None = None) -> None:
             written = record(launch, args.frames, args.every, args.out, keys, args.size)
         except UsageError as error:
             _fail(parser, str(error))
+        if args.flipbook:
+            written.append(write_flipbook(written, args.every / FRAME_RATE))
         for path in written:
             print(path)
         return

@@ -6,6 +6,7 @@ same command writes the same pictures.
 from __future__ import annotations
 
 import asyncio
+import re
 from pathlib import Path
 
 from .cli import Launch, UsageError
@@ -70,3 +71,40 @@ async def _record(launch: Launch, frames: int, every: int, out: Path,
                 path.write_text(app.export_screenshot(), encoding="utf-8")
                 written.append(path)
     return written
+
+
+def write_flipbook(paths: list[Path], seconds_per_frame: float) -> Path:
+    """`flipbook.svg` beside the recorded frames."""
+    target = paths[0].parent / "flipbook.svg"
+    frames = [path.read_text(encoding="utf-8") for path in paths]
+    target.write_text(flipbook(frames, seconds_per_frame), encoding="utf-8")
+    return target
+
+
+def flipbook(frames: list[str], seconds_per_frame: float) -> str:
+    """One animated SVG that shows the recorded SVGs in turn, for ever.
+
+    Each frame is the app's own screenshot, nested whole; a CSS animation
+    shows one at a time (browsers run it, in an <img> too; static renderers
+    show the first frame).
+    """
+    if not frames:
+        raise ValueError("a flip-book needs at least one frame")
+    view_box = re.search(r'viewBox="([^"]+)"', frames[0])
+    width, height = view_box.group(1).split()[2:] if view_box else ("994", "635.6")
+    total = seconds_per_frame * len(frames)
+    visible = 100.0 / len(frames)
+    parts = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {width} {height}">',
+        "<style>",
+        f"  .flip-frame {{ opacity: 0; animation: flip {total:.3f}s step-end infinite; }}",
+        f"  @keyframes flip {{ 0% {{ opacity: 1; }} {visible:.4f}% {{ opacity: 0; }} 100% {{ opacity: 0; }} }}",
+        "  .flip-frame:first-of-type { opacity: 1; }",
+        "</style>",
+    ]
+    for index, frame in enumerate(frames):
+        parts.append(f'<g class="flip-frame" style="animation-delay: {index * seconds_per_frame:.3f}s">')
+        parts.append(frame)
+        parts.append("</g>")
+    parts.append("</svg>")
+    return "\n".join(parts) + "\n"

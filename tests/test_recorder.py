@@ -135,3 +135,36 @@ def test_known_keys_cover_the_bindings_but_not_quit_or_file_writers():
     # Quitting would end the recording; s and e would write files it does not report.
     for key in ("q", "ctrl+c", "s", "e"):
         assert key not in KNOWN_KEYS
+
+
+def test_flipbook_animates_every_recorded_frame(tmp_path, capsys):
+    main(["record", "--scene", "square", "--frames", "12", "--every", "4", "--out", str(tmp_path),
+          "--flipbook"])
+    printed = capsys.readouterr().out.split()
+    assert printed[-1] == str(tmp_path / "flipbook.svg")
+    frames = [Path(p).read_text(encoding="utf-8") for p in printed[:-1]]
+    assert len(frames) == 3
+    book = (tmp_path / "flipbook.svg").read_text(encoding="utf-8")
+    root = ET.fromstring(book)
+    groups = [g for g in root if g.tag.endswith("g")]
+    assert len(groups) == 3
+    # Each recorded screenshot is inside, whole, in order, a slot of 4 frames at 60 fps each.
+    for index, (group, frame) in enumerate(zip(groups, frames)):
+        assert f"animation-delay: {index * 4 / 60:.3f}s" in group.get("style")
+        assert frame.strip() in book
+    assert "@keyframes flip" in book and "infinite" in book
+
+
+def test_flipbook_of_no_frames_is_refused():
+    from app.recorder import flipbook
+
+    with pytest.raises(ValueError, match="at least one frame"):
+        flipbook([], 0.1)
+
+
+def test_every_larger_than_frames_is_a_usage_error(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["record", "--frames", "3", "--every", "5", "--out", str(tmp_path)])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--every" in err[0] and "at most --frames (3)" in err[0]
