@@ -41,8 +41,6 @@ __all__ = [
     "strain_scale", "strain_colour", "row_text", "row_segments",
 ]
 
-STYLES: tuple[str, ...] = ("braille", "classic", "strain")
-
 Run = tuple[str, str | None]
 Row = list[Run]
 
@@ -372,7 +370,9 @@ def _runs(chars: list[str], colours: list[str | None], W: int, H: int) -> list[R
     return rows
 
 
+# In the order `v` cycles through them; the first is the app's default.
 _RENDERERS = {"braille": braille_rows, "classic": classic_rows, "strain": strain_rows}
+STYLES: tuple[str, ...] = tuple(_RENDERERS)
 
 
 def render_rows(world, style: str = "braille") -> list[Row]:
