@@ -48,14 +48,23 @@ def _number_parser(spec: ParamSpec):
     return parse
 
 
-def _size(text: str) -> tuple[int, int]:
-    try:
-        cols, rows = (int(part) for part in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be COLSxROWS such as 40x20, got {text!r}") from None
-    if not (10 <= cols <= 400 and 5 <= rows <= 200):
-        raise argparse.ArgumentTypeError(f"must be from 10x5 to 400x200, got {text!r}")
-    return cols, rows
+def _size_parser(smallest: tuple[int, int], largest: tuple[int, int]):
+    def parse(text: str) -> tuple[int, int]:
+        try:
+            cols, rows = (int(part) for part in text.lower().split("x"))
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be COLSxROWS such as 40x20, got {text!r}") from None
+        if not (smallest[0] <= cols <= largest[0] and smallest[1] <= rows <= largest[1]):
+            raise argparse.ArgumentTypeError(
+                f"must be from {smallest[0]}x{smallest[1]} to {largest[0]}x{largest[1]}, got {text!r}")
+        return cols, rows
+
+    return parse
+
+
+# The scenes are laid out for at least the original's 40×20 view.
+_world_size = _size_parser((40, 20), (400, 200))
+_terminal_size = _size_parser((10, 5), (1000, 500))
 
 
 def _positive(text: str) -> int:
@@ -83,8 +92,8 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
                         help="scene to start with: " + ", ".join(f"{n} ({s.description})" for n, s in SCENES.items()))
     parser.add_argument("--style", choices=STYLES, default=default(STYLES[0]),
                         help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
-    parser.add_argument("--world", type=_size, default=default((40, 20)), metavar="WxH",
-                        help="world size in cells (default 40x20, the original's view)")
+    parser.add_argument("--world", type=_world_size, default=default((40, 20)), metavar="WxH",
+                        help="world size in cells, 40x20 (the original's view, the default) or larger")
     parser.add_argument("--params", type=Path, default=default(None), metavar="FILE.toml",
                         help="preset file: a scene and any parameters")
     group = parser.add_argument_group("parameters (the scene's recommendations apply to any not given)")
@@ -109,7 +118,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="keys to press before given frames, e.g. '10:right,40:space'")
     record.add_argument("--flipbook", action="store_true",
                         help="also write one animated SVG of all the frames, at real-time speed")
-    record.add_argument("--size", type=_size, default=None, metavar="COLSxROWS",
+    record.add_argument("--size", type=_terminal_size, default=None, metavar="COLSxROWS",
                         help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
     return parser
 

@@ -172,10 +172,12 @@ def test_record_into_unwritable_folder_is_a_usage_error(capsys, tmp_path):
     assert str(blocker / "out") in line
 
 
-@pytest.mark.parametrize("size", ["3x3", "abc", "80"])
+@pytest.mark.parametrize("size", ["3x3", "abc", "80", "39x20", "40x19", "401x20"])
 def test_bad_world_size(capsys, size):
     line = run_main_expecting_usage_error(capsys, ["--world", size])
     assert "--world" in line
+    if "x" in size and size != "3x3":
+        assert "from 40x20 to 400x200" in line
 
 
 # -- help ------------------------------------------------------------------------------
