@@ -10,7 +10,6 @@ from __future__ import annotations
 import copy
 import math
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import pytest
 from textual.widgets import Label, Sparkline, Static
