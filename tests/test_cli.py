@@ -108,41 +108,24 @@ def test_missing_preset_file(capsys, tmp_path):
     assert "no such" in line
 
 
-def test_preset_with_toml_syntax_error_names_file_and_line(capsys, tmp_path):
-    path = tmp_path / "broken.toml"
-    path.write_text('scene = "cloth"\ngravity = 12.0\niterations = = 3\n')
+@pytest.mark.parametrize(("text", "expected"), [
+    # A TOML syntax error names the line.
+    ('scene = "cloth"\ngravity = 12.0\niterations = = 3\n', ["line 3"]),
+    # An unknown key suggests the near name.
+    ("gravty = 3.0\n", ["'gravty'", "did you mean 'gravity'"]),
+    # A value out of range names the field, the range and the value.
+    ("damping = 3.5\n", ["damping", "0.00 to 1.00", "3.5"]),
+    # An unknown scene lists the real ones.
+    ('scene = "nope"\n', list(SCENES)),
+], ids=["syntax", "unknown-key", "out-of-range", "unknown-scene"])
+def test_bad_preset_names_flag_file_and_problem(capsys, tmp_path, text, expected):
+    path = tmp_path / "preset.toml"
+    path.write_text(text)
     line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
     assert "--params" in line
     assert str(path) in line
-    assert "line 3" in line
-
-
-def test_preset_with_unknown_key_suggests_near_name(capsys, tmp_path):
-    path = tmp_path / "typo.toml"
-    path.write_text("gravty = 3.0\n")
-    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
-    assert str(path) in line
-    assert "'gravty'" in line
-    assert "did you mean 'gravity'" in line
-
-
-def test_preset_with_value_out_of_range(capsys, tmp_path):
-    path = tmp_path / "far.toml"
-    path.write_text("damping = 3.5\n")
-    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
-    assert str(path) in line
-    assert "damping" in line
-    assert "0.00 to 1.00" in line
-    assert "3.5" in line
-
-
-def test_preset_with_unknown_scene(capsys, tmp_path):
-    path = tmp_path / "scene.toml"
-    path.write_text('scene = "nope"\n')
-    line = run_main_expecting_usage_error(capsys, ["--params", str(path)])
-    assert str(path) in line
-    for name in SCENES:
-        assert name in line
+    for fragment in expected:
+        assert fragment in line
 
 
 def test_record_negative_frames(capsys, tmp_path):
