@@ -10,6 +10,7 @@ every stick in creation order followed by every point's bounds.
 from __future__ import annotations
 
 import math
+
 from .params import Params
 
 
@@ -69,7 +70,10 @@ class World:
             raise ValueError(f"a stick needs two different points of 0..{n - 1}, got {a} and {b}")
         self.stick_a.append(a)
         self.stick_b.append(b)
-        self.rest.append(math.hypot(self.xs[b] - self.xs[a], self.ys[b] - self.ys[a]))
+        dx, dy = self.xs[b] - self.xs[a], self.ys[b] - self.ys[a]
+        # The solver's own formula for the length, so a stick left alone is
+        # exactly satisfied.
+        self.rest.append(math.sqrt(dx * dx + dy * dy))
         self._solver_sticks = None
         return len(self.rest) - 1
 
