@@ -153,24 +153,28 @@ def main(argv: Sequence[str] | None = None) -> None:
         args = parser.parse_args(argv)
         launch = resolve(args)
         if args.command == "record":
-            from .recorder import parse_keys, record, write_flipbook
-
-            keys = parse_keys(args.keys, args.frames)
-            if args.every > args.frames:
-                raise UsageError(f"argument --every: must be at most --frames ({args.frames}), "
-                                 f"got {args.every}: nothing would be written")
+            _record(args, launch)
+            return
     except UsageError as error:
         _fail(parser, str(error))
-    if args.command == "record":
-        try:
-            written = record(launch, args.frames, args.every, args.out, keys, args.size)
-        except UsageError as error:
-            _fail(parser, str(error))
-        if args.flipbook:
-            written.append(write_flipbook(written, args.every / FRAME_RATE))
-        for path in written:
-            print(path)
-        return
+    _run_app(launch, args.screenshot_dir)
+
+
+def _record(args: argparse.Namespace, launch: Launch) -> None:
+    from .recorder import parse_keys, record, write_flipbook
+
+    keys = parse_keys(args.keys, args.frames)
+    if args.every > args.frames:
+        raise UsageError(f"argument --every: must be at most --frames ({args.frames}), "
+                         f"got {args.every}: nothing would be written")
+    written = record(launch, args.frames, args.every, args.out, keys, args.size)
+    if args.flipbook:
+        written.append(write_flipbook(written, args.every / FRAME_RATE))
+    for path in written:
+        print(path)
+
+
+def _run_app(launch: Launch, screenshot_dir: Path) -> None:
     # Textual repaints at most TEXTUAL_FPS times a second, on its own clock; at
     # the frame rate, two frames landing in one repaint slot lose one (55 fps
     # measured). Twice the rate paints every frame, and costs nothing extra:
@@ -178,7 +182,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     os.environ.setdefault("TEXTUAL_FPS", str(2 * FRAME_RATE))
     from .tui import VerletApp
 
-    VerletApp(launch, screenshot_dir=args.screenshot_dir).run()
+    VerletApp(launch, screenshot_dir=screenshot_dir).run()
 
 
 def _fail(parser: argparse.ArgumentParser, message: str) -> NoReturn:
