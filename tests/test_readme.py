@@ -1,0 +1,36 @@
+"""The README documents the parameter table and the scenes; they must not drift
+from the code, which is their one source of truth."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from physics import PARAM_SPECS, SCENES
+
+README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
+
+
+def table_row(name: str) -> list[str]:
+    match = re.search(rf"^\| `{name}` \|(.*)\|$", README, flags=re.MULTILINE)
+    assert match, f"README has no table row for {name}"
+    return [cell.strip() for cell in match.group(1).split("|")]
+
+
+def number(text: str) -> float:
+    return float(text.replace("−", "-"))
+
+
+def test_readme_parameter_table_matches_param_specs():
+    for spec in PARAM_SPECS:
+        default, value_range, step, _help = table_row(spec.name)
+        low, high = value_range.split(" – ")
+        assert number(default) == spec.default, spec.name
+        assert (number(low), number(high)) == (spec.minimum, spec.maximum), spec.name
+        assert number(step) == spec.step, spec.name
+
+
+def test_readme_lists_every_scene():
+    for name in SCENES:
+        table_row(name)
+    assert f"`1` … `{len(SCENES)}`" in README
