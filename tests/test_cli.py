@@ -48,30 +48,16 @@ def no_app_run(monkeypatch):
 # -- bad input -------------------------------------------------------------------------
 
 
-def test_gravity_not_a_number(capsys):
-    line = run_main_expecting_usage_error(capsys, ["--gravity", "abc"])
-    assert "--gravity" in line
-    assert "must be a number from -50 to 100" in line
-    assert "'abc'" in line
-
-
-def test_gravity_out_of_range(capsys):
-    line = run_main_expecting_usage_error(capsys, ["--gravity", "1e9"])
-    assert "--gravity" in line
-    assert "-50 to 100" in line
-    assert "1e9" in line
-
-
-def test_iterations_zero(capsys):
-    line = run_main_expecting_usage_error(capsys, ["--iterations", "0"])
-    assert "--iterations" in line
-    assert "1 to 50" in line
-
-
-def test_iterations_not_whole(capsys):
-    line = run_main_expecting_usage_error(capsys, ["--iterations", "2.5"])
-    assert "--iterations" in line
-    assert "whole number" in line
+@pytest.mark.parametrize(("argv", "expected"), [
+    (["--gravity", "abc"], ["--gravity", "must be a number from -50 to 100", "'abc'"]),
+    (["--gravity", "1e9"], ["--gravity", "-50 to 100", "1e9"]),
+    (["--iterations", "0"], ["--iterations", "1 to 50"]),
+    (["--iterations", "2.5"], ["--iterations", "whole number"]),
+], ids=["not-a-number", "out-of-range", "iterations-zero", "iterations-not-whole"])
+def test_bad_parameter_flag_names_flag_and_range(capsys, argv, expected):
+    line = run_main_expecting_usage_error(capsys, argv)
+    for fragment in expected:
+        assert fragment in line
 
 
 @pytest.mark.parametrize("value", ["nan", "inf", "-inf"])

@@ -9,7 +9,10 @@ and look at the SVGs in tests/__snapshots__/ before committing them.
 
 from __future__ import annotations
 
+import pytest
+
 from app.cli import Launch
+from app.render import STYLES
 from app.tui import VerletApp
 
 SIZE = (80, 24)
@@ -34,18 +37,9 @@ def advancing(frames: int, keys: dict[int, tuple[str, ...]] | None = None):
     return run_before
 
 
-def test_cloth_braille(snap_compare):
-    assert snap_compare(frozen_app("cloth", "braille"), terminal_size=SIZE,
-                        run_before=advancing(30, {5: ("right",)}))
-
-
-def test_cloth_classic(snap_compare):
-    assert snap_compare(frozen_app("cloth", "classic"), terminal_size=SIZE,
-                        run_before=advancing(30, {5: ("right",)}))
-
-
-def test_cloth_strain(snap_compare):
-    assert snap_compare(frozen_app("cloth", "strain"), terminal_size=SIZE,
+@pytest.mark.parametrize("style", STYLES)
+def test_cloth(snap_compare, style):
+    assert snap_compare(frozen_app("cloth", style), terminal_size=SIZE,
                         run_before=advancing(30, {5: ("right",)}))
 
 
