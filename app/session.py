@@ -28,18 +28,13 @@ class Session:
         self.scene = scene
         self.world_size = world_size
         self.overrides: dict[str, float | int] = {}
-        self.params = self._layered(scene, self.overrides)
+        self.params = self.defaults
         self.physics_ms = 0.0
         self.world = self._build()
         if overrides:
             self.update(overrides)
 
     # -- parameters ---------------------------------------------------------
-
-    @staticmethod
-    def _layered(scene: str, overrides: dict[str, float | int]) -> Params:
-        return SCENES[scene].params().replace(**overrides)
-
 
     @property
     def defaults(self) -> Params:
@@ -55,8 +50,8 @@ class Session:
         unknown = set(changes) - set(SPECS_BY_NAME)
         if unknown:
             raise ValueError(f"unknown parameter {min(unknown)!r}; choose from {', '.join(SPECS_BY_NAME)}")
-        params = self._layered(self.scene, {**self.overrides, **changes})
         defaults = self.defaults
+        params = defaults.replace(**{**self.overrides, **changes})
         self.overrides = {
             spec.name: getattr(params, spec.name) for spec in PARAM_SPECS
             if getattr(params, spec.name) != getattr(defaults, spec.name)
@@ -70,13 +65,11 @@ class Session:
     def reset_param(self, name: str) -> Params:
         """Back to what the scene recommends (or the default)."""
         self.overrides.pop(name, None)
-        self._apply(self._layered(self.scene, self.overrides))
-        return self.params
+        return self.update({})
 
     def reset_all(self) -> Params:
         self.overrides.clear()
-        self._apply(self._layered(self.scene, self.overrides))
-        return self.params
+        return self.update({})
 
     def _apply(self, params: Params) -> None:
         self.params = params
@@ -88,7 +81,7 @@ class Session:
         if name not in SCENES:
             raise ValueError(f"unknown scene {name!r}; choose from {', '.join(SCENES)}")
         self.scene = name
-        self.params = self._layered(name, self.overrides)
+        self.params = self.defaults.replace(**self.overrides)
         self.world = self._build()
 
     def restart(self) -> None:

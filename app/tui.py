@@ -271,8 +271,6 @@ class VerletApp(App):
     @on(ParamRow.Changed)
     def _param_changed(self, event: ParamRow.Changed) -> None:
         self.session.set_param(event.name, event.value)
-        row = self.query_one(f"#row-{event.name}", ParamRow)
-        row.set_class(event.value != getattr(self.session.defaults, event.name), "-modified")
 
     @on(Canvas.Pressed)
     def _canvas_pressed(self, event: Canvas.Pressed) -> None:

@@ -52,4 +52,5 @@ class ParamRow(Horizontal):
         event.stop()
         value = self.spec.kind(event.value)
         self.query_one(".param-value", Label).update(self.spec.format(value))
+        self.set_class(value != event.slider.default, "-modified")
         self.post_message(self.Changed(self.spec.name, value))
