@@ -1,5 +1,6 @@
 """Benchmark: ms per frame for every scene and for cloths of 200, 800 and 3200
-points, against the literal object-per-point port of the original.
+points, against the literal object-per-point port of the original, and the
+floor that the original's arithmetic alone sets on the 800-point cloth.
 
     python -m physics.bench [--frames N]
 """
@@ -7,6 +8,7 @@ points, against the literal object-per-point port of the original.
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from collections.abc import Callable
 
@@ -15,6 +17,8 @@ from .scenes import SCENES, add_cloth
 from .world import World
 
 CLOTH_SIZES = ((20, 10), (40, 20), (80, 40))
+# The cloth of the speed target: about 800 points.
+FLOOR_CLOTH = (40, 20)
 
 
 def cloth_world(cols: int, rows: int) -> World:
@@ -31,6 +35,61 @@ def literal_copy(world: World) -> literal.Simulation:
     ]
     sticks = [literal.Stick(points[a], points[b]) for a, b in world.sticks()]
     return literal.Simulation(points, sticks, world.right, world.floor)
+
+
+Lists = list[float]
+
+
+def straight_line_frame(world: World) -> Callable[[Lists, Lists, Lists, Lists], None]:
+    """The classic frame of this world, generated as straight-line code over local
+    variables: the original's float operations, term for term as `World` does
+    them, and nothing else: no lists, no loops, no unpacking, and no ceiling,
+    speed cap or zero-length guard. Call it with xs, ys, old_xs, old_ys.
+
+    It is the fastest pure Python we know for the original's arithmetic, so the
+    literal port's time over its time bounds what any exact implementation can
+    gain. It is built for one topology and compiles slowly, so it is only a
+    yardstick.
+    """
+    p = world.params
+    if (p.substeps, p.compliance, p.classic_bounce) != (1, 0.0, 1):
+        raise ValueError("straight_line_frame models the classic frame: substeps=1, compliance=0, classic_bounce=1")
+    pinned = world.pinned_flags()
+    free = [i for i, flag in enumerate(pinned) if not flag]
+    damping, gravity_step = repr(p.damping), repr(p.gravity * (p.timestep * p.timestep))
+    floor, right, bounce, wall = repr(world.floor), repr(world.right), repr(p.bounce), repr(p.wall_bounce)
+    integrate = [
+        line for i in free for line in (
+            f"ox{i}, x{i} = x{i}, x{i} + (x{i} - ox{i}) * {damping}",
+            f"oy{i}, y{i} = y{i}, y{i} + ((y{i} - oy{i}) * {damping} + {gravity_step})",
+        )
+    ]
+    sticks = []
+    for a, b, rest in zip(world.stick_a, world.stick_b, world.rest):
+        if pinned[a] and pinned[b]:
+            continue
+        sticks.append(f"dx = x{b} - x{a}; dy = y{b} - y{a}; d = sqrt(dx * dx + dy * dy); "
+                      f"half = ({rest!r} - d) / d * 0.5; off_x = dx * half; off_y = dy * half")
+        if pinned[a]:
+            sticks.append(f"x{b} = x{b} + off_x + off_x; y{b} = y{b} + off_y + off_y")
+        elif pinned[b]:
+            sticks.append(f"x{a} = x{a} - off_x - off_x; y{a} = y{a} - off_y - off_y")
+        else:
+            sticks.append(f"x{a} -= off_x; y{a} -= off_y; x{b} += off_x; y{b} += off_y")
+    bounds = [
+        line for i in free for line in (
+            f"if y{i} > {floor}: y{i}, oy{i} = {floor}, {floor} + (y{i} - oy{i}) * {bounce}",
+            f"if x{i} > {right}: x{i}, ox{i} = {right}, {right} + (x{i} - ox{i}) * {wall}",
+            f"elif x{i} < 0.0: x{i}, ox{i} = 0.0, (x{i} - ox{i}) * {wall}",
+        )
+    ]
+    lists = {prefix: ", ".join(f"{prefix}{i}" for i in range(world.point_count)) for prefix in ("x", "y", "ox", "oy")}
+    body = [f"{names}, = {prefix}s" for prefix, names in lists.items()]
+    body += integrate + (sticks + bounds) * p.iterations
+    body += [f"{prefix}s[:] = {names}," for prefix, names in lists.items()]
+    namespace = {"math": math}
+    exec("def frame(xs, ys, oxs, oys, sqrt=math.sqrt):\n    " + "\n    ".join(body), namespace)
+    return namespace["frame"]
 
 
 def ms_per_frame(step: Callable[[], None], frames: int) -> float:
@@ -65,6 +124,16 @@ def main(argv: list[str] | None = None) -> None:
         theirs = ms_per_frame(port.frame, frames)
         print(f"{cols}x{rows:<7}{world.point_count:>8}{world.stick_count:>8}{ours:>10.3f}"
               f"{ours * 1000 / elements:>9.3f}{theirs:>10.3f}{theirs / ours:>9.2f}x")
+
+    world = cloth_world(*FLOOR_CLOTH)
+    frame, state = straight_line_frame(world), (world.xs, world.ys, world.old_xs, world.old_ys)
+    floor = ms_per_frame(lambda: frame(*state), frames)
+    theirs = ms_per_frame(literal_copy(cloth_world(*FLOOR_CLOTH)).frame, frames)
+    print()
+    print(f"The same {world.point_count}-point cloth as straight-line code over local variables, the")
+    print(f"original's arithmetic and nothing else: {floor:.3f} ms/frame. The literal port takes")
+    print(f"{theirs / floor:.2f}x as long: the most that the fastest form we know of the")
+    print("original's arithmetic in Python can gain over it.")
 
 
 if __name__ == "__main__":

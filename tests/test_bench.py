@@ -1,0 +1,71 @@
+"""The benchmark's yardsticks do the work they claim to measure."""
+
+from __future__ import annotations
+
+import pytest
+
+from physics import SCENES, Params, World
+from physics.bench import cloth_world, literal_copy, straight_line_frame
+
+
+def lists(world: World) -> list[list[float]]:
+    return [list(world.xs), list(world.ys), list(world.old_xs), list(world.old_ys)]
+
+
+def push_free_points(world: World, vx: float) -> World:
+    for i, pinned in enumerate(world.pinned_flags()):
+        if not pinned:
+            world.old_xs[i] -= vx
+    return world
+
+
+@pytest.mark.parametrize("world, bounds_hit", [
+    (push_free_points(SCENES["square"](), 3.0), {"floor", "right"}),
+    (push_free_points(SCENES["square"](), -3.0), {"floor", "left"}),
+    (push_free_points(cloth_world(10, 8), 6.0), {"left", "right"}),
+], ids=["square-right", "square-left", "pinned-cloth"])
+def test_straight_line_frame_is_the_worlds_classic_frame_exactly(world, bounds_hit):
+    frame = straight_line_frame(world)
+    state = lists(world)
+    hit = set()
+    for _ in range(300):
+        frame(*state)
+        world.step()
+        assert state == lists(world)
+        hit |= {"floor"} if max(world.ys) == world.floor else set()
+        hit |= {"right"} if max(world.xs) == world.right else set()
+        hit |= {"left"} if min(world.xs) == 0.0 else set()
+    assert hit == bounds_hit
+
+
+def crumpled_square(iterations: int) -> World:
+    world = SCENES["square"](Params(iterations=iterations))
+    world.xs[2] = world.old_xs[2] = world.xs[2] + 3.0
+    return world
+
+
+def test_straight_line_frame_runs_the_worlds_iteration_count():
+    few, many = crumpled_square(1), crumpled_square(20)
+    state_few, state_many = lists(few), lists(many)
+    straight_line_frame(few)(*state_few)
+    straight_line_frame(many)(*state_many)
+    few.step()
+    many.step()
+    assert (state_few, state_many) == (lists(few), lists(many))
+    assert state_few != state_many
+
+
+@pytest.mark.parametrize("change", [{"substeps": 2}, {"compliance": 0.01}, {"classic_bounce": 0}])
+def test_straight_line_frame_refuses_what_it_does_not_model(change):
+    with pytest.raises(ValueError, match="classic frame"):
+        straight_line_frame(SCENES["square"](Params(**change)))
+
+
+def test_literal_copy_has_the_worlds_points_pins_sticks_and_bounds():
+    world = cloth_world(6, 4)
+    port = literal_copy(world)
+    index = {id(p): i for i, p in enumerate(port.points)}
+    assert [(p.x, p.y) for p in port.points] == world.positions()
+    assert [p.is_pinned for p in port.points] == world.pinned_flags()
+    assert [(index[id(s.p1)], index[id(s.p2)]) for s in port.sticks] == world.sticks()
+    assert (port.width, port.height) == (world.right, world.floor)
