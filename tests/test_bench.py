@@ -19,22 +19,28 @@ def push_free_points(world: World, vx: float) -> World:
     return world
 
 
-@pytest.mark.parametrize("world, bounds_hit", [
-    (push_free_points(SCENES["square"](), 3.0), {"floor", "right"}),
-    (push_free_points(SCENES["square"](), -3.0), {"floor", "left"}),
-    (push_free_points(cloth_world(10, 8), 6.0), {"left", "right"}),
+def touched(world: World) -> set[str]:
+    """Which of the floor and walls some point is on."""
+    return {name for name, on in (("floor", max(world.ys) == world.floor),
+                                  ("right", max(world.xs) == world.right),
+                                  ("left", min(world.xs) == 0.0)) if on}
+
+
+@pytest.mark.parametrize("build, vx, bounds_hit", [
+    (SCENES["square"], 3.0, {"floor", "right"}),
+    (SCENES["square"], -3.0, {"floor", "left"}),
+    (lambda: cloth_world(10, 8), 6.0, {"left", "right"}),
 ], ids=["square-right", "square-left", "pinned-cloth"])
-def test_straight_line_frame_is_the_worlds_classic_frame_exactly(world, bounds_hit):
+def test_straight_line_frame_is_the_worlds_classic_frame_exactly(build, vx, bounds_hit):
+    world = push_free_points(build(), vx)
     frame = straight_line_frame(world)
     state = lists(world)
-    hit = set()
+    hit: set[str] = set()
     for _ in range(300):
         frame(*state)
         world.step()
         assert state == lists(world)
-        hit |= {"floor"} if max(world.ys) == world.floor else set()
-        hit |= {"right"} if max(world.xs) == world.right else set()
-        hit |= {"left"} if min(world.xs) == 0.0 else set()
+        hit |= touched(world)
     assert hit == bounds_hit
 
 
