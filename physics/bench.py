@@ -17,7 +17,7 @@ from .scenes import SCENES, add_cloth
 from .world import World
 
 CLOTH_SIZES = ((20, 10), (40, 20), (80, 40))
-# The cloth of the speed target: about 800 points.
+# The cloth of the speed target, one of CLOTH_SIZES: about 800 points.
 FLOOR_CLOTH = (40, 20)
 
 
@@ -116,19 +116,20 @@ def main(argv: list[str] | None = None) -> None:
     print()
     print(f"{'cloth':<10}{'points':>8}{'sticks':>8}{'ms/frame':>10}{'us/elem':>9}"
           f"{'literal':>10}{'speed-up':>10}")
+    literal_ms = {}
     for cols, rows in CLOTH_SIZES:
         world = cloth_world(cols, rows)
         port = literal_copy(world)
         elements = world.point_count + world.stick_count
         ours = ms_per_frame(world.step, frames)
-        theirs = ms_per_frame(port.frame, frames)
+        theirs = literal_ms[cols, rows] = ms_per_frame(port.frame, frames)
         print(f"{cols}x{rows:<7}{world.point_count:>8}{world.stick_count:>8}{ours:>10.3f}"
               f"{ours * 1000 / elements:>9.3f}{theirs:>10.3f}{theirs / ours:>9.2f}x")
 
     world = cloth_world(*FLOOR_CLOTH)
     frame, state = straight_line_frame(world), (world.xs, world.ys, world.old_xs, world.old_ys)
     floor = ms_per_frame(lambda: frame(*state), frames)
-    theirs = ms_per_frame(literal_copy(cloth_world(*FLOOR_CLOTH)).frame, frames)
+    theirs = literal_ms[FLOOR_CLOTH]
     print()
     print(f"The same {world.point_count}-point cloth as straight-line code over local variables, the")
     print(f"original's arithmetic and nothing else: {floor:.3f} ms/frame. The literal port takes")

@@ -12,10 +12,10 @@ def lists(world: World) -> list[list[float]]:
     return [list(world.xs), list(world.ys), list(world.old_xs), list(world.old_ys)]
 
 
-def push_free_points(world: World, vx: float) -> World:
-    for i, pinned in enumerate(world.pinned_flags()):
-        if not pinned:
-            world.old_xs[i] -= vx
+def thrown(world: World, vx: float) -> World:
+    """The world with every free point moving vx cells a frame sideways."""
+    world.params = world.params.replace(kick=abs(vx))
+    world.kick(1 if vx > 0 else -1)
     return world
 
 
@@ -32,7 +32,7 @@ def touched(world: World) -> set[str]:
     (lambda: cloth_world(10, 8), 6.0, {"left", "right"}),
 ], ids=["square-right", "square-left", "pinned-cloth"])
 def test_straight_line_frame_is_the_worlds_classic_frame_exactly(build, vx, bounds_hit):
-    world = push_free_points(build(), vx)
+    world = thrown(build(), vx)
     frame = straight_line_frame(world)
     state = lists(world)
     hit: set[str] = set()
