@@ -20,7 +20,7 @@ from pathlib import Path
 
 from physics import SCENES
 
-from .cli import Launch
+from .launch import Launch
 from .render import STYLES, render_rows
 from .tui import VerletApp
 

@@ -11,21 +11,14 @@ import argparse
 import os
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NoReturn
 
 from physics import PARAM_SPECS, SCENES, ParamSpec
 
 from . import presets
+from .launch import FRAME_RATE, Launch, UsageError
 from .render import STYLES
-
-
-FRAME_RATE = 60  # physics frames a second, each painted
-
-
-class UsageError(Exception):
-    """Bad command-line input: its message is the one line the user sees."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -121,15 +114,6 @@ def build_parser() -> argparse.ArgumentParser:
     record.add_argument("--size", type=_terminal_size, default=None, metavar="COLSxROWS",
                         help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
     return parser
-
-
-@dataclass(frozen=True)
-class Launch:
-    """What the command line asked for, validated."""
-    scene: str
-    overrides: dict[str, float | int]
-    style: str
-    world_size: tuple[int, int]
 
 
 def resolve(args: argparse.Namespace) -> Launch:

@@ -13,7 +13,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from .cli import FRAME_RATE, Launch
+from .launch import FRAME_RATE, Launch
 from .recorder import flipbook, parse_keys, record
 
 # name, scene, style, frames, keys (pressed before the given frame), every

@@ -9,7 +9,7 @@ import asyncio
 import re
 from pathlib import Path
 
-from .cli import Launch, UsageError
+from .launch import Launch, UsageError
 from .tui import VerletApp, needed_size
 from .widgets.canvas import Canvas
 from .widgets.slider import Slider

@@ -18,7 +18,7 @@ from textual.widgets import Footer, Static
 from physics import SCENES
 
 from . import presets
-from .cli import FRAME_RATE, Launch
+from .launch import FRAME_RATE, Launch
 from .commands import VerletCommands
 from .render import STYLES, render_rows
 from .session import Session

@@ -15,7 +15,7 @@ import pytest
 from textual.widgets import Label, Sparkline, Static
 
 from app import presets
-from app.cli import Launch
+from app.launch import Launch
 from app.commands import VerletCommands
 from app.render import STYLES, classic_frame
 from app.tui import VerletApp

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from app.cli import Launch, UsageError, build_parser, flag, main, resolve
+from app.cli import build_parser, flag, main, resolve
+from app.launch import Launch, UsageError
 from app.render import STYLES
 from physics import PARAM_SPECS, SCENES
 

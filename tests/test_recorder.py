@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from app.cli import UsageError, main
+from app.cli import main
+from app.launch import UsageError
 from app.recorder import KNOWN_KEYS, parse_keys
 
 ARGS = ["record", "--scene", "cloth", "--frames", "20", "--every", "5", "--keys", "3:right,10:v"]

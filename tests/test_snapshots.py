@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import pytest
 
-from app.cli import Launch
+from app.launch import Launch
 from app.render import STYLES
 from app.tui import VerletApp
 

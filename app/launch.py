@@ -1,0 +1,24 @@
+"""What a launch asks for, shared by the command line, the recorder and the app.
+
+No Textual and no argparse here: `cli` parses into a `Launch`, and `recorder`
+and `tui` take one, so every import points down (cli → recorder/tui → launch).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+FRAME_RATE = 60  # physics frames a second, each painted
+
+
+class UsageError(Exception):
+    """Bad command-line input: its message is the one line the user sees."""
+
+
+@dataclass(frozen=True)
+class Launch:
+    """What the command line asked for, validated."""
+    scene: str
+    overrides: dict[str, float | int]
+    style: str
+    world_size: tuple[int, int]
