@@ -101,7 +101,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_common(parser)
     parser.add_argument("--screenshot-dir", type=Path, default=Path("screenshots"), metavar="DIR",
                         help="where 's' saves SVG screenshots (default ./screenshots)")
-    commands = parser.add_subparsers(dest="command", metavar="{record}")
+    commands = parser.add_subparsers(dest="command", metavar="{record,sweep}")
     record = commands.add_parser("record", help="run the app headless and write SVG screenshots")
     _add_common(record, defaults=False)
     record.add_argument("--frames", type=_positive, required=True, metavar="N", help="frames to step")
@@ -113,6 +113,18 @@ def build_parser() -> argparse.ArgumentParser:
                         help="also write one animated SVG of all the frames, at real-time speed")
     record.add_argument("--size", type=_terminal_size, default=None, metavar="COLSxROWS",
                         help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
+    sweep = commands.add_parser("sweep", help="run every combination of a few parameter values headless "
+                                              "and draw them on one SVG sheet")
+    _add_common(sweep, defaults=False)
+    sweep.add_argument("--vary", action="append", default=[], required=True, metavar="NAME=V1,V2,...",
+                       help="a parameter and its values (repeatable; the first heads the rows, "
+                            "the others the columns; at most 36 combinations)")
+    sweep.add_argument("--frames", type=_positive, required=True, metavar="N", help="frames to step")
+    sweep.add_argument("--every", type=_positive, default=None, metavar="K",
+                       help="show a strip of every K-th frame (default: frame N alone)")
+    sweep.add_argument("--out", type=Path, required=True, metavar="SHEET.svg", help="the SVG sheet to write")
+    sweep.add_argument("--csv", type=Path, default=None, metavar="FILE",
+                       help="also write every combination's metrics, frame by frame")
     return parser
 
 
@@ -139,6 +151,9 @@ def main(argv: Sequence[str] | None = None) -> None:
         if args.command == "record":
             _record(args, launch)
             return
+        if args.command == "sweep":
+            _sweep(args, launch)
+            return
     except UsageError as error:
         _fail(parser, str(error))
     _run_app(launch, args.screenshot_dir)
@@ -156,6 +171,31 @@ def _record(args: argparse.Namespace, launch: Launch) -> None:
         written.append(write_flipbook(written, args.every / FRAME_RATE))
     for path in written:
         print(path)
+
+
+def _sweep(args: argparse.Namespace, launch: Launch) -> None:
+    from . import sweep
+
+    plan = sweep.Sweep(launch, tuple(sweep.parse_vary(text) for text in args.vary), args.frames, args.every)
+    targets = [(args.out, "--out")] + ([(args.csv, "--csv")] if args.csv else [])
+    for path, name in targets:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as error:
+            raise UsageError(f"argument {name}: cannot create {path.parent}: {error.strerror or error}") from None
+    results = sweep.run(plan)
+    _write(args.out, "--out", sweep.sheet_svg(plan, results))
+    print(args.out)
+    if args.csv:
+        _write(args.csv, "--csv", "\n".join(sweep.csv_lines(plan, results)) + "\n")
+        print(args.csv)
+
+
+def _write(path: Path, name: str, text: str) -> None:
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as error:
+        raise UsageError(f"argument {name}: cannot write {path}: {error.strerror or error}") from None
 
 
 def _run_app(launch: Launch, screenshot_dir: Path) -> None:

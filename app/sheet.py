@@ -68,7 +68,8 @@ def sheet(title: str, column_heads: Sequence[str], row_heads: Sequence[str],
         parts.append(_text(left + c * (cell_w + GAP), MARGIN + LINE + 12, head, TEXT, bold=True))
     for r, head in enumerate(row_heads):
         y = top + r * (cell_h + GAP)
-        parts.append(_text(MARGIN, y + LINE + canvas_h // 2 + 4, head, TEXT, bold=True))
+        if head:
+            parts.append(_text(MARGIN, y + LINE + canvas_h // 2 + 4, head, TEXT, bold=True))
         for c, strip in enumerate(cells[r]):
             x = left + c * (cell_w + GAP)
             for k, picture in enumerate(strip):
