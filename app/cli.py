@@ -25,6 +25,25 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         raise UsageError(message)
 
+    def parse_known_args(self, args=None, namespace=None):
+        args = sys.argv[1:] if args is None else list(args)
+        return super().parse_known_args(self._glue_dash_values(args), namespace)
+
+    def _glue_dash_values(self, args: list[str]) -> list[str]:
+        """`--damping -inf` as `--damping=-inf`: argparse takes a value that starts
+        with a dash ('-inf', '-40x20', '-1:right') for an unknown flag and answers
+        "expected one argument" instead of the value's own message."""
+        options = self._option_string_actions
+        glued: list[str] = []
+        for arg in args:
+            action = options.get(glued[-1]) if glued else None
+            if (action is not None and action.nargs is None and arg.startswith("-")
+                    and arg != "--" and arg not in options):
+                glued[-1] = f"{glued[-1]}={arg}"
+            else:
+                glued.append(arg)
+        return glued
+
 
 def _number_parser(spec: ParamSpec):
     def parse(text: str) -> float | int:

@@ -36,8 +36,14 @@ def parse(text: str, source: str = "<preset>") -> Preset:
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
-        raise PresetError(f"{source}: TOML syntax error: {error}") from None
+        raise PresetError(f"{source}: TOML syntax error: {_with_line(str(error), text)}") from None
     return from_mapping(data, source)
+
+
+def _with_line(message: str, text: str) -> str:
+    """tomllib says "(at end of document)" for an error on the last line: name it."""
+    last = max(len(text.splitlines()), 1)
+    return message.replace("(at end of document)", f"(at line {last}, the last line)")
 
 
 def from_mapping(data: dict[str, Any], source: str) -> Preset:

@@ -72,6 +72,32 @@ def test_timestep_not_finite(capsys, value):
     assert "0.01 to 0.50" in line
 
 
+@pytest.mark.parametrize("argv", [
+    ["--damping", "-inf"],
+    ["--gravity", "-1e9"],
+    ["--world", "-40x20"],
+    ["record", "--frames", "3", "--out", "OUT", "--keys", "-1:right"],
+], ids=["damping", "gravity", "world", "keys"])
+def test_a_value_starting_with_a_dash_gets_its_own_message(capsys, tmp_path, argv):
+    # argparse took '-inf' for a flag and answered "expected one argument".
+    argv = [str(tmp_path / "out") if arg == "OUT" else arg for arg in argv]
+    spaced = run_main_expecting_usage_error(capsys, argv)
+    glued = run_main_expecting_usage_error(capsys, argv[:-2] + [f"{argv[-2]}={argv[-1]}"])
+    assert spaced == glued
+    assert "expected one argument" not in spaced
+    assert repr(argv[-1]) in spaced
+
+
+def test_a_negative_value_in_range_is_taken():
+    args = build_parser().parse_args(["--gravity", "-5"])
+    assert args.gravity == -5.0
+
+
+def test_a_flag_after_a_flag_still_wants_its_value(capsys):
+    line = run_main_expecting_usage_error(capsys, ["--damping", "--bounce", "1"])
+    assert "--damping: expected one argument" in line
+
+
 def test_unknown_scene_lists_real_scenes(capsys):
     line = run_main_expecting_usage_error(capsys, ["--scene", "nope"])
     assert "--scene" in line

@@ -152,6 +152,16 @@ def test_syntax_error_names_the_line(tmp_path):
     assert "line 4" in str(error.value)
 
 
+@pytest.mark.parametrize("text", ['scene = "cloth"\ngravity = ', 'scene = "cloth"\ngravity', "a = [1,\n2,\n3"])
+def test_syntax_error_at_the_end_of_the_file_names_the_last_line(text):
+    # tomllib only says "(at end of document)" there.
+    with pytest.raises(PresetError) as error:
+        parse(text, "my.toml")
+    last = len(text.splitlines())
+    assert f"line {last}" in str(error.value)
+    assert "end of document" not in str(error.value)
+
+
 def test_load_names_the_file_for_every_problem(tmp_path):
     missing = tmp_path / "missing.toml"
     with pytest.raises(PresetError, match="missing.toml: no such preset file"):
