@@ -18,6 +18,7 @@ from physics import PARAM_SPECS, SCENES, ParamSpec
 
 from . import presets
 from .launch import FRAME_RATE, Launch, UsageError
+from .progress import INTERRUPTED_STATUS, LongRun
 from .render import STYLES
 
 
@@ -79,13 +80,18 @@ _world_size = _size_parser((40, 20), (400, 200))
 _terminal_size = _size_parser((10, 5), (1000, 500))
 
 
-def _positive(text: str) -> int:
+# A record of MAX_FRAMES takes a few minutes headless (about 1.2 ms a cloth
+# frame, plus 30 ms for each SVG written); more is almost surely a typo.
+MAX_FRAMES = 100_000
+
+
+def _frame_count(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
         value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a whole number of at least 1, got {text!r}")
+    if not 1 <= value <= MAX_FRAMES:
+        raise argparse.ArgumentTypeError(f"must be a whole number from 1 to {MAX_FRAMES}, got {text!r}")
     return value
 
 
@@ -123,8 +129,10 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", metavar="{record,sweep}")
     record = commands.add_parser("record", help="run the app headless and write SVG screenshots")
     _add_common(record, defaults=False)
-    record.add_argument("--frames", type=_positive, required=True, metavar="N", help="frames to step")
-    record.add_argument("--every", type=_positive, default=1, metavar="K", help="write every K-th frame (default 1)")
+    record.add_argument("--frames", type=_frame_count, required=True, metavar="N",
+                        help=f"frames to step, at most {MAX_FRAMES}")
+    record.add_argument("--every", type=_frame_count, default=1, metavar="K",
+                        help="write every K-th frame (default 1), at most --frames")
     record.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the SVGs")
     record.add_argument("--keys", default="", metavar="FRAME:KEY,...",
                         help="keys to press before given frames, e.g. '10:right,40:space'")
@@ -138,8 +146,9 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--vary", action="append", default=[], required=True, metavar="NAME=V1,V2,...",
                        help="a parameter and its values (repeatable; the first heads the rows, "
                             "the others the columns; at most 36 combinations)")
-    sweep.add_argument("--frames", type=_positive, required=True, metavar="N", help="frames to step")
-    sweep.add_argument("--every", type=_positive, default=None, metavar="K",
+    sweep.add_argument("--frames", type=_frame_count, required=True, metavar="N",
+                       help=f"frames to step, at most {MAX_FRAMES}")
+    sweep.add_argument("--every", type=_frame_count, default=None, metavar="K",
                        help="show a strip of every K-th frame (default: frame N alone)")
     sweep.add_argument("--out", type=Path, required=True, metavar="SHEET.svg", help="the SVG sheet to write")
     sweep.add_argument("--csv", type=Path, default=None, metavar="FILE",
@@ -185,7 +194,11 @@ def _record(args: argparse.Namespace, launch: Launch) -> None:
     if args.every > args.frames:
         raise UsageError(f"argument --every: must be at most --frames ({args.frames}), "
                          f"got {args.every}: nothing would be written")
-    written = record(launch, args.frames, args.every, args.out, keys, args.size)
+    written: list[Path] = []
+    with LongRun(args.frames, f"recording {launch.scene}") as run:
+        record(launch, args.frames, args.every, args.out, keys, args.size, written=written, stepped=run.advance)
+    if run.interrupted:
+        _stopped(run, written, args.out)
     if args.flipbook:
         written.append(write_flipbook(written, args.every / FRAME_RATE))
     for path in written:
@@ -215,6 +228,14 @@ def _write(path: Path, name: str, text: str) -> None:
         path.write_text(text, encoding="utf-8")
     except OSError as error:
         raise UsageError(f"argument {name}: cannot write {path}: {error.strerror or error}") from None
+
+
+def _stopped(run: LongRun, written: list[Path], out: Path) -> NoReturn:
+    for path in written:
+        print(path)
+    print(f"verlet-tui: stopped at frame {run.done} of {run.total}: "
+          f"kept the {len(written)} SVG files written so far in {out}", file=sys.stderr)
+    raise SystemExit(INTERRUPTED_STATUS)
 
 
 def _run_app(launch: Launch, screenshot_dir: Path) -> None:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import asyncio
 import re
+from collections.abc import Callable
 from pathlib import Path
 
 from .launch import Launch, UsageError
@@ -45,21 +46,32 @@ def parse_keys(text: str, frames: int) -> dict[int, list[str]]:
 
 
 def record(launch: Launch, frames: int, every: int, out: Path,
-           keys: dict[int, list[str]], size: tuple[int, int] | None = None) -> list[Path]:
-    """Write the SVGs; `size` is the terminal's, by default just what the world needs."""
+           keys: dict[int, list[str]], size: tuple[int, int] | None = None, *,
+           written: list[Path] | None = None, stepped: Callable[[], None] | None = None) -> list[Path]:
+    """Write the SVGs; `size` is the terminal's, by default just what the world needs.
+
+    The paths go into `written` as each file is made, so a caller that is
+    interrupted knows what was kept; `stepped` is called after every frame.
+    """
+    smallest = needed_size(launch.world_size)
+    if size is None:
+        size = smallest
+    elif size[0] < smallest[0] or size[1] < smallest[1]:
+        width, height = launch.world_size
+        raise UsageError(f"argument --size: must be at least {smallest[0]}x{smallest[1]} to show a "
+                         f"{width}x{height} world beside the panel, got {size[0]}x{size[1]}")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise UsageError(f"argument --out: cannot create {out}: {error.strerror or error}") from None
-    if size is None:
-        size = needed_size(launch.world_size)
-    return asyncio.run(_record(launch, frames, every, out, keys, size))
+    written = [] if written is None else written
+    asyncio.run(_record(launch, frames, every, out, keys, size, written, stepped or (lambda: None)))
+    return written
 
 
-async def _record(launch: Launch, frames: int, every: int, out: Path,
-                  keys: dict[int, list[str]], size: tuple[int, int]) -> list[Path]:
+async def _record(launch: Launch, frames: int, every: int, out: Path, keys: dict[int, list[str]],
+                  size: tuple[int, int], written: list[Path], stepped: Callable[[], None]) -> None:
     app = VerletApp(launch, screenshot_dir=out, realtime=False)
-    written = []
     async with app.run_test(headless=True, size=size) as pilot:
         for frame in range(1, frames + 1):
             for key in keys.get(frame, ()):
@@ -70,7 +82,10 @@ async def _record(launch: Launch, frames: int, every: int, out: Path,
                 path = out / f"{app.session.scene}-{app.style_name}-{frame:04d}.svg"
                 path.write_text(app.export_screenshot(), encoding="utf-8")
                 written.append(path)
-    return written
+            stepped()
+            # Lets ctrl+c (which cancels this task at its next await) stop a
+            # run that would otherwise await nothing between written frames.
+            await asyncio.sleep(0)
 
 
 def write_flipbook(paths: list[Path], seconds_per_frame: float) -> Path:

@@ -145,7 +145,7 @@ def test_record_negative_frames(capsys, tmp_path):
     line = run_main_expecting_usage_error(
         capsys, ["record", "--frames", "-5", "--out", str(tmp_path / "out")])
     assert "--frames" in line
-    assert "at least 1" in line
+    assert "from 1 to 100000" in line
     assert not (tmp_path / "out").exists()
 
 

@@ -169,3 +169,97 @@ def test_every_larger_than_frames_is_a_usage_error(tmp_path, capsys):
     assert exit_info.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--every" in err[0] and "at most --frames (3)" in err[0]
+
+
+@pytest.mark.parametrize(("world", "size", "smallest"), [
+    ([], "10x5", "80x24"), ([], "79x24", "80x24"), ([], "80x23", "80x24"),
+    (["--world", "60x30"], "80x24", "100x34"),
+])
+def test_a_size_too_small_for_the_world_exits_2_naming_the_smallest(capsys, tmp_path, world, size, smallest):
+    # It used to write SVGs that only said the terminal was too small.
+    with pytest.raises(SystemExit) as exit_info:
+        main([*world, "record", "--frames", "2", "--size", size, "--out", str(tmp_path / "out")])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and "--size" in err[0] and f"at least {smallest}" in err[0] and size in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("argv", [["--frames", "100001"], ["--frames", "99999999999"],
+                                  ["--frames", "10", "--every", "100001"]])
+def test_frames_and_every_have_a_documented_maximum(capsys, tmp_path, argv):
+    from app.cli import MAX_FRAMES
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["record", *argv, "--out", str(tmp_path / "out")])
+    assert exit_info.value.code == 2
+    assert f"from 1 to {MAX_FRAMES}" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["record", "--help"])
+    assert f"at most {MAX_FRAMES}" in " ".join(capsys.readouterr().out.split())
+
+
+def _record_process(out: Path, stderr) -> "subprocess.Popen[str]":
+    import signal
+    import subprocess
+    import sys
+
+    return subprocess.Popen(
+        [sys.executable, "-m", "app", "record", "--frames", "100000", "--every", "40", "--out", str(out)],
+        cwd=Path(__file__).parent.parent, stdout=subprocess.PIPE, stderr=stderr, stdin=subprocess.DEVNULL,
+        text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+
+
+def _wait_for(condition, timeout: float = 60.0) -> None:
+    import time
+
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.05)
+
+
+def test_ctrl_c_keeps_the_files_written_and_says_how_many(tmp_path):
+    import signal
+    import subprocess
+    import time
+
+    out = tmp_path / "out"
+    started = time.monotonic()
+    process = _record_process(out, subprocess.PIPE)
+    # Past the one second after which a terminal would show the bar.
+    _wait_for(lambda: len(list(out.glob("*.svg"))) >= 3 and time.monotonic() - started > 1.5)
+    process.send_signal(signal.SIGINT)
+    printed, err = process.communicate(timeout=60)
+    assert process.returncode == 130
+    kept = sorted(out.glob("*.svg"))
+    assert kept and sorted(Path(line) for line in printed.split()) == kept
+    # One line and no bar: stderr is not a terminal here.
+    assert "Traceback" not in err
+    lines = err.splitlines()
+    assert len(lines) == 1, err
+    assert f"kept the {len(kept)} SVG files written so far in {out}" in lines[0]
+    assert "stopped at frame " in lines[0] and " of 100000" in lines[0]
+
+
+def test_a_long_record_shows_progress_on_a_terminal(tmp_path):
+    import os
+    import pty
+    import signal
+
+    leader, follower = pty.openpty()
+    out = tmp_path / "out"
+    process = _record_process(out, follower)
+    os.close(follower)
+    seen = b""
+
+    def read_some() -> bool:
+        nonlocal seen
+        seen += os.read(leader, 65536)
+        return b"ctrl+c stops" in seen
+
+    _wait_for(read_some)
+    process.send_signal(signal.SIGINT)
+    process.communicate(timeout=60)
+    os.close(leader)
+    assert b"recording square" in seen
