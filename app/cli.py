@@ -215,7 +215,12 @@ def _sweep(args: argparse.Namespace, launch: Launch) -> None:
             path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as error:
             raise UsageError(f"argument {name}: cannot create {path.parent}: {error.strerror or error}") from None
-    results = sweep.run(plan)
+    combinations = len(plan.combinations())
+    with LongRun(combinations * plan.frames, f"sweeping {combinations} combinations") as run:
+        results = sweep.run(plan, stepped=run.advance)
+    if run.interrupted:
+        print(f"verlet-tui: stopped at {run.done} of {run.total} frames: no sheet written", file=sys.stderr)
+        raise SystemExit(INTERRUPTED_STATUS)
     _write(args.out, "--out", sweep.sheet_svg(plan, results))
     print(args.out)
     if args.csv:

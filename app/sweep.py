@@ -15,6 +15,7 @@ import math
 import multiprocessing
 import os
 import signal
+import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
@@ -26,6 +27,7 @@ from .session import Session
 from .sheet import Picture, sheet
 
 MAX_COMBINATIONS = 36
+PROGRESS_PERIOD = 0.1  # seconds between looks at the workers' progress
 
 
 @dataclass(frozen=True)
@@ -113,7 +115,9 @@ class Result:
     metrics: tuple[tuple[int, float, float, int], ...]
 
 
-def run_one(sweep: Sweep, changes: dict[str, float | int]) -> Result:
+def run_one(sweep: Sweep, changes: dict[str, float | int],
+            stepped: Callable[[int], None] = lambda count: None) -> Result:
+    """One combination, stepped frame by frame; `stepped(1)` after each frame."""
     launch = sweep.launch
     session = Session(launch.scene, {**launch.overrides, **changes}, launch.world_size)
     shown = set(sweep.shown())
@@ -124,44 +128,51 @@ def run_one(sweep: Sweep, changes: dict[str, float | int]) -> Result:
         metrics.append((frame, measured.energy, measured.max_strain, measured.broken))
         if frame in shown:
             pictures.append((frame, render_rows(session.world, launch.style)))
+        stepped(1)
     return Result(tuple(pictures), tuple(metrics))
 
 
-def _run_indexed(job: tuple[Sweep, int, dict[str, float | int]]) -> tuple[int, Result]:
-    sweep, index, changes = job
-    return index, run_one(sweep, changes)
+# In a worker process: the count of frames stepped, shared with the parent.
+_frames_stepped = None
 
 
-def _ignore_interrupts() -> None:
+def _start_worker(counter) -> None:
+    global _frames_stepped
+    _frames_stepped = counter
     # ctrl+c reaches every process of the terminal's group: the parent alone
     # handles it (and ends the workers), so no worker prints a traceback.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+def _count_in_worker(count: int) -> None:
+    with _frames_stepped.get_lock():
+        _frames_stepped.value += count
+
+
 def run(sweep: Sweep, workers: int | None = None,
-        done: Callable[[], None] = lambda: None) -> list[Result]:
-    """Every combination's result, in `combinations()` order; `done()` after each.
+        stepped: Callable[[int], None] = lambda count: None) -> list[Result]:
+    """Every combination's result, in `combinations()` order; `stepped(count)`
+    as frames are stepped (all combinations: `frames` each).
 
     `workers` processes (default: one a core); 1 runs them here, one after
     another. The results are the same either way.
     """
-    jobs = [(sweep, index, changes) for index, changes in enumerate(sweep.combinations())]
-    workers = min(workers or os.cpu_count() or 1, len(jobs))
-    results: list[Result | None] = [None] * len(jobs)
+    combinations = sweep.combinations()
+    workers = min(workers or os.cpu_count() or 1, len(combinations))
     if workers == 1:
-        for index, result in map(_run_indexed, jobs):
-            results[index] = result
-            done()
-        return results
-    pool = multiprocessing.Pool(workers, initializer=_ignore_interrupts)
-    try:
-        for index, result in pool.imap_unordered(_run_indexed, jobs):
-            results[index] = result
-            done()
-        pool.close()
-    finally:
-        pool.terminate()  # at once on ctrl+c; a no-op after close() and the last result
-        pool.join()
+        return [run_one(sweep, changes, stepped) for changes in combinations]
+    counter = multiprocessing.Value("q", 0)
+    reported = 0
+    # Leaving the block terminates the workers: at once on ctrl+c.
+    with multiprocessing.Pool(workers, initializer=_start_worker, initargs=(counter,)) as pool:
+        jobs = [pool.apply_async(run_one, (sweep, changes, _count_in_worker)) for changes in combinations]
+        while not all(job.ready() for job in jobs):
+            time.sleep(PROGRESS_PERIOD)
+            total = counter.value
+            stepped(total - reported)
+            reported = total
+        results = [job.get() for job in jobs]
+    stepped(counter.value - reported)
     return results
 
 

@@ -219,3 +219,28 @@ def test_sweep_needs_a_vary(tmp_path, capsys):
         main(["sweep", "--frames", "5", "--out", str(tmp_path / "s.svg")])
     assert exit_info.value.code == 2
     assert "--vary" in capsys.readouterr().err
+
+
+# -- progress and ctrl+c -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_progress_counts_every_frame_of_every_combination(workers):
+    plan = Sweep(launch("rope"), (Vary("damping", (0.9, 0.95, 0.99)),), 30)
+    counts = []
+    run(plan, workers=workers, stepped=counts.append)
+    assert sum(counts) == 3 * 30
+
+
+def test_an_interrupt_ends_the_workers_at_once():
+    import multiprocessing
+
+    plan = Sweep(launch("cloth"), (Vary("damping", (0.9, 0.95, 0.99)),), 100_000)
+
+    def interrupt(count):
+        if count:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run(plan, workers=2, stepped=interrupt)
+    assert multiprocessing.active_children() == []
