@@ -44,18 +44,16 @@ class Session:
     def update(self, changes: dict[str, Any]) -> Params:
         """Apply the user's parameter choices, all or none (ValueError names the bad one).
 
-        A choice equal to the scene's own value is no choice: it is dropped,
-        so it does not follow the user into the next scene.
+        A value the user set is their choice even when it equals the scene's
+        own: it follows them into the next scene until `reset_param` (the
+        `d` key) hands it back to the scene.
         """
         unknown = set(changes) - set(SPECS_BY_NAME)
         if unknown:
             raise ValueError(f"unknown parameter {min(unknown)!r}; choose from {', '.join(SPECS_BY_NAME)}")
-        defaults = self.defaults
-        params = defaults.replace(**{**self.overrides, **changes})
-        self.overrides = {
-            spec.name: getattr(params, spec.name) for spec in PARAM_SPECS
-            if getattr(params, spec.name) != getattr(defaults, spec.name)
-        }
+        params = self.defaults.replace(**{**self.overrides, **changes})
+        self.overrides = {spec.name: getattr(params, spec.name) for spec in PARAM_SPECS
+                          if spec.name in self.overrides or spec.name in changes}
         self._apply(params)
         return params
 

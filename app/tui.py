@@ -156,7 +156,7 @@ class VerletApp(App):
         self.query_one(ParamPanel).border_subtitle = f"{self.session.scene} · {self.style_name}"
 
     def _sync_panel(self) -> None:
-        self.query_one(ParamPanel).show(self.session.params, self.session.defaults)
+        self.query_one(ParamPanel).show(self.session.params, self.session.defaults, self.session.overrides)
 
     # -- actions ----------------------------------------------------------------
 
@@ -271,6 +271,11 @@ class VerletApp(App):
     @on(ParamRow.Changed)
     def _param_changed(self, event: ParamRow.Changed) -> None:
         self.session.set_param(event.name, event.value)
+
+    @on(ParamRow.Reset)
+    def _param_reset(self, event: ParamRow.Reset) -> None:
+        self.session.reset_param(event.name)
+        self._sync_panel()
 
     @on(Canvas.Pressed)
     def _canvas_pressed(self, event: Canvas.Pressed) -> None:

@@ -345,6 +345,45 @@ async def test_d_resets_focused_slider_to_scene_default():
         assert app.session.params.gravity == 100.0
 
 
+async def test_preset_values_follow_into_the_next_scene_even_equal_to_its_own():
+    # Issue 8: an exported bridge preset, then `3`: the cloth used to come up
+    # with iterations 10, substeps 1 and tear 0.90.
+    app = make_app("bridge", {"iterations": 5, "substeps": 10, "tear": 0.0})
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("3")
+        params = app.session.params
+        assert (params.iterations, params.substeps, params.tear) == (5, 10, 0.0)
+        for name in ("iterations", "substeps", "tear"):
+            assert app.query_one(f"#row-{name}", ParamRow).has_class("-modified")
+        assert slider(app, "iterations").value == 5
+
+
+async def test_a_slider_moved_back_to_the_scene_value_stays_the_users_until_d():
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "tear")
+        await pilot.press("right", "left")
+        assert app.session.overrides == {"tear": 0.9}
+        assert app.query_one("#row-tear", ParamRow).has_class("-modified")
+        await pilot.press("d")
+        assert app.session.overrides == {}
+        assert not app.query_one("#row-tear", ParamRow).has_class("-modified")
+        await pilot.press("escape", "1")
+        assert app.session.params.tear == 0.0  # handed back: the square's own
+
+
+async def test_tooltips_name_the_scene_default_that_d_goes_back_to():
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        assert "scene default 10" in str(slider(app, "iterations").tooltip)
+        assert "scene default 0.90" in str(slider(app, "tear").tooltip)
+        await pilot.press("1")
+        assert "scene default 5" in str(slider(app, "iterations").tooltip)
+        await focus_slider(app, pilot, "iterations")
+        await pilot.press("right", "d")
+        assert app.session.params.iterations == 5
+
+
 async def test_shift_d_resets_every_parameter():
     app = make_app("wheel")
     async with app.run_test(size=SIZE) as pilot:

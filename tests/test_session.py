@@ -62,28 +62,37 @@ def test_user_override_survives_scene_switch():
     assert session.world.params == session.params
 
 
-def test_choice_equal_to_scene_value_is_dropped():
+def test_a_choice_equal_to_the_scene_value_is_still_the_users():
+    # Issue 8: it used to be dropped, so it did not follow into the next scene.
     session = Session("cloth")
     session.set_param("tear", 0.9)  # what the cloth recommends anyway
-    assert "tear" not in session.overrides
+    assert session.overrides == {"tear": 0.9}
     session.switch_scene("square")
-    assert session.params.tear == 0.0  # it did not follow into the next scene
+    assert session.params.tear == 0.9  # it followed
     session.set_param("gravity", 20.0)  # the default
-    assert session.overrides == {}
+    assert session.overrides == {"tear": 0.9, "gravity": 20.0}
 
 
-def test_choosing_the_scene_value_after_a_change_drops_the_override():
+def test_choosing_the_scene_value_after_a_change_keeps_it_as_the_users():
     session = Session("wheel")
     session.set_param("bounce", 1.5)
-    assert session.overrides == {"bounce": 1.5}
     session.set_param("bounce", 0.9)
-    assert session.overrides == {}
+    assert session.overrides == {"bounce": 0.9}
     assert session.params == SCENES["wheel"].params()
+    session.switch_scene("cloth")
+    assert session.params.bounce == 0.9
 
 
-def test_overrides_given_at_start_equal_to_scene_value_are_dropped():
+def test_an_exported_bridge_preset_follows_into_the_cloth():
+    # The issue's own example: iterations 5, substeps 10, tear 0 from a preset.
+    session = Session("bridge", {"iterations": 5, "substeps": 10, "tear": 0.0})
+    session.switch_scene("cloth")
+    assert (session.params.iterations, session.params.substeps, session.params.tear) == (5, 10, 0.0)
+
+
+def test_overrides_given_at_start_are_kept_even_when_equal_to_the_scene_value():
     session = Session("rope", {"iterations": 20, "gravity": 3.0})
-    assert session.overrides == {"gravity": 3.0}
+    assert session.overrides == {"iterations": 20, "gravity": 3.0}
 
 
 def test_reset_param_goes_back_to_scene_value():

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
 from textual.widgets import Static
@@ -31,7 +33,8 @@ class ParamPanel(VerticalScroll, can_focus=False):
             yield ParamRow(spec, getattr(self._params, spec.name))
         yield Static(KEYS_HELP, id="keys-help")
 
-    def show(self, params: Params, defaults: Params) -> None:
+    def show(self, params: Params, defaults: Params, mine: Collection[str]) -> None:
+        """The values in force, the scene's defaults, and the names the user set."""
         for row in self.query(ParamRow):
             name = row.spec.name
-            row.show_value(getattr(params, name), getattr(defaults, name))
+            row.show_value(getattr(params, name), getattr(defaults, name), name in mine)

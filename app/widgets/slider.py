@@ -83,6 +83,18 @@ class Slider(Widget, can_focus=True):
             """Alias for self.slider."""
             return self.slider
 
+    class Reset(Message):
+        """Posted when the user asks for the default back (`d`), instead of a
+        Changed: the owner may hand the value back to whoever set the default."""
+
+        def __init__(self, slider: Slider) -> None:
+            super().__init__()
+            self.slider = slider
+
+        @property
+        def control(self) -> Slider:
+            return self.slider
+
     def __init__(
         self,
         minimum: float,
@@ -152,7 +164,11 @@ class Slider(Widget, can_focus=True):
         self._user_set(self.maximum)
 
     def action_reset(self) -> None:
-        self._user_set(self.default)
+        if self.disabled:
+            return
+        with self.prevent(self.Changed):
+            self.value = self.default
+        self.post_message(self.Reset(self))
 
     def _set_from_mouse(self, event: events.MouseEvent) -> None:
         # Positions, not deltas: the capture offset also works outside the widget.
