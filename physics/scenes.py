@@ -3,6 +3,9 @@
 A scene may recommend a few parameters (`Scene.overrides`: the cloth tears,
 the wheel is soft); they are applied on top of the defaults when no params are
 given, and an app switching scenes applies them on top of the user's tuning.
+Only the square keeps the original's floor bounce of 1.25, which pops a body
+higher at every landing: elsewhere a torn-off piece would gain energy for
+ever, so every other scene bounces at most 1.
 """
 
 from __future__ import annotations
@@ -150,11 +153,11 @@ SCENES: dict[str, Scene] = {
     for scene in (
         Scene("square", "The original: a braced square falling, bouncing, kicked", layout_square),
         Scene("rope", "A chain pinned at one end, swinging", layout_rope,
-              {"classic_bounce": 0, "iterations": 20}),
+              {"classic_bounce": 0, "bounce": 0.5, "iterations": 20}),
         Scene("cloth", "A grid pinned along its top; drag it hard to tear it", layout_cloth,
-              {"classic_bounce": 0, "tear": 0.9, "iterations": 10}),
+              {"classic_bounce": 0, "bounce": 0.5, "tear": 0.9, "iterations": 10}),
         Scene("bridge", "A truss bridge carrying a crate; strain shows the load path", layout_bridge,
-              {"classic_bounce": 0, "iterations": 5, "substeps": 10}),
+              {"classic_bounce": 0, "bounce": 0.5, "iterations": 5, "substeps": 10}),
         Scene("wheel", "A soft tyre: XPBD compliance makes it squash and bounce", layout_wheel,
               {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.0005, "iterations": 5, "substeps": 4}),
         Scene("ragdoll", "A stick figure with free joints", layout_ragdoll,

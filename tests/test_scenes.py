@@ -239,3 +239,53 @@ def test_some_scenes_do_recommend_parameters():
     assert SCENES["cloth"].overrides.get("tear", 0) > 0
     assert SCENES["wheel"].overrides.get("compliance", 0) > 0
     assert SCENES["cloth"].params(Params(gravity=5)).gravity == 5.0
+
+
+# -- energy: bounce at most 1 where a user expects it (issue 8) ------------------------
+
+def window_peaks(world: World, frames: int, window: int = 300) -> list[float]:
+    from physics import measure
+
+    energies = []
+    for _ in range(frames):
+        world.step()
+        energies.append(measure(world).energy)
+    return [max(energies[k:k + window]) for k in range(0, frames, window)]
+
+
+def never_grows(peaks: list[float]) -> bool:
+    """Each window's highest energy at most the one before's (0.1% for the
+    estimate's own wobble)."""
+    return all(later <= earlier * 1.001 for earlier, later in zip(peaks, peaks[1:]))
+
+
+@pytest.mark.parametrize("name", [name for name in NAMES if name != "square"])
+def test_every_scene_but_the_square_bounces_at_most_one(name):
+    assert SCENES[name].params().bounce <= 1.0
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_an_untouched_scene_never_gains_energy(name):
+    world = SCENES[name]()
+    for _ in range(100):    # the square's first landings pop, as the original's do
+        world.step()
+    peaks = window_peaks(world, 2400)
+    assert never_grows(peaks), [round(p) for p in peaks]
+
+
+def test_a_torn_cloth_left_alone_never_gains_energy():
+    # It used to keep the original's bounce 1.25: every loose piece popped
+    # higher off the floor, for ever.
+    world = SCENES["cloth"]()
+    world.params = world.params.replace(tear=0.3)   # easy to tear apart ...
+    for k in range(8):
+        world.kick(1 if k % 2 else -1)
+        world.step()
+        world.kick(-1, vertical=True)
+        world.step()
+    world.params = SCENES["cloth"].params()         # ... then left alone
+    assert world.broken > 20
+    for _ in range(500):    # the pieces fall
+        world.step()
+    peaks = window_peaks(world, 3000)
+    assert never_grows(peaks), [round(p) for p in peaks]
