@@ -283,10 +283,13 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
         # DDA: at most one dot per step along the major axis, so the dots of
         # a line always touch (8-connected), end points included. Fixed point
         # (offset by one dot for the padded tables) spares two int() calls a dot.
+        # Steps truncate toward zero, so rounding never carries a sample past
+        # the far end: an end exactly on a dot boundary (the cloth's pinned
+        # top edge at y = 1, dot 4) stays on its own side of it.
         span = abs(ddx) if abs(ddx) > abs(ddy) else abs(ddy)
         steps = ceil(span) or 1
-        sx = round(ddx * one / steps)
-        sy = round(ddy * one / steps)
+        sx = int(ddx * one / steps)
+        sy = int(ddy * one / steps)
         x = int((x0 + 1.0) * one)
         y = int((y0 + 1.0) * one)
         if strain:

@@ -251,9 +251,8 @@ def test_braille_points_closer_than_blob_spacing_are_single_dots():
     assert row_text(render_rows(far, "braille")[1])[1] == braille(0x1B)
 
 
-def test_braille_diagonal_stick_dots_touch():
-    world = two_point_world((2.1, 2.1), (30.3, 17.7))
-    rows = render_rows(world, "braille")
+def lit_dots(rows) -> set[tuple[int, int]]:
+    """The (column, row) of every braille dot that is lit."""
     dots = set()
     for cy, text in enumerate(cell_chars(rows)):
         for cx, ch in enumerate(text):
@@ -262,6 +261,12 @@ def test_braille_diagonal_stick_dots_touch():
                 for k, bit in enumerate((0x01, 0x08, 0x02, 0x10, 0x04, 0x20, 0x40, 0x80)):
                     if bits & bit:
                         dots.add((cx * 2 + k % 2, cy * 4 + k // 2))
+    return dots
+
+
+def test_braille_diagonal_stick_dots_touch():
+    world = two_point_world((2.1, 2.1), (30.3, 17.7))
+    dots = lit_dots(render_rows(world, "braille"))
     x0, y0, x1, y1 = 4, 8, 60, 70                  # floor of 2x, 4y of the ends
     assert (x0, y0) in dots and (x1, y1) in dots
     # Every dot row between the ends is lit, and no row jumps more than one dot column.
@@ -272,6 +277,32 @@ def test_braille_diagonal_stick_dots_touch():
     assert all(y in rows_lit for y in line_rows)
     for y in line_rows:
         assert min(rows_lit[y + 1]) - max(rows_lit[y]) <= 1
+
+
+@pytest.mark.parametrize("style", ["braille", "strain"])
+def test_nothing_is_drawn_above_the_cloths_pinned_top_edge(style):
+    # Issue 8: rounding carried sticks ending on the top edge (y = 1, exactly
+    # a dot boundary) one dot up, into row 0: stray ⢀ ⡀ dots.
+    world = SCENES["cloth"]()
+    for _ in range(120):
+        world.step()
+        assert row_text(render_rows(world, style)[0]).strip() == "", world.frame
+
+
+coordinate = st.floats(min_value=0.0, max_value=37.9) | st.sampled_from([1.0, 2.0, 10.5, 12.25])
+
+
+@settings(max_examples=300, deadline=None)
+@given(coordinate, coordinate, coordinate, coordinate)
+def test_a_stick_lights_only_dots_between_its_ends(x0, y0, x1, y1):
+    y0, y1 = y0 / 2, y1 / 2
+    world = two_point_world((x0, y0), (x1, y1))
+    world.rest[0] = 1.0     # under BLOB_SPACING: each point is its own single dot
+    dots = lit_dots(render_rows(world, "braille"))
+    ends = [(math.floor(2 * x), math.floor(4 * y)) for x, y in ((x0, y0), (x1, y1))]
+    for x, y in dots:
+        assert min(e[0] for e in ends) <= x <= max(e[0] for e in ends)
+        assert min(e[1] for e in ends) <= y <= max(e[1] for e in ends)
 
 
 def test_pinned_and_held_points_fill_their_cell():
