@@ -28,13 +28,14 @@ Non-finite coordinates are skipped rather than drawn.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from functools import lru_cache
 
 from rich.segment import Segment
 from rich.style import Style
 
 __all__ = [
-    "STYLES", "Run", "Row",
+    "STYLES", "Run", "Row", "View", "BOX_COLOUR", "ARROW",
     "CLASSIC_DOT_COLOUR", "CLASSIC_POINT_COLOUR", "STICK_COLOUR", "POINT_COLOUR",
     "PINNED_COLOUR", "HELD_COLOUR", "STRAIN_LEVELS", "STRAIN_PALETTE", "RELAXED_STRAIN_SCALE",
     "classic_frame", "classic_rows", "braille_rows", "strain_rows", "render_rows",
@@ -51,6 +52,8 @@ STICK_COLOUR = "#8c9bb0"      # braille sticks: a soft steel grey
 POINT_COLOUR = "#f4f4f4"      # free points
 PINNED_COLOUR = "#c792ff"     # lavender: outside the strain palette
 HELD_COLOUR = "#ff5fd7"       # hot pink: the point under the mouse
+BOX_COLOUR = "#3a4252"        # the floor and walls: faint against the canvas
+ARROW = "↑"                   # on the top row, under a point above the view
 
 # Strain 0.10 (10 % stretch or squash) is full red when sticks never tear.
 RELAXED_STRAIN_SCALE = 0.10
@@ -96,6 +99,45 @@ def _level(fraction: float) -> int:
 def strain_colour(fraction: float) -> str:
     """The palette colour of `fraction` = strain / `strain_scale`, clamped to 0..1."""
     return STRAIN_PALETTE[_level(fraction)]
+
+
+# -- views: where the picture sits on the canvas -------------------------------------
+
+
+@dataclass(frozen=True)
+class View:
+    """A canvas of cols×rows cells showing the world with a world unit `scale`
+    cells across and down, the picture's top-left corner at cell (left, top).
+
+    `left` is a multiple of 1/2 and `top` of 1/4 cell: whole braille dots.
+    `box` draws the floor and walls (braille and strain styles).
+    """
+    cols: int
+    rows: int
+    scale: float = 1.0
+    left: float = 0.0
+    top: float = 0.0
+    box: bool = True
+
+    @classmethod
+    def one_to_one(cls, world, box: bool = True) -> View:
+        return cls(world.width, world.height, box=box)
+
+    @classmethod
+    def of(cls, world_size: tuple[int, int], canvas_size: tuple[int, int], style: str, fit: bool) -> View:
+        """The world on a canvas: scaled to fit it (braille and strain, when
+        `fit`), else at 1:1; centred either way. The classic style is always
+        the original's picture at 1:1."""
+        (W, H), (cols, rows) = world_size, canvas_size
+        if fit and style != "classic":
+            scale = min(cols / W, rows / H)
+            return cls(cols, rows, scale, math.floor((cols - W * scale)) / 2,
+                       math.floor((rows - H * scale) * 2) / 4)
+        return cls(cols, rows, 1.0, float((cols - W) // 2), float((rows - H) // 2))
+
+    def world_position(self, col: int, row: int) -> tuple[float, float]:
+        """The world point at the centre of a canvas cell."""
+        return (col + 0.5 - self.left) / self.scale, (row + 0.5 - self.top) / self.scale
 
 
 # -- classic ----------------------------------------------------------------------
@@ -175,15 +217,31 @@ def classic_frame(world) -> list[str]:
     return ["".join(grid[r:r + W]) for r in range(0, len(grid), W)]
 
 
-def classic_rows(world) -> list[Row]:
-    """`classic_frame` as runs: dots dark grey, `X` white (pinned lavender, held pink)."""
+def classic_rows(world, view: View | None = None) -> list[Row]:
+    """`classic_frame` as runs: dots dark grey, `X` white (pinned lavender, held
+    pink); on a larger canvas, the same picture at 1:1, centred."""
     W, H = world.width, world.height
     grid = _classic_grid(world)
     colours = [CLASSIC_DOT_COLOUR if ch == "." else None for ch in grid]
     point_colours = (CLASSIC_POINT_COLOUR, PINNED_COLOUR, HELD_COLOUR)
     for kind, x, y in _point_cells(world):
         colours[int(min(max(y, 0), H - 1)) * W + int(min(max(x, 0), W - 1))] = point_colours[kind]
-    return _runs(grid, colours, W, H)
+    if view is None or (view.cols, view.rows) == (W, H):
+        return _runs(grid, colours, W, H)
+    return _runs(*_centred(grid, colours, W, H, view.cols, view.rows), view.cols, view.rows)
+
+
+def _centred(grid: list[str], colours: list[str | None], W: int, H: int,
+             cols: int, rows: int) -> tuple[list[str], list[str | None]]:
+    """A W×H picture in the middle of a blank cols×rows one (cut if it is smaller)."""
+    chars, tints = [" "] * (cols * rows), [None] * (cols * rows)
+    left, top = (cols - W) // 2, (rows - H) // 2
+    for y in range(max(0, -top), min(H, rows - top)):
+        x0, x1 = max(0, -left), min(W, cols - left)
+        target = (y + top) * cols + left
+        chars[target + x0:target + x1] = grid[y * W + x0:y * W + x1]
+        tints[target + x0:target + x1] = colours[y * W + x0:y * W + x1]
+    return chars, tints
 
 
 _FREE, _PINNED, _HELD = 0, 1, 2
@@ -222,31 +280,39 @@ _FIX = 20
 _ONE = 1 << _FIX
 
 
-@lru_cache(maxsize=8)
-def _dot_tables(W: int, H: int) -> tuple[list[int], list[int], list[int], list[int]]:
-    """Per dot row and column, shifted by one: index k is dot k - 1.
+@lru_cache(maxsize=16)
+def _dot_tables(cols: int, rows: int, x_lo: int, x_hi: int, y_lo: int,
+                y_hi: int) -> tuple[list[int], list[int], list[int], list[int]]:
+    """Per dot row and column of a cols×rows canvas, shifted by one: index k is dot k - 1.
 
     Row tables give the cell row's first cell index and the dot's row within
     the cell (as r * 2); column tables the cell column and the dot's column.
-    The padding entries (dot -1 and dot 2W or 4H) send a sample that the clip
-    or float rounding left just off the grid to a spare cell, index >= W * H.
+    Dots outside the picture (x_lo <= x < x_hi, y_lo <= y < y_hi), including
+    the padding entries (dot -1 and dot 2·cols or 4·rows), send a sample that
+    the clip or float rounding left just off the picture to a spare cell,
+    index >= cols * rows.
     """
-    spare = W * H
-    row_base = [spare] + [(iy >> 2) * W for iy in range(4 * H)] + [spare]
-    row_sel = [0] + [(iy & 3) << 1 for iy in range(4 * H)] + [0]
-    col_cell = [spare] + [ix >> 1 for ix in range(2 * W)] + [spare]
-    col_sel = [0] + [ix & 1 for ix in range(2 * W)] + [0]
+    spare = cols * rows
+    row_base = [spare] + [(iy >> 2) * cols if y_lo <= iy < y_hi else spare for iy in range(4 * rows)] + [spare]
+    row_sel = [0] + [(iy & 3) << 1 for iy in range(4 * rows)] + [0]
+    col_cell = [spare] + [ix >> 1 if x_lo <= ix < x_hi else spare for ix in range(2 * cols)] + [spare]
+    col_sel = [0] + [ix & 1 for ix in range(2 * cols)] + [0]
     return row_base, row_sel, col_cell, col_sel
 
 
-def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
-    W, H = world.width, world.height
-    DW, DH = 2 * W, 4 * H
-    xmax, ymax = float(DW), float(DH)
-    n = W * H
+def _braille_grid(world, strain: bool, view: View) -> tuple[list[str], list[str | None]]:
+    G = view.cols
+    n = G * view.rows
+    kx, ky = 2.0 * view.scale, 4.0 * view.scale     # dots per world unit
+    ox, oy = 2.0 * view.left, 4.0 * view.top        # the picture's corner, in dots
+    x_lo, y_lo = int(ox), int(oy)
+    x_hi = min(math.ceil(ox + kx * world.width), 2 * G)
+    y_hi = min(math.ceil(oy + ky * world.height), 4 * view.rows)
+    xmin, ymin = float(x_lo), float(y_lo)
+    xmax, ymax = ox + kx * world.width, oy + ky * world.height
     bits = [0] * (2 * n + 1)    # cells n and up are spares (see _dot_tables)
     level = [-1] * (2 * n + 1)
-    row_base, row_sel, col_cell, col_sel = _dot_tables(W, H)
+    row_base, row_sel, col_cell, col_sel = _dot_tables(G, view.rows, x_lo, x_hi, y_lo, y_hi)
     xs, ys = world.xs, world.ys
     dot_bit = _DOT_BIT
     sqrt, isfinite, ceil = math.sqrt, math.isfinite, math.ceil
@@ -257,10 +323,10 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
         top = STRAIN_LEVELS - 1
     lv = 0
     for k, (a, b) in enumerate(zip(world.stick_a, world.stick_b)):
-        x0 = xs[a] * 2.0
-        y0 = ys[a] * 4.0
-        x1 = xs[b] * 2.0
-        y1 = ys[b] * 4.0
+        x0 = xs[a] * kx + ox
+        y0 = ys[a] * ky + oy
+        x1 = xs[b] * kx + ox
+        y1 = ys[b] * ky + oy
         if strain:
             r = rests[k]
             ex = xs[b] - xs[a]
@@ -270,10 +336,10 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
             lv = top if s >= top else (int(s) if s > 0.0 else 0)     # NaN -> 0
         ddx = x1 - x0
         ddy = y1 - y0
-        if not (0.0 <= x0 < xmax and 0.0 <= y0 < ymax and 0.0 <= x1 < xmax and 0.0 <= y1 < ymax):
+        if not (xmin <= x0 < xmax and ymin <= y0 < ymax and xmin <= x1 < xmax and ymin <= y1 < ymax):
             if not (isfinite(x0) and isfinite(y0) and isfinite(x1) and isfinite(y1)):
                 continue
-            span = _clip(x0, y0, ddx, ddy, 0.0, xmax, 0.0, ymax)
+            span = _clip(x0, y0, ddx, ddy, xmin, xmax, ymin, ymax)
             if span is None:
                 continue
             t0, t1 = span
@@ -315,14 +381,20 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
         colours = [palette[v] if v >= 0 else None for v in level]
     else:
         colours = [STICK_COLOUR if v else None for v in bits]
-    dmax_x, dmax_y = DW - 1, DH - 1
+    if view.box:
+        _draw_box(world, view, bits, colours)
+    dmax_x, dmax_y = x_hi - 1, y_hi - 1
     # A blob wider than the gaps between points would smother the sticks
     # (rope, cloth): there a free point is its own dot in a brighter cell.
-    blobs = min(world.rest, default=BLOB_SPACING) >= BLOB_SPACING
+    blobs = min(world.rest, default=BLOB_SPACING) * view.scale >= BLOB_SPACING
+    above: list[tuple[float, int]] = []
     for kind, x, y in _point_cells(world):
-        ix = int(min(max(x * 2.0, 0.0), dmax_x))
-        iy = int(min(max(y * 4.0, 0.0), dmax_y))
-        c = (iy >> 2) * W + (ix >> 1)
+        ix = int(min(max(x * kx + ox, xmin), dmax_x))
+        if y < 0.0:
+            above.append((y, ix >> 1))
+            continue
+        iy = int(min(max(y * ky + oy, ymin), dmax_y))
+        c = (iy >> 2) * G + (ix >> 1)
         if kind == _FREE:
             if blobs:
                 bits[c] |= _BLOB_TOP if (iy & 3) < 2 else _BLOB_BOTTOM
@@ -336,19 +408,68 @@ def _braille_grid(world, strain: bool) -> tuple[list[str], list[str | None]]:
             bits[c] = _FULL
             colours[c] = PINNED_COLOUR if kind == _PINNED else HELD_COLOUR
     braille = _BRAILLE
-    return [braille[v] for v in bits], colours
+    chars = [braille[v] for v in bits]
+    if above:
+        _draw_arrows(above, (y_lo >> 2) * G, G, chars, colours)
+    return chars, colours
 
 
-def braille_rows(world) -> list[Row]:
+def _draw_box(world, view: View, bits: list[int], colours: list[str | None]) -> None:
+    """The floor and the walls the points bounce off, one faint dot line each,
+    just outside the space the points can reach."""
+    for c, mask in _box_cells(view, world.floor, world.right):
+        bits[c] |= mask
+        if colours[c] is None:
+            colours[c] = BOX_COLOUR
+
+
+@lru_cache(maxsize=16)
+def _box_cells(view: View, floor_y: float, right_x: float) -> tuple[tuple[int, int], ...]:
+    G, R = view.cols, view.rows
+    kx, ky = 2.0 * view.scale, 4.0 * view.scale
+    ox, oy = 2.0 * view.left, 4.0 * view.top
+    top = int(oy)
+    floor = min(int(floor_y * ky + oy) + 1, 4 * R - 1)
+    left = max(int(ox) - 1, 0)
+    right = min(int(right_x * kx + ox) + 1, 2 * G - 1)
+    dots = [(left, y) for y in range(top, floor + 1)] + [(right, y) for y in range(top, floor + 1)]
+    dots += [(x, floor) for x in range(left + 1, right)]
+    cells: dict[int, int] = {}
+    for x, y in dots:
+        c = (y >> 2) * G + (x >> 1)
+        cells[c] = cells.get(c, 0) | _DOT_BIT[((y & 3) << 1) | (x & 1)]
+    return tuple(cells.items())
+
+
+def _draw_arrows(above: list[tuple[float, int]], row_start: int, G: int,
+                 chars: list[str], colours: list[str | None]) -> None:
+    """Points above the view: an arrow on its top row in each column they are
+    in, and the height of the highest, in cells above the view, beside its arrow."""
+    for _, column in above:
+        chars[row_start + column] = ARROW
+        colours[row_start + column] = POINT_COLOUR
+    y, column = min(above)
+    label = str(math.ceil(-y)) if math.isfinite(y) else "∞"
+    start = column + 1 if column + 1 + len(label) <= G else column - len(label)
+    for offset, digit in enumerate(label):
+        c = row_start + start + offset
+        if chars[c] != ARROW:
+            chars[c] = digit
+            colours[c] = POINT_COLOUR
+
+
+def braille_rows(world, view: View | None = None) -> list[Row]:
     """Sticks as braille lines in one grey, points as blobs (pinned/held: full cells)."""
-    chars, colours = _braille_grid(world, strain=False)
-    return _runs(chars, colours, world.width, world.height)
+    view = view or View.one_to_one(world)
+    chars, colours = _braille_grid(world, False, view)
+    return _runs(chars, colours, view.cols, view.rows)
 
 
-def strain_rows(world) -> list[Row]:
+def strain_rows(world, view: View | None = None) -> list[Row]:
     """The braille picture, each cell tinted by its most strained stick."""
-    chars, colours = _braille_grid(world, strain=True)
-    return _runs(chars, colours, world.width, world.height)
+    view = view or View.one_to_one(world)
+    chars, colours = _braille_grid(world, True, view)
+    return _runs(chars, colours, view.cols, view.rows)
 
 
 # -- runs and segments ------------------------------------------------------------
@@ -378,13 +499,14 @@ _RENDERERS = {"braille": braille_rows, "classic": classic_rows, "strain": strain
 STYLES: tuple[str, ...] = tuple(_RENDERERS)
 
 
-def render_rows(world, style: str = "braille") -> list[Row]:
-    """`world.height` rows of (text, colour) runs in the named style (one of STYLES)."""
+def render_rows(world, style: str = "braille", view: View | None = None) -> list[Row]:
+    """Rows of (text, colour) runs in the named style (one of STYLES): the
+    view's rows of its cols cells, by default the world's own size at 1:1."""
     try:
         renderer = _RENDERERS[style]
     except (KeyError, TypeError):
         raise ValueError(f"unknown render style {style!r}; expected one of: {', '.join(STYLES)}") from None
-    return renderer(world)
+    return renderer(world, view)
 
 
 def row_text(row: Row) -> str:

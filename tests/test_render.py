@@ -12,7 +12,7 @@ from rich.cells import cell_len
 
 from app import render
 from app.render import (
-    CLASSIC_DOT_COLOUR, CLASSIC_POINT_COLOUR, HELD_COLOUR, PINNED_COLOUR, POINT_COLOUR,
+    ARROW, BOX_COLOUR, View, CLASSIC_DOT_COLOUR, CLASSIC_POINT_COLOUR, HELD_COLOUR, PINNED_COLOUR, POINT_COLOUR,
     STICK_COLOUR, STRAIN_PALETTE, STYLES, classic_frame, render_rows, row_segments, row_text,
     strain_colour,
 )
@@ -46,6 +46,11 @@ def original_draw(world) -> list[str]:
     for px, py in points:
         screen[int(clamp(py, 0, height - 1))][int(clamp(px, 0, width - 1))] = "X"
     return ["".join(row) for row in screen]
+
+
+def bare(world, style: str):
+    """The picture at 1:1 without the floor and walls: the sticks and points alone."""
+    return render_rows(world, style, View.one_to_one(world, box=False))
 
 
 def braille(bits: int) -> str:
@@ -216,7 +221,7 @@ def test_braille_horizontal_stick_on_the_top_dot_row():
     # Dots x = 2..10 on dot row 4 (row 0 of cell row 1): both columns 0x01|0x08
     # except the last cell (dot 10 alone, left column); points are top blobs.
     world = two_point_world((1, 1), (5, 1))
-    rows = render_rows(world, "braille")
+    rows = bare(world, "braille")
     line = braille(0x01 | 0x08)
     blob = braille(0x1B)
     assert row_text(rows[1]) == " " + blob + line * 3 + blob + " " * 34
@@ -227,13 +232,13 @@ def test_braille_horizontal_stick_on_the_top_dot_row():
 
 def test_braille_horizontal_stick_mid_cell_uses_the_third_dot_row():
     world = two_point_world((1, 1.5), (5, 1.5))      # dot row 6: row 2 of the cell
-    text = row_text(render_rows(world, "braille")[1])
+    text = row_text(bare(world, "braille")[1])
     assert text == " " + braille(0xE4) + braille(0x04 | 0x20) * 3 + braille(0xE4) + " " * 34
 
 
 def test_braille_vertical_stick():
     world = two_point_world((1, 1), (1, 3))          # dot column 2, dot rows 4..12
-    column = [row_text(row)[1] for row in render_rows(world, "braille")]
+    column = [row_text(row)[1] for row in bare(world, "braille")]
     left = 0x01 | 0x02 | 0x04 | 0x40
     # Points 2 cells apart are closer than BLOB_SPACING: each is its own dot.
     assert column[1] == braille(left)
@@ -247,8 +252,8 @@ def test_braille_points_closer_than_blob_spacing_are_single_dots():
 
     near = two_point_world((1, 1), (1 + BLOB_SPACING - 0.5, 1))
     far = two_point_world((1, 1), (1 + BLOB_SPACING, 1))
-    assert row_text(render_rows(near, "braille")[1])[1] == braille(0x01 | 0x08)
-    assert row_text(render_rows(far, "braille")[1])[1] == braille(0x1B)
+    assert row_text(bare(near, "braille")[1])[1] == braille(0x01 | 0x08)
+    assert row_text(bare(far, "braille")[1])[1] == braille(0x1B)
 
 
 def lit_dots(rows) -> set[tuple[int, int]]:
@@ -266,7 +271,7 @@ def lit_dots(rows) -> set[tuple[int, int]]:
 
 def test_braille_diagonal_stick_dots_touch():
     world = two_point_world((2.1, 2.1), (30.3, 17.7))
-    dots = lit_dots(render_rows(world, "braille"))
+    dots = lit_dots(bare(world, "braille"))
     x0, y0, x1, y1 = 4, 8, 60, 70                  # floor of 2x, 4y of the ends
     assert (x0, y0) in dots and (x1, y1) in dots
     # Every dot row between the ends is lit, and no row jumps more than one dot column.
@@ -286,7 +291,7 @@ def test_nothing_is_drawn_above_the_cloths_pinned_top_edge(style):
     world = SCENES["cloth"]()
     for _ in range(120):
         world.step()
-        assert row_text(render_rows(world, style)[0]).strip() == "", world.frame
+        assert row_text(bare(world, style)[0]).strip() == "", world.frame
 
 
 coordinate = st.floats(min_value=0.0, max_value=37.9) | st.sampled_from([1.0, 2.0, 10.5, 12.25])
@@ -298,7 +303,7 @@ def test_a_stick_lights_only_dots_between_its_ends(x0, y0, x1, y1):
     y0, y1 = y0 / 2, y1 / 2
     world = two_point_world((x0, y0), (x1, y1))
     world.rest[0] = 1.0     # under BLOB_SPACING: each point is its own single dot
-    dots = lit_dots(render_rows(world, "braille"))
+    dots = lit_dots(bare(world, "braille"))
     ends = [(math.floor(2 * x), math.floor(4 * y)) for x, y in ((x0, y0), (x1, y1))]
     for x, y in dots:
         assert min(e[0] for e in ends) <= x <= max(e[0] for e in ends)
@@ -314,14 +319,14 @@ def test_pinned_and_held_points_fill_their_cell():
     world.add_stick(b, c)
     world.grab(c)
     for style in ("braille", "strain"):
-        rows = render_rows(world, style)
+        rows = bare(world, style)
         text, colours = cell_chars(rows), cell_colours(rows)
         assert text[3][3] == braille(0xFF) and colours[3][3] == PINNED_COLOUR
         assert text[9][20] == braille(0xFF) and colours[9][20] == HELD_COLOUR
         assert ord(text[3][10]) - 0x2800 & 0x1B == 0x1B     # the free point's blob
     # A free point is white in braille, but keeps its sticks' tint in strain.
-    assert cell_colours(render_rows(world, "braille"))[3][10] == POINT_COLOUR
-    assert cell_colours(render_rows(world, "strain"))[3][10] in STRAIN_PALETTE
+    assert cell_colours(bare(world, "braille"))[3][10] == POINT_COLOUR
+    assert cell_colours(bare(world, "strain"))[3][10] in STRAIN_PALETTE
 
 
 def test_points_outside_the_view_do_not_crash_and_clamp():
@@ -331,27 +336,28 @@ def test_points_outside_the_view_do_not_crash_and_clamp():
     for a in range(5):
         world.add_stick(a, (a + 1) % 5)
     for style in STYLES:
-        rows = render_rows(world, style)
+        rows = bare(world, style)
         assert len(rows) == 20
         assert all(cell_len(row_text(row)) == 40 for row in rows)
-    text = cell_chars(render_rows(world, "braille"))
+    text = cell_chars(bare(world, "braille"))
     assert text[19][0] != " "       # (-1000, 5000) clamps to the bottom-left cell
     assert text[0][39] != " "       # (1e9, -1e9) to the top-right
     assert text[0][0] != " "
     assert text[10][39] != " "
 
 
-def test_a_stick_entirely_off_screen_draws_nothing_but_its_clamped_ends():
+def test_a_stick_entirely_off_screen_draws_nothing_but_its_ends_arrow():
     world = two_point_world((-30, -30), (-10, -50))
-    rows = render_rows(world, "braille")
+    rows = bare(world, "braille")
     lit = [(r, c) for r, text in enumerate(cell_chars(rows)) for c, ch in enumerate(text) if ch != " "]
-    assert lit == [(0, 0)]
+    assert lit == [(0, 0), (0, 1), (0, 2)]
+    assert cell_chars(rows)[0][:3] == ARROW + "50"
     assert cell_colours(rows)[0][0] == POINT_COLOUR
 
 
 def test_a_stick_crossing_the_view_is_clipped_not_dropped():
     world = two_point_world((-500, 10), (500, 10))
-    text = row_text(render_rows(world, "braille")[10])
+    text = row_text(bare(world, "braille")[10])
     line = braille(0x01 | 0x08)
     assert text[1:39] == line * 38
     assert len(text) == 40
@@ -367,7 +373,7 @@ def test_non_finite_coordinates_are_skipped():
     world.xs[2] = math.nan
     world.ys[1] = math.inf
     for style in STYLES:
-        rows = render_rows(world, style)
+        rows = bare(world, style)
         assert len(rows) == 20 and all(cell_len(row_text(row)) == 40 for row in rows)
     assert len(classic_frame(world)) == 20
 
@@ -389,7 +395,7 @@ def test_every_style_returns_height_rows_of_width_cells(style, size):
             if frame % 10 == 0:
                 world.kick(1)
             world.step()
-        rows = render_rows(world, style)
+        rows = bare(world, style)
         assert len(rows) == height
         for row in rows:
             assert sum(len(text) for text, _ in row) == width
@@ -410,8 +416,8 @@ def test_strain_draws_the_braille_picture():
         if frame % 5 == 0:
             world.kick(1)
         world.step()
-    assert cell_chars(render_rows(world, "strain")) == cell_chars(render_rows(world, "braille"))
-    assert cell_colours(render_rows(world, "strain")) != cell_colours(render_rows(world, "braille"))
+    assert cell_chars(bare(world, "strain")) == cell_chars(bare(world, "braille"))
+    assert cell_colours(bare(world, "strain")) != cell_colours(bare(world, "braille"))
 
 
 def test_styles_and_unknown_style():
@@ -446,7 +452,7 @@ def rgb(colour: str) -> tuple[int, int, int]:
 
 def line_colours(world, row: int) -> set[str | None]:
     """Colours of the cells of `row` between the stick's two end cells."""
-    colours = cell_colours(render_rows(world, "strain"))[row]
+    colours = cell_colours(bare(world, "strain"))[row]
     ends = sorted(int(x) for x in world.xs[:2])
     return set(colours[ends[0] + 1:ends[1]])
 
@@ -505,7 +511,7 @@ def test_a_cell_takes_the_colour_of_its_most_strained_stick():
     world.add_stick(c, d)                       # vertical, crossing the other at (16, 5)
     world.add_stick(a, b)                       # relaxed, horizontal, drawn last
     world.ys[d] = 2 + 7 * 1.9                   # strain 0.9 of 1.0
-    colours = cell_colours(render_rows(world, "strain"))
+    colours = cell_colours(bare(world, "strain"))
     assert colours[5][10] == STRAIN_PALETTE[0]
     assert colours[5][16] == strain_colour(0.9)
     assert colours[7][16] == strain_colour(0.9)
@@ -522,3 +528,115 @@ def test_pinned_points_are_distinct_from_every_strain_colour():
 def test_module_has_no_textual_dependency():
     source = open(render.__file__, encoding="utf-8").read()
     assert "textual" not in source.replace("textual.strip.Strip", "")
+
+
+# -- the box and points above the view (issue 8) --------------------------------------
+
+
+def test_the_floor_and_walls_are_faint_dot_lines_just_outside_where_points_reach():
+    world = World(40, 20)
+    rows = render_rows(world, "braille")
+    floor, right = 4 * 18 + 1, 2 * 38 + 1            # a dot below the floor, right of the right wall
+    expected = ({(0, y) for y in range(floor + 1)} | {(right, y) for y in range(floor + 1)}
+                | {(x, floor) for x in range(right + 1)})
+    assert lit_dots(rows) == expected
+    assert {c for row in cell_colours(rows) for c in row} == {BOX_COLOUR, None}
+
+
+def test_a_point_on_the_floor_is_drawn_over_the_box():
+    world = World(40, 20)
+    world.add_point(10.2, 18.0)
+    colours = cell_colours(render_rows(world, "braille"))
+    assert colours[18][10] == POINT_COLOUR
+
+
+@pytest.mark.parametrize("style", ["braille", "strain"])
+def test_a_point_above_the_view_is_an_arrow_with_its_height(style):
+    world = two_point_world((10.2, -7.3), (12.7, -30.2))
+    world.add_point(30.0, 5.0)
+    top = row_text(render_rows(world, style)[0])
+    assert top[10] == ARROW and top[12] == ARROW
+    assert top[13:15] == "31"                      # the highest: 30.2 cells above the view
+    assert top.count(ARROW) == 2
+    # Not stuck on row 0 as blobs any more: only the arrows and the label there.
+    assert set(top) - {" ", ARROW, "3", "1"} <= {braille(0x01 | 0x02 | 0x04 | 0x40), braille(0x08 | 0x10 | 0x20 | 0x80)}
+
+
+def test_a_point_infinitely_far_up_is_labelled_without_a_crash():
+    world = World(40, 20)
+    world.add_point(5.0, -math.inf)
+    assert row_text(bare(world, "braille")[0])[5:7] == ARROW + "∞"
+
+
+def test_the_height_label_stays_on_the_canvas_at_the_right_edge():
+    world = World(40, 20)
+    world.add_point(39.5, -120.0)
+    top = row_text(render_rows(world, "braille", View.one_to_one(world, box=False))[0])
+    assert top.rstrip().endswith("120" + ARROW) and len(top) == 40
+
+
+# -- zoom to fit (issue 8) ---------------------------------------------------------------
+
+
+def test_fit_scales_uniformly_and_centres():
+    view = View.of((40, 20), (60, 26), "braille", fit=True)
+    assert view.scale == pytest.approx(1.3)
+    assert (view.left, view.top) == (4.0, 0.0)
+    view = View.of((40, 20), (100, 30), "strain", fit=True)
+    assert view.scale == 1.5 and (view.left, view.top) == (20.0, 0.0)
+    view = View.of((40, 20), (80, 46), "braille", fit=True)
+    assert view.scale == 2.0 and (view.left, view.top) == (0.0, 3.0)
+
+
+def test_one_to_one_and_classic_are_centred_at_scale_one():
+    for style, fit in (("braille", False), ("classic", True), ("classic", False)):
+        view = View.of((40, 20), (61, 27), style, fit)
+        assert (view.scale, view.left, view.top) == (1.0, 10.0, 3.0)
+
+
+def test_a_view_maps_cells_back_to_world_positions():
+    view = View.of((40, 20), (80, 40), "braille", fit=True)
+    assert view.world_position(0, 0) == (0.25, 0.25)
+    assert view.world_position(79, 39) == (39.75, 19.75)
+    assert View(40, 20).world_position(3, 4) == (3.5, 4.5)
+
+
+def test_the_zoomed_picture_has_the_same_points_scaled():
+    world = SCENES["cloth"]()
+    for _ in range(40):
+        world.step()
+    for scale, canvas in ((1.0, (40, 20)), (2.0, (80, 40)), (1.5, (60, 30)), (1.3, (60, 26))):
+        view = View.of((40, 20), canvas, "braille", fit=True)
+        assert view.scale == pytest.approx(scale)
+        rows = render_rows(world, "braille", view)
+        assert len(rows) == canvas[1] and all(len(row_text(r)) == canvas[0] for r in rows)
+        colours = cell_colours(rows)
+        for x, y, pinned in zip(world.xs, world.ys, world.pinned_flags()):
+            col = int((x * 2 * view.scale + 2 * view.left)) >> 1
+            row = int((y * 4 * view.scale + 4 * view.top)) >> 2
+            assert colours[row][col] == (PINNED_COLOUR if pinned else POINT_COLOUR), (scale, x, y)
+
+
+@pytest.mark.parametrize("scale", [1.0, 1.3, 2.0, 3.0])
+def test_zoomed_lines_stay_one_dot_thick(scale):
+    world = two_point_world((3.0, 5.1), (33.0, 5.1))
+    world.rest[0] = 0.5                                  # single-dot points, even at scale 3
+    cols, rows = int(40 * scale), int(20 * scale)
+    view = View(cols, rows, scale, box=False)
+    dots = lit_dots(render_rows(world, "braille", view))
+    assert len({y for _, y in dots}) == 1                # one dot row
+    xs = sorted(x for x, _ in dots)
+    assert xs == list(range(xs[0], xs[-1] + 1))          # unbroken
+    assert xs[0] == int(3.0 * 2 * scale) and xs[-1] == int(33.0 * 2 * scale)
+
+
+def test_classic_on_a_larger_canvas_is_the_original_picture_centred():
+    world = SCENES["square"]()
+    for _ in range(10):
+        world.step()
+    view = View.of((40, 20), (60, 26), "classic", fit=True)
+    text = cell_chars(render_rows(world, "classic", view))
+    assert len(text) == 26 and all(len(line) == 60 for line in text)
+    assert [line[10:50] for line in text[3:23]] == classic_frame(world)
+    assert "".join(text[:3] + text[23:]).strip() == ""
+    assert all((line[:10] + line[50:]).strip() == "" for line in text)
