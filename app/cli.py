@@ -17,9 +17,11 @@ from typing import Any, NoReturn
 from physics import PARAM_SPECS, SCENES, ParamSpec
 
 from . import presets
+from .export import FORMATS, ExportError, export
 from .launch import FRAME_RATE, Launch, UsageError
 from .progress import INTERRUPTED_STATUS, LongRun
 from .render import STYLES
+from .session import Session
 
 
 class _Parser(argparse.ArgumentParser):
@@ -99,17 +101,19 @@ def flag(spec: ParamSpec) -> str:
     return "--" + spec.name.replace("_", "-")
 
 
-def _add_common(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
-    """The options of both the app and `record`. The subcommand's copies get no
-    defaults, or they would overwrite what was given before `record`."""
+def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: bool = True) -> None:
+    """The options of the app and its subcommands. The subcommands' copies get no
+    defaults, or they would overwrite what was given before `record`. `export`
+    draws nothing, so it takes no --style."""
 
     def default(value: Any) -> Any:
         return value if defaults else argparse.SUPPRESS
 
     parser.add_argument("--scene", choices=list(SCENES), default=default(None),
                         help="scene to start with: " + ", ".join(f"{n} ({s.description})" for n, s in SCENES.items()))
-    parser.add_argument("--style", choices=STYLES, default=default(STYLES[0]),
-                        help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
+    if style:
+        parser.add_argument("--style", choices=STYLES, default=default(STYLES[0]),
+                            help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
     parser.add_argument("--world", type=_world_size, default=default((40, 20)), metavar="WxH",
                         help="world size in cells, 40x20 (the original's view, the default) or larger")
     parser.add_argument("--params", type=Path, default=default(None), metavar="FILE.toml",
@@ -126,7 +130,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_common(parser)
     parser.add_argument("--screenshot-dir", type=Path, default=Path("screenshots"), metavar="DIR",
                         help="where 's' saves SVG screenshots (default ./screenshots)")
-    commands = parser.add_subparsers(dest="command", metavar="{record,sweep}")
+    commands = parser.add_subparsers(dest="command", metavar="{record,sweep,export}")
     record = commands.add_parser("record", help="run the app headless and write SVG screenshots")
     _add_common(record, defaults=False)
     record.add_argument("--frames", type=_frame_count, required=True, metavar="N",
@@ -153,6 +157,12 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--out", type=Path, required=True, metavar="SHEET.svg", help="the SVG sheet to write")
     sweep.add_argument("--csv", type=Path, default=None, metavar="FILE",
                        help="also write every combination's metrics, frame by frame")
+    export = commands.add_parser("export", help="write the scene with these parameters as a standalone program")
+    _add_common(export, defaults=False, style=False)
+    export.add_argument("--format", required=True, choices=list(FORMATS),
+                        help="the program's language: " + ", ".join(FORMATS))
+    export.add_argument("--out", type=Path, default=None, metavar="FILE",
+                        help="file to write (default: standard output)")
     return parser
 
 
@@ -181,6 +191,9 @@ def main(argv: Sequence[str] | None = None) -> None:
             return
         if args.command == "sweep":
             _sweep(args, launch)
+            return
+        if args.command == "export":
+            _export(args, launch)
             return
     except UsageError as error:
         _fail(parser, str(error))
@@ -241,6 +254,19 @@ def _stopped(run: LongRun, written: list[Path], out: Path) -> NoReturn:
     print(f"verlet-tui: stopped at frame {run.done} of {run.total}: "
           f"kept the {len(written)} SVG files written so far in {out}", file=sys.stderr)
     raise SystemExit(INTERRUPTED_STATUS)
+
+
+def _export(args: argparse.Namespace, launch: Launch) -> None:
+    params = Session(launch.scene, launch.overrides, launch.world_size).params
+    try:
+        program = export(launch.scene, params, args.format, launch.world_size)
+    except ExportError as error:
+        raise UsageError(f"export: {error}") from None
+    if args.out is None:
+        sys.stdout.write(program)
+        return
+    _write(args.out, "--out", program)
+    print(args.out)
 
 
 def _run_app(launch: Launch, screenshot_dir: Path) -> None:

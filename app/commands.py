@@ -10,6 +10,7 @@ from textual.command import DiscoveryHit, Hit, Hits, Provider
 
 from physics import SCENES
 
+from .export import FORMATS
 from .render import STYLES
 
 
@@ -24,6 +25,9 @@ class VerletCommands(Provider):
         for style in STYLES:
             yield f"Style: {style}", partial(setattr, app, "style_name", style), f"Draw the world in {style} style"
         yield "Export parameters", app.action_export_params, "Write the current parameters to a TOML preset"
+        for key, language in FORMATS.items():
+            yield (f"Export as {language.LABEL} program", partial(app.export_program, key),
+                   f"Write the scene with these parameters as a standalone {language.LABEL} program")
         for path in sorted(Path.cwd().glob("*.toml")):
             if path.name != "pyproject.toml":
                 yield f"Load preset: {path.name}", partial(app.load_preset, path), str(path)

@@ -17,12 +17,13 @@ from textual.widgets import Footer, Static
 
 from physics import SCENES
 
-from . import presets
+from . import export, presets
 from .launch import FRAME_RATE, Launch
 from .commands import VerletCommands
 from .render import STYLES, render_rows
 from .session import Session
 from .widgets.canvas import Canvas
+from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
 from .widgets.readout import Readout
@@ -52,7 +53,7 @@ class VerletApp(App):
         Binding("r", "restart", "reset"),
         Binding("v", "cycle_style", "style"),
         Binding("s", "screenshot", "svg"),
-        Binding("e", "export_params", "export", show=False),
+        Binding("e", "export", "export", show=False),
         Binding("D", "reset_all", "defaults", show=False),
         Binding("escape", "focus_canvas", "canvas", show=False),
         Binding("q", "quit", "quit"),
@@ -240,6 +241,35 @@ class VerletApp(App):
                         title="Export failed", severity="error")
             return
         self.notify(str(path), title="Parameters exported")
+
+    def action_export(self) -> None:
+        """Ask how: a TOML preset, or a program in one of the export formats."""
+        choices = {"toml": "TOML preset", **{key: module.LABEL for key, module in export.FORMATS.items()}}
+        self.push_screen(ExportChooser(choices), self._export_as)
+
+    def _export_as(self, fmt: str | None) -> None:
+        if fmt == "toml":
+            self.action_export_params()
+        elif fmt is not None:
+            self.export_program(fmt)
+
+    def export_program(self, fmt: str) -> None:
+        """The scene with the parameters in force, as a standalone program in cwd."""
+        session = self.session
+        language = export.FORMATS[fmt]
+        path = self._stamped_path(Path.cwd(), language.SUFFIX)
+        try:
+            path.write_text(export.export(session.scene, session.params, fmt, session.world_size),
+                            encoding="utf-8")
+        except export.ExportError as error:
+            self.notify(str(error), title="Export refused", severity="error")
+            return
+        except OSError as error:
+            self.notify(f"Could not write {path}: {error.strerror or error}",
+                        title="Export failed", severity="error")
+            return
+        run = language.RUN.format(path=path.name, exe=path.with_suffix(".exe").name)
+        self.notify(f"{path}\nRun it: {run}", title=f"{language.LABEL} program exported")
 
     def load_preset(self, path: Path) -> None:
         """Apply a preset file, all or nothing: a bad one changes nothing."""

@@ -608,7 +608,7 @@ async def test_e_exports_params_that_load_back_identically(tmp_path, monkeypatch
         await pilot.press("right", "right", "right")  # 0.19: not exactly representable sums
         await focus_slider(app, pilot, "compliance")
         await pilot.press("right", "right", "right")
-        await pilot.press("escape", "e")
+        await pilot.press("escape", "e", "enter")  # the chooser's first entry: TOML preset
         files = list(tmp_path.glob("*.toml"))
         assert len(files) == 1
         assert "cloth" in files[0].name

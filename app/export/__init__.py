@@ -1,0 +1,136 @@
+"""Tuned constants handed off as code: one standalone program a language.
+
+`export(scene, params, fmt)` builds the scene's world with the parameters,
+reads from it everything a program needs (points, pins, sticks with their rest
+lengths, the constants) and fills that language's template. The programs step
+exactly as `World.step` does, operation for operation, so `--print N` gives
+the same doubles bit for bit.
+
+What the templates cannot express is refused, not approximated: a parameter
+away from its neutral default that is not in `SUPPORTED_PARAMS`, or any world
+state the exporter does not know (a feature added to `World` later, such as
+obstacles), names itself in an `ExportError`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import ModuleType
+
+from physics import PARAM_SPECS, SCENES, Params, ParamSpec, World
+
+from . import csharp, javascript, python
+
+
+class ExportError(ValueError):
+    """A scene or parameter the exporter cannot express; the message names it."""
+
+
+FORMATS: dict[str, ModuleType] = {"python": python, "javascript": javascript, "csharp": csharp}
+
+# The parameters every template implements, as World.step uses them.
+SUPPORTED_PARAMS = frozenset({
+    "damping", "bounce", "wall_bounce", "gravity", "iterations", "timestep", "kick",
+    "compliance", "substeps", "classic_bounce", "tear",
+})
+
+# Every attribute a freshly built World has that the templates express (or that
+# holds nothing before the first step). Anything else a scene fills in is a
+# feature the programs would silently leave out.
+_KNOWN_WORLD_STATE = frozenset({
+    "width", "height", "params", "right", "floor", "ceiling",
+    "xs", "ys", "old_xs", "old_ys", "inv_mass", "stick_a", "stick_b", "rest",
+    "broken", "frame", "_solver_sticks", "_held", "_held_mass", "_target", "_velocity_substeps",
+})
+
+
+@dataclass(frozen=True)
+class Constant:
+    name: str           # the parameter's name: wall_bounce
+    value: float | int
+    help: str
+
+
+@dataclass(frozen=True)
+class Blueprint:
+    """Everything a template needs, read from a freshly built world."""
+    scene: str
+    description: str
+    width: int
+    height: int
+    constants: tuple[Constant, ...]
+    params: Params
+    max_speed: float
+    ceiling_heights: int
+    points: tuple[tuple[float, float], ...]
+    pinned: tuple[int, ...]
+    sticks: tuple[tuple[int, int, float], ...]
+    substep_damping: float  # damping ** (1 / substeps), as World computes it with C's pow
+
+    def fields(self, literal: Callable[[float], str]) -> dict[str, object]:
+        """The template fields every language fills the same way, numbers
+        written with the language's `literal`."""
+        return {
+            "scene": self.scene, "description": self.description,
+            "width": self.width, "height": self.height,
+            "max_speed": literal(self.max_speed), "ceiling_heights": self.ceiling_heights,
+            "damping": literal(self.params.damping), "substeps": self.params.substeps,
+            "substep_damping": literal(self.substep_damping),
+        }
+
+
+def export(scene: str, params: Params, fmt: str, world_size: tuple[int, int] = (40, 20)) -> str:
+    """The program text, or ExportError naming what cannot be expressed."""
+    if fmt not in FORMATS:
+        raise ExportError(f"unknown format {fmt!r}; choose from {', '.join(FORMATS)}")
+    return FORMATS[fmt].render(blueprint(scene, params, world_size))
+
+
+def blueprint(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)) -> Blueprint:
+    if scene not in SCENES:
+        raise ExportError(f"unknown scene {scene!r}; choose from {', '.join(SCENES)}")
+    _check_params(params)
+    world = SCENES[scene](params, *world_size)
+    _check_world(world, scene)
+    n = params.substeps
+    return Blueprint(
+        scene=scene,
+        description=SCENES[scene].description,
+        width=world.width,
+        height=world.height,
+        constants=tuple(Constant(spec.name, getattr(params, spec.name), spec.help)
+                        for spec in PARAM_SPECS if spec.name in SUPPORTED_PARAMS),
+        params=params,
+        max_speed=World.MAX_SPEED,
+        ceiling_heights=World.CEILING_HEIGHTS,
+        points=tuple(zip(world.xs, world.ys)),
+        pinned=tuple(i for i, w in enumerate(world.inv_mass) if w == 0.0),
+        sticks=tuple(zip(world.stick_a, world.stick_b, world.rest)),
+        substep_damping=params.damping if n == 1 else params.damping ** (1.0 / n),
+    )
+
+
+def unsupported_params(params: Params) -> list[ParamSpec]:
+    """Parameters away from their neutral default that no template expresses."""
+    return [spec for spec in PARAM_SPECS
+            if spec.name not in SUPPORTED_PARAMS and getattr(params, spec.name) != spec.default]
+
+
+def _check_params(params: Params) -> None:
+    refused = unsupported_params(params)
+    if refused:
+        named = ", ".join(f"{spec.name} = {getattr(params, spec.name)!r} (neutral: {spec.default!r})"
+                          for spec in refused)
+        raise ExportError(f"export cannot express {named} yet; set it to its neutral value to export")
+
+
+def _check_world(world: World, scene: str) -> None:
+    unknown = sorted(name for name, value in vars(world).items()
+                     if name not in _KNOWN_WORLD_STATE and value)
+    if unknown:
+        raise ExportError(f"scene {scene!r} uses {', '.join(unknown)}, which export cannot express yet")
+    if world.held is not None:
+        raise ExportError("export cannot express a held point")
+    if world.old_xs != world.xs or world.old_ys != world.ys:
+        raise ExportError(f"scene {scene!r} starts its points moving, which export cannot express yet")

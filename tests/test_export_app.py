@@ -1,0 +1,87 @@
+"""Export as code from the app (issue 12, item 6): `e` opens a chooser of TOML
+preset, Python, JavaScript and C#; the palette has an entry per language. The
+program written is the scene with the parameters in force."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+from app import export as exporter
+from app.commands import VerletCommands
+from app.launch import Launch
+from app.tui import VerletApp
+from app.widgets.export_chooser import ExportChooser
+from physics import SCENES
+
+SIZE = (80, 24)
+
+
+def make_app(scene: str, overrides: dict | None = None) -> VerletApp:
+    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20)), realtime=False)
+
+
+def messages(app: VerletApp, severity: str) -> list[str]:
+    return [str(n.message) for n in app._notifications if n.severity == severity]
+
+
+async def test_e_offers_every_format_and_writes_the_chosen_program(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app("rope", {"gravity": 33.0})
+    async with app.run_test(size=SIZE) as pilot:
+        app.advance()  # what is exported is the scene from its start, not this frame
+        await pilot.press("e")
+        assert isinstance(app.screen, ExportChooser)
+        labels = [str(option.prompt) for option in app.screen.query_one("#export-chooser").options]
+        assert labels == ["TOML preset", "Python", "JavaScript", "C#"]
+        await pilot.press("down", "enter")
+        await pilot.pause()
+        assert not isinstance(app.screen, ExportChooser)
+        files = list(tmp_path.glob("verlet-rope-*.py"))
+        assert len(files) == 1
+        assert files[0].read_text() == exporter.export("rope", app.session.params, "python")
+        assert any(files[0].name in text and "--print 300" in text for text in messages(app, "information"))
+    printed = subprocess.run([sys.executable, str(files[0]), "--print", "3"], capture_output=True,
+                             text=True, check=True).stdout.splitlines()
+    world = SCENES["rope"](SCENES["rope"].params().replace(gravity=33.0))
+    for line in printed:
+        world.step()
+        assert [float(t) for t in line.split()] == [v for xy in zip(world.xs, world.ys) for v in xy]
+
+
+async def test_escape_leaves_the_chooser_writing_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app("square")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("e", "escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, ExportChooser)
+        assert list(tmp_path.iterdir()) == []
+
+
+async def test_palette_exports_each_language(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app("wheel")
+    async with app.run_test(size=SIZE) as pilot:
+        provider = VerletCommands(app.screen)
+        for fmt, label in (("python", "Python"), ("javascript", "JavaScript"), ("csharp", "C#")):
+            hits = [hit async for hit in provider.search(f"Export as {label} program")]
+            best = max(hits, key=lambda hit: hit.score)
+            assert str(best.text) == f"Export as {label} program"
+            best.command()
+            await pilot.pause()
+            suffix = exporter.FORMATS[fmt].SUFFIX
+            files = list(tmp_path.glob(f"verlet-wheel-*.{suffix}"))
+            assert len(files) == 1, fmt
+            assert files[0].read_text() == exporter.export("wheel", app.session.params, fmt)
+
+
+async def test_a_refused_export_notifies_and_writes_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(exporter, "SUPPORTED_PARAMS", exporter.SUPPORTED_PARAMS - {"tear"})
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        app.export_program("javascript")
+        await pilot.pause()
+        assert any("tear" in text and "cannot express" in text for text in messages(app, "error"))
+        assert list(tmp_path.iterdir()) == []
