@@ -21,7 +21,7 @@ KNOWN_KEYS = frozenset(
     key.strip()
     for widget in (VerletApp, Canvas, Slider)
     for binding in widget.BINDINGS
-    if binding.action not in ("quit", "screenshot", "export_params")
+    if binding.action not in ("quit", "screenshot", "export")
     for key in binding.key.split(",")
 ) | {"tab", "shift+tab"}
 
