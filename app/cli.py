@@ -112,7 +112,7 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
     parser.add_argument("--scene", choices=list(SCENES), default=default(None),
                         help="scene to start with: " + ", ".join(f"{n} ({s.description})" for n, s in SCENES.items()))
     if style:
-        parser.add_argument("--style", choices=STYLES, default=default(STYLES[0]),
+        parser.add_argument("--style", choices=STYLES, default=default(None),
                             help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
     parser.add_argument("--world", type=_world_size, default=default((40, 20)), metavar="WxH",
                         help="world size in cells, 40x20 (the original's view, the default) or larger")
@@ -168,17 +168,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 def resolve(args: argparse.Namespace) -> Launch:
     """Layer the preset file under the flags; raise UsageError on a bad preset."""
-    scene, overrides = "square", {}
+    scene, overrides, style = "square", {}, STYLES[0]
     if args.params is not None:
         try:
             preset = presets.load(args.params)
         except presets.PresetError as error:
             raise UsageError(f"argument --params: {error}") from None
         scene = preset.scene or scene
+        style = preset.style or style
         overrides.update(preset.params)
     overrides.update({spec.name: getattr(args, spec.name) for spec in PARAM_SPECS
                       if getattr(args, spec.name) is not None})
-    return Launch(args.scene or scene, overrides, args.style, args.world)
+    return Launch(args.scene or scene, overrides, args.style or style, args.world)
 
 
 def main(argv: Sequence[str] | None = None) -> None:

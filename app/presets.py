@@ -1,6 +1,7 @@
 """Preset files: a scene and any subset of parameters, in TOML.
 
     scene = "cloth"
+    style = "strain"
     gravity = 12.0
     iterations = 20
 
@@ -18,6 +19,8 @@ from typing import Any
 
 from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params
 
+from .render import STYLES
+
 
 class PresetError(ValueError):
     """A preset that cannot be used; the message names the file and the problem."""
@@ -27,9 +30,16 @@ class PresetError(ValueError):
 class Preset:
     scene: str | None = None
     params: dict[str, float | int] = field(default_factory=dict)
+    style: str | None = None
+
+    def resolved(self) -> Params:
+        """Every parameter as the preset gives it: the scene's (or the
+        defaults), then the preset's own values."""
+        scene = SCENES[self.scene].params() if self.scene else Params()
+        return scene.replace(**self.params)
 
 
-ALLOWED_KEYS = ("scene", *SPECS_BY_NAME)
+ALLOWED_KEYS = ("scene", "style", *SPECS_BY_NAME)
 
 
 def parse(text: str, source: str = "<preset>") -> Preset:
@@ -50,9 +60,12 @@ def from_mapping(data: dict[str, Any], source: str) -> Preset:
     scene = data.get("scene")
     if scene is not None and scene not in SCENES:
         raise PresetError(f"{source}: unknown scene {scene!r}; choose from {', '.join(SCENES)}")
+    style = data.get("style")
+    if style is not None and style not in STYLES:
+        raise PresetError(f"{source}: unknown style {style!r}; choose from {', '.join(STYLES)}")
     params: dict[str, float | int] = {}
     for key, value in data.items():
-        if key == "scene":
+        if key in ("scene", "style"):
             continue
         spec = SPECS_BY_NAME.get(key)
         if spec is None:
@@ -61,7 +74,7 @@ def from_mapping(data: dict[str, Any], source: str) -> Preset:
         if problem is not None:
             raise PresetError(f"{source}: {key} {problem}, got {value!r}")
         params[key] = spec.kind(value)
-    return Preset(scene, params)
+    return Preset(scene, params, style)
 
 
 def _unknown_key(key: str) -> str:
@@ -81,16 +94,30 @@ def load(path: str | Path) -> Preset:
     return parse(text, str(path))
 
 
-def dump(params: Params, scene: str) -> str:
-    """Every parameter, with repr() floats so that loading gives the same values."""
+def dump(params: Params, scene: str, style: str | None = None) -> str:
+    """Every parameter, with repr() floats so that loading gives the same values.
+
+    Only the values that differ from the scene's own are the user's (plain
+    keys: they follow the user into other scenes); the others are written as
+    comments, to read or to uncomment.
+    """
+    defaults = SCENES[scene].params()
     lines = ["# verlet-tui preset", f'scene = "{scene}"']
-    for spec in PARAM_SPECS:
-        lines.append(f"{spec.name} = {getattr(params, spec.name)!r}  # {spec.help}")
+    if style is not None:
+        lines.append(f'style = "{style}"')
+    mine = [spec for spec in PARAM_SPECS if getattr(params, spec.name) != getattr(defaults, spec.name)]
+    theirs = [spec for spec in PARAM_SPECS if spec not in mine]
+    if mine:
+        lines.append("# Your own values: they follow you into other scenes.")
+        lines += [f"{spec.name} = {getattr(params, spec.name)!r}  # {spec.help}" for spec in mine]
+    if theirs:
+        lines.append(f"# The {scene} scene's own values; uncomment one to make it yours.")
+        lines += [f"# {spec.name} = {getattr(params, spec.name)!r}  # {spec.help}" for spec in theirs]
     return "\n".join(lines) + "\n"
 
 
-def save(path: str | Path, params: Params, scene: str) -> Path:
+def save(path: str | Path, params: Params, scene: str, style: str | None = None) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(dump(params, scene), encoding="utf-8")
+    path.write_text(dump(params, scene, style), encoding="utf-8")
     return path

@@ -235,7 +235,7 @@ class VerletApp(App):
     def action_export_params(self) -> None:
         path = self._stamped_path(Path.cwd(), "toml")
         try:
-            presets.save(path, self.session.params, self.session.scene)
+            presets.save(path, self.session.params, self.session.scene, self.style_name)
         except OSError as error:
             self.notify(f"Could not write {path}: {error.strerror or error}",
                         title="Export failed", severity="error")
@@ -284,6 +284,8 @@ class VerletApp(App):
         self._sync_panel()
         self._draw()
         self._update_readout()
+        if preset.style:
+            self.style_name = preset.style
         self.notify(str(path), title="Preset loaded")
 
     def _stamped_path(self, folder: Path, suffix: str) -> Path:

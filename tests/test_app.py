@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import math
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
 from textual.widgets import Label, Sparkline, Static
@@ -614,9 +615,44 @@ async def test_e_exports_params_that_load_back_identically(tmp_path, monkeypatch
         assert "cloth" in files[0].name
         preset = presets.load(files[0])
         assert preset.scene == "cloth"
-        assert preset.params == app.session.params.as_dict()
-        assert Params(**preset.params) == app.session.params
+        assert preset.style == "braille"
+        assert preset.resolved() == app.session.params
+        # Only what differs from the cloth's own values is the user's.
+        assert preset.params == {"timestep": 0.19, "compliance": 0.0015}
         assert any(str(files[0]) in str(n.message) for n in notifications(app, "information"))
+
+
+async def test_export_saves_the_style_and_loading_brings_it_back(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app("wheel", style="strain")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("e")
+        files = list(tmp_path.glob("*.toml"))
+        await pilot.press("v")
+        assert app.style_name != "strain"
+        app.load_preset(files[0])
+        await pilot.pause()
+        assert app.style_name == "strain"
+
+
+@pytest.mark.parametrize("width", [80, 100])
+async def test_the_export_toast_shows_the_whole_path_on_one_line(tmp_path, monkeypatch, width):
+    # Issue 8: the toast broke the file name across lines (".to" / "ml").
+    from textual.widgets._toast import Toast
+
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="verlet-toast-", dir="/tmp") as scratch:
+        monkeypatch.chdir(scratch)
+        app = make_app("cloth")
+        async with app.run_test(size=(width, 24), notifications=True) as pilot:
+            await pilot.press("e")
+            await pilot.pause()
+            path = str(next(Path(scratch).glob("*.toml")))
+            assert width // 2 < len(path) < width - 6      # wider than a default toast
+            toast = app.query_one(Toast)
+            lines = [strip.text for strip in toast.render_lines(toast.region.reset_offset)]
+            assert any(path in line for line in lines), lines
 
 
 async def test_load_bad_preset_notifies_and_changes_nothing(tmp_path):

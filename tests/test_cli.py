@@ -265,6 +265,14 @@ def test_preset_under_flags(tmp_path):
     assert launch.overrides == {"gravity": 30.0, "iterations": 7}
 
 
+def test_a_presets_style_applies_unless_a_flag_says_otherwise(tmp_path):
+    path = tmp_path / "mine.toml"
+    path.write_text('scene = "cloth"\nstyle = "classic"\n')
+    assert resolve(build_parser().parse_args(["--params", str(path)])).style == "classic"
+    assert resolve(build_parser().parse_args(["--params", str(path), "--style", "strain"])).style == "strain"
+    assert resolve(build_parser().parse_args([])).style == STYLES[0]
+
+
 def test_main_launches_app_with_resolved_launch(monkeypatch, tmp_path):
     import app.tui
 

@@ -39,10 +39,9 @@ def test_defaults_round_trip(scene):
     params = SCENES[scene].params()
     preset = parse(dump(params, scene))
     assert preset.scene == scene
-    assert Params(**preset.params) == params
-    assert preset.params == params.as_dict()
-    for name, value in preset.params.items():
-        assert type(value) is SPECS_BY_NAME[name].kind
+    assert preset.resolved() == params
+    # Nothing differs from the scene's own values: nothing is the user's.
+    assert preset.params == {}
 
 
 @settings(max_examples=200, deadline=None)
@@ -50,23 +49,36 @@ def test_defaults_round_trip(scene):
 def test_any_params_round_trip_exactly(params, scene):
     preset = parse(dump(params, scene))
     assert preset.scene == scene
-    assert Params(**preset.params) == params
+    assert preset.resolved() == params
     # Bit for bit, not just close: repr() floats.
     for spec in PARAM_SPECS:
-        assert repr(preset.params[spec.name]) == repr(getattr(params, spec.name))
+        assert repr(getattr(preset.resolved(), spec.name)) == repr(getattr(params, spec.name))
+    for name, value in preset.params.items():
+        assert type(value) is SPECS_BY_NAME[name].kind
 
 
 @settings(max_examples=100, deadline=None)
 @given(params=grid_params_strategy)
 def test_slider_grid_params_round_trip(params):
-    assert Params(**parse(dump(params, "square")).params) == params
+    assert parse(dump(params, "square")).resolved() == params
 
 
-def test_dump_is_plain_toml_with_every_parameter():
-    text = dump(Params(), "cloth")
+def test_dump_writes_every_parameter_and_marks_only_the_changed_ones_as_the_users():
+    # Issue 8: every value was written as the user's own, so an exported,
+    # untouched bridge carried its 10 substeps into every other scene.
+    params = SCENES["cloth"].params().replace(gravity=12.0)
+    text = dump(params, "cloth", "strain")
     data = tomllib.loads(text)
-    assert set(data) == {"scene", *SPECS_BY_NAME}
-    assert data["scene"] == "cloth"
+    assert data == {"scene": "cloth", "style": "strain", "gravity": 12.0}
+    for spec in PARAM_SPECS:
+        if spec.name != "gravity":
+            assert f"# {spec.name} = {getattr(params, spec.name)!r}" in text
+    assert parse(text) == Preset("cloth", {"gravity": 12.0}, "strain")
+
+
+def test_style_is_checked():
+    with pytest.raises(PresetError, match="unknown style 'ascii'; choose from braille, classic, strain"):
+        parse('style = "ascii"\n', "my.toml")
 
 
 def test_save_then_load_round_trip(tmp_path):
@@ -74,8 +86,8 @@ def test_save_then_load_round_trip(tmp_path):
     path = save(tmp_path / "deep" / "mine.toml", params, "wheel")
     assert path.exists()
     preset = load(path)
-    assert preset == Preset("wheel", params.as_dict())
-    assert Params(**preset.params) == params
+    assert preset.scene == "wheel" and preset.style is None
+    assert preset.resolved() == params
 
 
 # -- subsets and the scene -----------------------------------------------------------
