@@ -626,7 +626,7 @@ async def test_export_saves_the_style_and_loading_brings_it_back(tmp_path, monke
     monkeypatch.chdir(tmp_path)
     app = make_app("wheel", style="strain")
     async with app.run_test(size=SIZE) as pilot:
-        await pilot.press("e")
+        await pilot.press("e", "enter")
         files = list(tmp_path.glob("*.toml"))
         await pilot.press("v")
         assert app.style_name != "strain"
@@ -646,7 +646,7 @@ async def test_the_export_toast_shows_the_whole_path_on_one_line(tmp_path, monke
         monkeypatch.chdir(scratch)
         app = make_app("cloth")
         async with app.run_test(size=(width, 24), notifications=True) as pilot:
-            await pilot.press("e")
+            await pilot.press("e", "enter")
             await pilot.pause()
             path = str(next(Path(scratch).glob("*.toml")))
             assert width // 2 < len(path) < width - 6      # wider than a default toast
