@@ -6,6 +6,7 @@ feature World has. Numbers are the shortest text that reads back exactly."""
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 import random
 import shutil
@@ -342,3 +343,76 @@ def test_the_readmes_example_output_is_what_the_program_prints(tmp_path):
     block = readme.split("$ python3 sim.py --print 2\n", 1)[1].split("\n$ ", 1)[0]
     printed = run_program("python", export("square", Params(), "python"), tmp_path, "--print", "2")
     assert block.splitlines() == printed.splitlines()
+
+
+# -- kicks: the arrow keys of the animation, driven through each program's own code -----
+
+KICKS = {10: [(1, False)], 40: [(-1, False)], 70: [(-1, True)], 100: [(1, False)] * 3, 101: [(-1, True)] * 2}
+
+
+def world_frames_kicked(scene: str, params: Params) -> list[list[float]]:
+    """As the app: the kicks queued for a frame, then the step."""
+    world = SCENES[scene](params)
+    lines = []
+    for frame in range(1, FRAMES + 1):
+        for direction, vertical in KICKS.get(frame, []):
+            world.kick(direction, vertical)
+        world.step()
+        lines.append([v for xy in zip(world.xs, world.ys) for v in xy])
+    return lines
+
+
+KICK_CASES = {"square": ("square", {}), "cloth": ("cloth", {}),
+              "wheel-7-substeps": ("wheel", {"substeps": 7, "kick": 7.5})}
+
+
+def kicked_output(fmt: str, text: str, folder: Path) -> list[str]:
+    path = folder / f"sim.{FORMATS[fmt].SUFFIX}"
+    path.write_text(text)
+    kicks = {frame: [[d, v] for d, v in kicks] for frame, kicks in KICKS.items()}
+    if fmt == "python":
+        driver = (f"import importlib.util, sys\n"
+                  f"spec = importlib.util.spec_from_file_location('sim', {str(path)!r})\n"
+                  f"sim = importlib.util.module_from_spec(spec); spec.loader.exec_module(sim)\n"
+                  f"s = sim.Sim(); kicks = {kicks!r}\n"
+                  f"for frame in range(1, {FRAMES + 1}):\n"
+                  f"    for d, v in kicks.get(frame, []): s.kick(d, v)\n"
+                  f"    s.step(); print(' '.join(repr(c) for xy in zip(s.xs, s.ys) for c in xy))\n")
+        command = [sys.executable, "-c", driver]
+    elif fmt == "javascript":
+        driver = (f"const {{ Sim, shortest }} = require({str(path)!r}); const s = new Sim();"
+                  f" const kicks = {json.dumps(kicks)};"
+                  f" for (let frame = 1; frame <= {FRAMES}; frame++) {{"
+                  f" for (const [d, v] of kicks[frame] || []) s.kick(d, v); s.step();"
+                  f" console.log(s.xs.map((x, i) => shortest(x) + ' ' + shortest(s.ys[i])).join(' ')); }}")
+        command = [NODE, "-e", driver]
+    else:
+        calls = " ".join(f"if (frame == {frame}) {{ "
+                         + " ".join(f"Program.KickAll({d}, {str(v).lower()});" for d, v in frame_kicks) + " }"
+                         for frame, frame_kicks in KICKS.items())
+        harness = folder / "harness.cs"
+        harness.write_text(
+            "using System; using System.Linq;\npublic static class Harness { public static void Main() {"
+            f" Program.Build(); for (int frame = 1; frame <= {FRAMES}; frame++) {{ {calls} Program.Step();"
+            " Console.WriteLine(string.Join(\" \", Program.Points.Select(p => ShortestText.Format(p.X) + \" \""
+            " + ShortestText.Format(p.Y)))); } } }\n")
+        exe = folder / "kicked.exe"
+        subprocess.run(["mcs", "-nologo", "-r:System.Numerics", "-r:System.Core", "-main:Harness", f"-out:{exe}",
+                        str(path), str(harness)], check=True, capture_output=True, text=True)
+        command = ["mono", str(exe)]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    return done.stdout.splitlines()
+
+
+@pytest.mark.parametrize("fmt", language_params())
+@pytest.mark.parametrize("case", KICK_CASES)
+def test_kicks_in_the_program_equal_world_kick_bit_for_bit(fmt, case, tmp_path):
+    scene, overrides = KICK_CASES[case]
+    params = params_of(scene, overrides)
+    lines = kicked_output(fmt, export(scene, params, fmt), tmp_path)
+    expected = world_frames_kicked(scene, params)
+    assert expected != world_frames(scene, params)  # the kicks change the run
+    assert len(lines) == FRAMES
+    for frame, (line, values) in enumerate(zip(lines, expected), start=1):
+        assert [float(t) for t in line.split(" ")] == values, f"frame {frame} differs"

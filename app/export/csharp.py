@@ -49,7 +49,7 @@ def render(bp: Blueprint) -> str:
         constants="\n".join(_constant(c.name, c.value, c.help) for c in bp.constants),
         points="".join(f"            new Point({literal(x)}, {literal(y)}, {str(i in pinned).lower()}),\n"
                        for i, (x, y) in enumerate(bp.points)),
-        sticks="".join(f"            new Stick(points[{a}], points[{b}], {literal(rest)}),\n"
+        sticks="".join(f"            new Stick(Points[{a}], Points[{b}], {literal(rest)}),\n"
                        for a, b, rest in bp.sticks),
         shortest=SHORTEST,
         hypot=HYPOT,
@@ -389,24 +389,24 @@ $constants
 
     static readonly double Right = Width - 2, Floor = Height - 2, Ceiling = -(double)(Height * CeilingHeights);
 
-    static List<Point> points;
-    static List<Stick> sticks;
-    static List<Stick> solver;  // the sticks with a free end, in creation order
+    public static List<Point> Points;
+    public static List<Stick> Sticks;
+    public static List<Stick> Solver;  // the sticks with a free end, in creation order
 
     static double Exact(ulong bits)
     {
         return BitConverter.Int64BitsToDouble(unchecked((long)bits));
     }
 
-    static void Build()
+    public static void Build()
     {
-        points = new List<Point>
+        Points = new List<Point>
         {
 $points        };
-        sticks = new List<Stick>
+        Sticks = new List<Stick>
         {
 $sticks        };
-        solver = sticks.FindAll(stick => stick.HasFreeEnd);
+        Solver = Sticks.FindAll(stick => stick.HasFreeEnd);
     }
 
     public static void Main(string[] args)
@@ -430,10 +430,10 @@ $sticks        };
         for (int frame = 0; frame < frames; frame++)
         {
             Step();
-            for (int i = 0; i < points.Count; i++)
+            for (int i = 0; i < Points.Count; i++)
             {
                 if (i > 0) output.Append(' ');
-                output.Append(ShortestText.Format(points[i].X)).Append(' ').Append(ShortestText.Format(points[i].Y));
+                output.Append(ShortestText.Format(Points[i].X)).Append(' ').Append(ShortestText.Format(Points[i].Y));
             }
             output.Append('\\n');
         }
@@ -471,10 +471,10 @@ $sticks        };
     }
 
     // direction +1 is right (or down), -1 left (or up).
-    static void KickAll(int direction, bool vertical)
+    public static void KickAll(int direction, bool vertical)
     {
         double amount = direction * Kick / Substeps;
-        foreach (Point p in points)
+        foreach (Point p in Points)
         {
             if (p.IsPinned) continue;
             if (vertical) p.OldY -= amount;
@@ -482,25 +482,25 @@ $sticks        };
         }
     }
 
-    static void Step()
+    public static void Step()
     {
         double h = Timestep / Substeps;
         double cap = MaxSpeed / Substeps;
         bool everyPass = ClassicBounce == 1;
         for (int sub = 0; sub < Substeps; sub++)
         {
-            foreach (Point p in points) p.Update(SubstepDamping, Gravity * (h * h));
+            foreach (Point p in Points) p.Update(SubstepDamping, Gravity * (h * h));
             bool xpbd = Compliance > 0.0;
             double alphaTilde = Compliance / (h * h);
-            foreach (Stick stick in solver) stick.Lambda = 0.0;
+            foreach (Stick stick in Solver) stick.Lambda = 0.0;
             for (int i = 0; i < Iterations; i++)
             {
-                foreach (Stick stick in solver)
+                foreach (Stick stick in Solver)
                 {
                     if (xpbd) stick.UpdateXpbd(alphaTilde);
                     else stick.Update();
                 }
-                foreach (Point p in points) p.Constraints(Right, Floor, Ceiling, everyPass, cap);
+                foreach (Point p in Points) p.Constraints(Right, Floor, Ceiling, everyPass, cap);
             }
         }
         if (Tear > 0.0) TearSticks();
@@ -510,11 +510,11 @@ $sticks        };
     static void TearSticks()
     {
         var kept = new List<Stick>();
-        foreach (Stick stick in sticks)
+        foreach (Stick stick in Sticks)
             if (stick.Strain() <= Tear) kept.Add(stick);
-        if (kept.Count == sticks.Count) return;
-        sticks = kept;
-        solver = sticks.FindAll(stick => stick.HasFreeEnd);
+        if (kept.Count == Sticks.Count) return;
+        Sticks = kept;
+        Solver = Sticks.FindAll(stick => stick.HasFreeEnd);
     }
 
     // The original's drawing: '.' along every stick, 'X' at every point.
@@ -523,7 +523,7 @@ $sticks        };
         var grid = new char[Height, Width];
         for (int y = 0; y < Height; y++)
             for (int x = 0; x < Width; x++) grid[y, x] = ' ';
-        foreach (Stick stick in sticks)
+        foreach (Stick stick in Sticks)
         {
             double dx = stick.P2.X - stick.P1.X, dy = stick.P2.Y - stick.P1.Y;
             int segments = (int)Math.Sqrt(dx * dx + dy * dy);
@@ -535,7 +535,7 @@ $sticks        };
                 if (x >= 0 && x < Width && y >= 0 && y < Height) grid[y, x] = '.';
             }
         }
-        foreach (Point p in points)
+        foreach (Point p in Points)
             grid[(int)Math.Min(Math.Max(p.Y, 0), Height - 1), (int)Math.Min(Math.Max(p.X, 0), Width - 1)] = 'X';
         Console.SetCursorPosition(0, 0);
         for (int y = 0; y < Height; y++)

@@ -340,11 +340,15 @@ function animate() {
   }, 33);
 }
 
-const args = process.argv.slice(2);
-if (args.length === 2 && args[0] === "--print" && /^[0-9]+$$/.test(args[1])) printFrames(Number(args[1]));
-else if (args.length === 0) animate();
-else {
-  process.stderr.write("usage: node sim.js [--print N]\\n");
-  process.exit(2);
+function main(args) {
+  if (args.length === 2 && args[0] === "--print" && /^[0-9]+$$/.test(args[1])) printFrames(Number(args[1]));
+  else if (args.length === 0) animate();
+  else {
+    process.stderr.write("usage: node sim.js [--print N]\\n");
+    process.exit(2);
+  }
 }
+
+if (require.main === module) main(process.argv.slice(2));
+module.exports = { Sim, shortest };
 ''')
