@@ -51,13 +51,9 @@ class _Parser(argparse.ArgumentParser):
 def _number_parser(spec: ParamSpec):
     def parse(text: str) -> float | int:
         try:
-            value = float(text)
-        except ValueError:
-            value = text
-        problem = spec.problem(value)
-        if problem is not None:
-            raise argparse.ArgumentTypeError(f"{problem}, got {text!r}")
-        return spec.kind(value)
+            return spec.read(text)
+        except ValueError as error:
+            raise argparse.ArgumentTypeError(str(error)) from None
 
     parse.__name__ = spec.name  # argparse names the type in some messages
     return parse

@@ -11,6 +11,8 @@ from typing import Any
 from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, World, measure
 from physics.metrics import Metrics
 
+GRAB_RADIUS = 2.5  # cells: near enough to a point to pick it up
+
 
 class Session:
     """A scene, its world, and the parameters in force.
@@ -89,6 +91,38 @@ class Session:
     def _build(self) -> World:
         width, height = self.world_size
         return SCENES[self.scene](self.params, width, height)
+
+    # -- hands on the world -----------------------------------------------------
+
+    def kick(self, direction: str) -> None:
+        """"left", "right" or "up", as the arrow keys."""
+        if direction == "up":
+            self.world.kick(-1, vertical=True)
+        else:
+            self.world.kick(-1 if direction == "left" else 1)
+
+    def grab(self, x: float, y: float) -> None:
+        """Hold the point nearest (x, y), if one is within reach, and pull it there."""
+        nearest = self.world.nearest_point(x, y, GRAB_RADIUS)
+        if nearest is not None:
+            self.world.grab(nearest)
+            self.world.drag_to(x, y)
+
+    def drag(self, x: float, y: float, place: bool = False) -> None:
+        """Pull the held point towards (x, y); `place` puts it there at once
+        (time stands still while paused)."""
+        self.world.drag_to(x, y)
+        if place:
+            self.world.place_held()
+
+    def release(self) -> None:
+        self.world.release()
+
+    def toggle_pin(self, x: float, y: float) -> None:
+        """Pin or unpin the point nearest (x, y), if one is within reach."""
+        nearest = self.world.nearest_point(x, y, GRAB_RADIUS)
+        if nearest is not None:
+            self.world.set_pinned(nearest, not self.world.pinned(nearest))
 
     # -- running ------------------------------------------------------------
 

@@ -1,8 +1,17 @@
-"""The Textual app: canvas, parameter panel, readout, keys, mouse, palette."""
+"""The Textual app: canvas, parameter panel, readout, keys, mouse, palette.
+
+A worker thread runs the frame loop (`app/loop.py`): it owns the world,
+applies the queued inputs at each frame's start, steps and renders rows, and
+hands finished frames over; this, the UI thread, only turns keys and the
+mouse into inputs (`app/inputs.py`) and paints. Anything that changes a world
+goes through `VerletApp.submit`.
+"""
 
 from __future__ import annotations
 
+import sys
 import time
+from collections import deque
 from datetime import datetime
 from pathlib import Path
 from typing import ClassVar
@@ -12,15 +21,20 @@ from textual.app import App, ComposeResult
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.geometry import Size
+from textual.message import Message
 from textual.reactive import reactive
 from textual.widgets import Footer, Static
+from textual.worker import get_current_worker
 
-from physics import SCENES
+from physics import SCENES, Metrics
 
 from . import export, presets
 from .launch import FRAME_RATE, Launch
 from .commands import VerletCommands
-from .render import STYLES, render_rows
+from .inputs import (Drag, Grab, Input, Kick, Pause, Pin, Release, ResetAll, ResetParam, Restart,
+                     SetParam, Step, SwitchScene)
+from .loop import Frame, Loop
+from .render import STYLES
 from .session import Session
 from .widgets.canvas import Canvas
 from .widgets.export_chooser import ExportChooser
@@ -29,8 +43,15 @@ from .widgets.param_row import ParamRow
 from .widgets.readout import Readout
 
 READOUT_RATE = 4
+GIL_SWITCH_INTERVAL = 0.001  # seconds
+# Inputs after which the panel shows the session's parameters again.
+PANEL_INPUTS = (SetParam, ResetParam, ResetAll, SwitchScene)
+NEW_START = (Restart, SwitchScene)
 PANEL_WIDTH = 40
-GRAB_RADIUS = 2.5  # cells: near enough to a point to pick it up
+
+
+def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
+    return any(isinstance(stamped.input, kinds) for frame in frames for stamped in frame.applied)
 
 
 def needed_size(world_size: tuple[int, int]) -> tuple[int, int]:
@@ -62,17 +83,28 @@ class VerletApp(App):
           for n, name in enumerate(SCENES, start=1)),
     ]
 
+    class FrameReady(Message):
+        """The worker has finished frames for the UI to show."""
+
     def __init__(self, launch: Launch | None = None, *, screenshot_dir: Path = Path("screenshots"),
                  realtime: bool = True) -> None:
         super().__init__()
         launch = launch or Launch("square", {}, STYLES[0], (40, 20))
-        self.session = Session(launch.scene, launch.overrides, launch.world_size)
+        self.loop = Loop([Session(launch.scene, launch.overrides, launch.world_size)], launch.style)
         self.set_reactive(VerletApp.style_name, launch.style)
         self.screenshot_dir = screenshot_dir
-        # Recording and snapshot tests step frames themselves, so that what
-        # they capture does not depend on the wall clock.
+        # Recording and snapshot tests step frames themselves (`advance`), so
+        # that what they capture does not depend on the wall clock; inputs are
+        # then applied as they come, there being no frame running meanwhile.
         self.realtime = realtime
+        self._finished: deque[Frame] = deque()  # handed over by the worker, not yet shown
+        self._latest: Frame | None = None
+        self._latest_metrics: Metrics | None = None
         self._last_readout = (time.perf_counter(), 0)
+
+    @property
+    def session(self) -> Session:
+        return self.loop.sessions[0]
 
     # -- layout ---------------------------------------------------------------
 
@@ -100,11 +132,11 @@ class VerletApp(App):
     def on_mount(self) -> None:
         self.canvas.focus()
         self._sync_panel()
-        self._draw()
-        self._update_readout()
+        self._show([self.loop.tick(step=False, measure=True)])
         if self.realtime:
-            self._frame_timer = self.set_interval(1 / FRAME_RATE, self._tick)
+            self.run_worker(self._run_loop, name="frame loop", thread=True, exclusive=True)
             self._readout_timer = self.set_interval(1 / READOUT_RATE, self._update_readout)
+        self._update_readout()
         self._check_size(self.size)
 
     def on_resize(self, event: events.Resize) -> None:
@@ -124,24 +156,87 @@ class VerletApp(App):
 
     # -- the loop ---------------------------------------------------------------
 
-    def _tick(self) -> None:
-        if not self.paused:
-            self.advance()
+    def submit(self, item: Input) -> None:
+        """Queue an input for the world: the worker applies it at the next
+        frame's start. Stepped by hand, it is applied (and shown) at once."""
+        self.loop.push(item)
+        if not self.realtime:
+            self._show([self.loop.tick(step=False, measure=True)])
 
     def advance(self) -> None:
-        """One physics frame, then repaint."""
-        if not self.session.step():
-            self.notify("The simulation went non-finite, so the scene was reset.",
-                        title="Scene reset", severity="warning")
-            self.readout.clear_history()
-        self._draw()
-        if not self.realtime:
+        """One frame stepped by hand (recording, tests), then repaint."""
+        self._show([self.loop.tick(measure=True)])
+
+    def _run_loop(self) -> None:
+        """The worker: the loop at the frame rate until the app ends."""
+        # Pure-Python physics holds the GIL; a thread that wants it (this
+        # app's UI, to handle a key) waits up to the switch interval, and
+        # handling one key takes a few dozen such waits. 5 ms by default.
+        interval = sys.getswitchinterval()
+        sys.setswitchinterval(GIL_SWITCH_INTERVAL)
+        try:
+            self.loop.run(FRAME_RATE, self._hand_over, get_current_worker().cancelled_event,
+                          measure_every=FRAME_RATE // READOUT_RATE)
+        finally:
+            sys.setswitchinterval(interval)
+
+    def _hand_over(self, frame: Frame) -> None:
+        # On the worker's thread: one message for however many frames the UI
+        # has yet to take (it takes them all), so a busy UI is not flooded.
+        self._finished.append(frame)
+        if len(self._finished) == 1:
+            self.post_message(self.FrameReady())
+
+    @on(FrameReady)
+    def _take_frames(self) -> None:
+        if not self.is_running:  # shutting down: the widgets may be gone
+            return
+        frames = []
+        while self._finished:
+            frames.append(self._finished.popleft())
+        if frames:
+            self._show(frames)
+
+    def _show(self, frames: list[Frame]) -> None:
+        """Paint the newest frame; follow up on every input and reset in all of them."""
+        for frame in frames:
+            if frame.reset:
+                self.notify("The simulation went non-finite, so the scene was reset.",
+                            title="Scene reset", severity="warning")
+                self.readout.clear_history()
+            for stamped in frame.applied:
+                self._follow_up(stamped.input)
+            for error in frame.errors:
+                self.notify(error, title="Input refused", severity="error")
+            if frame.metrics is not None:
+                self._latest_metrics = frame.metrics[0]
+        self._latest = frames[-1]
+        if self._latest.taken == self.loop.pushed and _applied(frames, PANEL_INPUTS):
+            # Only once every input pushed is applied: a slider moved through
+            # several values must not be pulled back to one the world has
+            # only just reached.
+            self._sync_panel()
+        self.canvas.show(self._latest.rows[0])
+        if self.realtime and self.paused:
+            self._update_readout()  # its timer stands still while paused
+        elif not self.realtime and (any(frame.stepped for frame in frames) or _applied(frames, NEW_START)):
+            # Stepped by hand, the readout samples each new frame (and a new
+            # start), as it samples the live app's frames at its own rate.
             self._update_readout()
 
-    def _draw(self) -> None:
-        self.canvas.show(render_rows(self.session.world, self.style_name))
+    def _follow_up(self, item: Input) -> None:
+        """What the UI says or resets after the worker applied an input."""
+        if isinstance(item, SwitchScene):
+            self.readout.clear_history()
+            self.notify(SCENES[item.name].description, title=f"Scene: {item.name}", timeout=3)
+        elif isinstance(item, Restart):
+            self.readout.clear_history()
+        elif isinstance(item, ResetAll):
+            self.notify("Every parameter is back to the scene's default.", timeout=3)
 
     def _update_readout(self) -> None:
+        if not self.is_running:  # a last tick of its timer while shutting down
+            return
         readout = self.readout
         if self.realtime:
             now, painted = time.perf_counter(), self.canvas.frames_painted
@@ -149,10 +244,10 @@ class VerletApp(App):
             if now > then and not self.paused:
                 readout.fps = (painted - painted_then) / (now - then)
             self._last_readout = (now, painted)
-        readout.frame = self.session.world.frame
-        if self.realtime:
             readout.physics_ms = self.session.physics_ms
-        readout.metrics = self.session.metrics()
+            readout.realtime_factor = self._latest.realtime_factor if self._latest else None
+        readout.frame = self.session.world.frame
+        readout.metrics = self._latest_metrics
         readout.paused = self.paused
         self.query_one(ParamPanel).border_subtitle = f"{self.session.scene} · {self.style_name}"
 
@@ -162,20 +257,21 @@ class VerletApp(App):
     # -- actions ----------------------------------------------------------------
 
     def action_kick(self, direction: int) -> None:
-        self.session.world.kick(direction)
+        self.submit(Kick("left" if direction < 0 else "right"))
 
     def action_kick_up(self) -> None:
-        self.session.world.kick(-1, vertical=True)
+        self.submit(Kick("up"))
 
     def action_toggle_pause(self) -> None:
         self.paused = not self.paused
 
     def watch_paused(self, paused: bool) -> None:
         self.refresh_bindings()
+        self.submit(Pause(paused))
         if self.realtime:
-            # Paused, nothing ticks at all: no CPU spent on an unchanging picture.
-            for timer in (self._frame_timer, self._readout_timer):
-                timer.pause() if paused else timer.resume()
+            # Paused, the worker sleeps and the readout stands still: no CPU
+            # spent on an unchanging picture.
+            self._readout_timer.pause() if paused else self._readout_timer.resume()
             self._last_readout = (time.perf_counter(), self.canvas.frames_painted)
         self._update_readout()
 
@@ -184,14 +280,10 @@ class VerletApp(App):
         return self.paused if action == "step_once" else True
 
     def action_step_once(self) -> None:
-        self.advance()
-        self._update_readout()
+        self.submit(Step())
 
     def action_restart(self) -> None:
-        self.session.restart()
-        self.readout.clear_history()
-        self._draw()
-        self._update_readout()
+        self.submit(Restart())
 
     def action_scene(self, number: int) -> None:
         names = list(SCENES)
@@ -199,27 +291,21 @@ class VerletApp(App):
             self.switch_scene(names[number - 1])
 
     def switch_scene(self, name: str) -> None:
-        self.session.switch_scene(name)
-        self._sync_panel()
-        self.readout.clear_history()
-        self._draw()
-        self._update_readout()
-        self.notify(SCENES[name].description, title=f"Scene: {name}", timeout=3)
+        self.submit(SwitchScene(name))
 
     def action_cycle_style(self) -> None:
         self.style_name = STYLES[(STYLES.index(self.style_name) + 1) % len(STYLES)]
 
-    def watch_style_name(self) -> None:
-        self._draw()
+    def watch_style_name(self, style: str) -> None:
+        self.loop.style = style
+        self.canvas.show(self.loop.render()[0])
         self._update_readout()
 
     def action_focus_canvas(self) -> None:
         self.canvas.focus()
 
     def action_reset_all(self) -> None:
-        self.session.reset_all()
-        self._sync_panel()
-        self.notify("Every parameter is back to the scene's default.", timeout=3)
+        self.submit(ResetAll())
 
     def action_screenshot(self) -> None:
         path = self._stamped_path(self.screenshot_dir, "svg")
@@ -275,15 +361,13 @@ class VerletApp(App):
         """Apply a preset file, all or nothing: a bad one changes nothing."""
         try:
             preset = presets.load(path)
-            if preset.scene and preset.scene != self.session.scene:
-                self.session.switch_scene(preset.scene)
-            self.session.update(preset.params)
-        except (presets.PresetError, ValueError) as error:
+        except presets.PresetError as error:
             self.notify(str(error), title="Preset not loaded", severity="error")
             return
-        self._sync_panel()
-        self._draw()
-        self._update_readout()
+        if preset.scene and preset.scene != self.session.scene:
+            self.submit(SwitchScene(preset.scene))
+        for name, value in preset.params.items():
+            self.submit(SetParam(name, value))
         if preset.style:
             self.style_name = preset.style
         self.notify(str(path), title="Preset loaded")
@@ -302,7 +386,7 @@ class VerletApp(App):
 
     @on(ParamRow.Changed)
     def _param_changed(self, event: ParamRow.Changed) -> None:
-        self.session.set_param(event.name, event.value)
+        self.submit(SetParam(event.name, event.value))
 
     @on(ParamRow.Reset)
     def _param_reset(self, event: ParamRow.Reset) -> None:
@@ -311,26 +395,15 @@ class VerletApp(App):
 
     @on(Canvas.Pressed)
     def _canvas_pressed(self, event: Canvas.Pressed) -> None:
-        world = self.session.world
-        nearest = world.nearest_point(event.x, event.y, GRAB_RADIUS)
-        if nearest is None:
-            return
         if event.button == 1:
-            world.grab(nearest)
-            world.drag_to(event.x, event.y)
+            self.submit(Grab(event.x, event.y))
         elif event.button == 3:
-            world.set_pinned(nearest, not world.pinned(nearest))
-        self._draw()
+            self.submit(Pin(event.x, event.y))
 
     @on(Canvas.Dragged)
     def _canvas_dragged(self, event: Canvas.Dragged) -> None:
-        world = self.session.world
-        world.drag_to(event.x, event.y)
-        if self.paused:
-            world.place_held()
-            self._draw()
+        self.submit(Drag(event.x, event.y))
 
     @on(Canvas.Released)
     def _canvas_released(self) -> None:
-        self.session.world.release()
-        self._draw()
+        self.submit(Release())

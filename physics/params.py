@@ -51,6 +51,18 @@ class ParamSpec:
             return f"must be a whole number from {self.describe_range()}"
         return None
 
+    def read(self, text: str) -> float | int:
+        """A value typed as text (a flag, an inputs file), or ValueError saying
+        what is allowed ("must be ..., got '1.5'")."""
+        try:
+            value: Any = float(text)
+        except ValueError:
+            value = text
+        problem = self.problem(value)
+        if problem is not None:
+            raise ValueError(f"{problem}, got {text!r}")
+        return self.kind(value)
+
     def check(self, value: Any) -> float | int:
         """Return `value` as this parameter's type, or raise ValueError saying why not."""
         problem = self.problem(value)

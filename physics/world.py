@@ -10,8 +10,12 @@ every stick in creation order followed by every point's bounds.
 from __future__ import annotations
 
 import math
+from time import perf_counter
 
 from .params import Params
+
+# The phases of a step, in the order `World.phase_seconds` holds them.
+PHASES = ("integrate", "sticks", "bounds", "tear")
 
 
 class World:
@@ -51,6 +55,9 @@ class World:
         self._target = (0.0, 0.0)
         # The substep count the stored velocities (x - old_x) are measured in.
         self._velocity_substeps = self.params.substeps
+        # Seconds the last step spent in each of PHASES: a few clock reads a
+        # frame, nothing per point.
+        self.phase_seconds = (0.0, 0.0, 0.0, 0.0)
 
     # -- building ---------------------------------------------------------------
 
@@ -194,7 +201,9 @@ class World:
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
             target_x, target_y = self._target
+        integrate = relax = bounds = 0.0
         for sub in range(1, n + 1):
+            started = perf_counter()
             if held is not None:
                 from_x, from_y = self.xs[held], self.ys[held]
             self._integrate(damping, params.gravity * (h * h))
@@ -207,12 +216,17 @@ class World:
                 else:
                     to_x, to_y = target_x, target_y
                 self._place_held(held, from_x, from_y, to_x, to_y)
+            integrated = perf_counter()
             if params.compliance > 0.0:
-                self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h))
+                bounds += self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h))
             else:
-                self._relax_pbd(sticks, params.iterations)
+                bounds += self._relax_pbd(sticks, params.iterations)
+            relaxed = perf_counter()
+            integrate += integrated - started
+            relax += relaxed - integrated
         if params.tear > 0.0:
             self._tear(params.tear)
+        self.phase_seconds = (integrate, relax - bounds, bounds, perf_counter() - relaxed)
         self.frame += 1
 
     def _match_velocity_substeps(self) -> None:
@@ -262,12 +276,14 @@ class World:
             ]
         return self._solver_sticks
 
-    def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int) -> None:
+    def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int) -> float:
+        """Returns the seconds spent in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
         cap = self.MAX_SPEED / self.params.substeps
+        in_bounds = 0.0
         for _ in range(iterations):
             for a, b, rest, moving in sticks:
                 xa = xs[a]
@@ -297,17 +313,22 @@ class World:
                 else:
                     xs[a] = xa - off_x - off_x
                     ys[a] = ya - off_y - off_y
+            started = perf_counter()
             self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap)
+            in_bounds += perf_counter() - started
+        return in_bounds
 
     def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
-                    iterations: int, alpha_tilde: float) -> None:
-        """XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep."""
+                    iterations: int, alpha_tilde: float) -> float:
+        """XPBD (Macklin et al. 2016): one multiplier per stick, reset each
+        substep. Returns the seconds spent in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
         cap = self.MAX_SPEED / self.params.substeps
         lambdas = [0.0] * len(sticks)
+        in_bounds = 0.0
         for _ in range(iterations):
             for k, (a, b, rest, _moving) in enumerate(sticks):
                 dx = xs[b] - xs[a]
@@ -326,7 +347,10 @@ class World:
                 ys[a] -= ny * wa
                 xs[b] += nx * wb
                 ys[b] += ny * wb
+            started = perf_counter()
             self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap)
+            in_bounds += perf_counter() - started
+        return in_bounds
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
                 bounce: float, wall_bounce: float, cap: float) -> None:

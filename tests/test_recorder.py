@@ -95,13 +95,14 @@ def test_record_shows_the_frame_number_in_the_readout(capsys, tmp_path):
 
 
 def test_keys_reach_the_app_pause_stops_the_simulation(capsys, tmp_path):
-    # Frames are stepped by the recorder itself, so a pause does not stop them;
-    # but the readout shows the pause marker from the key on.
+    # The recorder ticks the app's own loop: from the pause on, frames are
+    # written but time stands still, as in the live app.
     printed = record(capsys, tmp_path, ["record", "--scene", "square", "--frames", "4", "--every", "2",
                                         "--keys", "3:space"])
     texts = [p.read_text() for p in printed]
     assert "PAUSED" not in texts[0]
     assert "PAUSED" in texts[1]
+    assert "frame&#160;2" in texts[1]
 
 
 def test_record_with_size(capsys, tmp_path):

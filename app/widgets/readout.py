@@ -12,6 +12,9 @@ from textual.widgets import Sparkline, Static
 from physics import Metrics
 
 ENERGY_HISTORY = 48  # samples kept for the sparkline: bounded, so memory stays flat
+# Below this real-time factor the simulation is in slow motion, and says so;
+# above it, the difference is the clock's jitter.
+SLOW_MOTION = 0.98
 
 
 class Readout(Vertical):
@@ -22,6 +25,7 @@ class Readout(Vertical):
     metrics: reactive[Metrics | None] = reactive(None)
     paused: reactive[bool] = reactive(False)
     frame: reactive[int] = reactive(0)
+    realtime_factor: reactive[float | None] = reactive(None)
 
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
@@ -49,7 +53,10 @@ class Readout(Vertical):
         elif self.fps is None:  # stepped by hand (recording): no clock to show
             text = f"frame {self.frame}"
         else:
-            text = f"{self.fps:2.0f} fps · {self.physics_ms:.2f} ms"
+            text = f"{self.fps:2.0f} fps"
+            if self.realtime_factor is not None and self.realtime_factor < SLOW_MOTION:
+                text += f" ×{self.realtime_factor:.2f}"
+            text += f" · {self.physics_ms:.2f} ms"
         if self.metrics is not None:
             text += f" · strain {self.metrics.max_strain * 100:.1f}%"
         return text
@@ -66,7 +73,7 @@ class Readout(Vertical):
         self.query_one("#readout-counts", Static).update(self._counts_text())
 
     def on_mount(self) -> None:
-        for name in ("fps", "physics_ms", "metrics", "paused", "frame"):
+        for name in ("fps", "physics_ms", "metrics", "paused", "frame", "realtime_factor"):
             self.watch(self, name, self._refresh_texts, init=False)
         self._refresh_texts()
 

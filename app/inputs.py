@@ -1,0 +1,356 @@
+"""Everything a user does to a world, as records stamped with the frame they
+apply to, and the text format that stores them (recordings, replays, tests).
+
+The text format is one input a line, `FRAME INPUT ARGUMENTS`, in frame order;
+blank lines and `#` comments are ignored:
+
+    # verlet-tui inputs
+    120 kick right          kick left | right | up
+    121 grab 12.5 8.0       press at world (x, y): hold the nearest point
+    122 drag 14 7.5         pull the held point towards (x, y)
+    123 release             let go of it (it keeps its speed)
+    124 pin 3.5 2.5         pin or unpin the point nearest (x, y)
+    130 param damping 0.95  set a parameter (checked against physics.params)
+    131 reset damping       back to the scene's value
+    132 reset all           every parameter back to the scene's values
+    140 restart             the scene from its start
+    150 scene cloth         switch scene (the user's parameters follow)
+    160 pause               time stands still (drags then place the point)
+    160 step                one frame while paused
+    170 resume
+
+Frames count from 1: `F kick right` is applied at the start of frame F,
+before frame F is stepped, exactly the original's input → update → render
+order. Coordinates are world units (a cell is one unit, its centre at +0.5).
+
+To add a kind of input: write a frozen dataclass here deriving from `Input`
+with its `word`, `apply(session, paused)` (or `LoopInput` if it changes the
+loop rather than a world: see `app/loop.py`), `arguments()` for the writer and
+a `parse(words)` classmethod that raises `ValueError` saying what is allowed;
+add it to `KINDS`; then have the app push it with `Loop.push`. It is recorded,
+replayed and fed to every session of a comparison with no other change.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, ClassVar
+
+from physics import SCENES, SPECS_BY_NAME
+
+if TYPE_CHECKING:
+    from .session import Session
+
+
+class InputError(ValueError):
+    """A bad line in an inputs file: the message names the line and what is allowed."""
+
+
+class Input:
+    """One thing the user did. Subclasses are frozen dataclasses."""
+
+    word: ClassVar[str]
+    usage: ClassVar[str]
+
+    def apply(self, session: Session, paused: bool) -> None:
+        raise NotImplementedError
+
+    def arguments(self) -> list[str]:
+        return []
+
+    @classmethod
+    def parse(cls, words: list[str]) -> Input:
+        _expect(words, 0, cls.usage)
+        return cls()
+
+    def text(self) -> str:
+        return " ".join([self.word, *self.arguments()])
+
+
+class LoopInput(Input):
+    """An input that changes how the loop runs (pause, step), not a world."""
+
+    def apply(self, session: Session, paused: bool) -> None:
+        pass
+
+
+def _expect(words: list[str], count: int, usage: str) -> None:
+    if len(words) != count:
+        raise ValueError(f"expected {usage}")
+
+
+def _coordinates(words: list[str], usage: str) -> tuple[float, float]:
+    _expect(words, 2, usage)
+    try:
+        x, y = float(words[0]), float(words[1])
+    except ValueError:
+        raise ValueError(f"expected {usage} with X and Y numbers, got {' '.join(words)!r}") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise ValueError(f"X and Y must be finite numbers, got {' '.join(words)!r}")
+    return x, y
+
+
+def _number(value: float) -> str:
+    return repr(float(value))
+
+
+DIRECTIONS = ("left", "right", "up")
+
+
+@dataclass(frozen=True)
+class Kick(Input):
+    direction: str
+    word: ClassVar[str] = "kick"
+    usage: ClassVar[str] = "kick left|right|up"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.kick(self.direction)
+
+    def arguments(self) -> list[str]:
+        return [self.direction]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> Kick:
+        _expect(words, 1, cls.usage)
+        if words[0] not in DIRECTIONS:
+            raise ValueError(f"unknown direction {words[0]!r}; expected {cls.usage}")
+        return cls(words[0])
+
+
+@dataclass(frozen=True)
+class _AtPoint(Input):
+    """An input at a world position (x, y)."""
+    x: float
+    y: float
+
+    def arguments(self) -> list[str]:
+        return [_number(self.x), _number(self.y)]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> _AtPoint:
+        return cls(*_coordinates(words, cls.usage))
+
+
+@dataclass(frozen=True)
+class Grab(_AtPoint):
+    word: ClassVar[str] = "grab"
+    usage: ClassVar[str] = "grab X Y"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.grab(self.x, self.y)
+
+
+@dataclass(frozen=True)
+class Drag(_AtPoint):
+    word: ClassVar[str] = "drag"
+    usage: ClassVar[str] = "drag X Y"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.drag(self.x, self.y, place=paused)
+
+
+@dataclass(frozen=True)
+class Release(Input):
+    word: ClassVar[str] = "release"
+    usage: ClassVar[str] = "release"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.release()
+
+
+@dataclass(frozen=True)
+class Pin(_AtPoint):
+    word: ClassVar[str] = "pin"
+    usage: ClassVar[str] = "pin X Y"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.toggle_pin(self.x, self.y)
+
+
+@dataclass(frozen=True)
+class SetParam(Input):
+    name: str
+    value: float | int
+    word: ClassVar[str] = "param"
+    usage: ClassVar[str] = "param NAME VALUE"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.set_param(self.name, self.value)
+
+    def arguments(self) -> list[str]:
+        return [self.name, repr(self.value)]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> SetParam:
+        _expect(words, 2, cls.usage)
+        name, text = words
+        spec = SPECS_BY_NAME.get(name)
+        if spec is None:
+            raise ValueError(f"unknown parameter {name!r}; choose from {', '.join(SPECS_BY_NAME)}")
+        try:
+            return cls(name, spec.read(text))
+        except ValueError as error:
+            raise ValueError(f"{name} {error}") from None
+
+
+@dataclass(frozen=True)
+class ResetParam(Input):
+    name: str
+    word: ClassVar[str] = "reset"
+    usage: ClassVar[str] = "reset NAME|all"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.reset_param(self.name)
+
+    def arguments(self) -> list[str]:
+        return [self.name]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> ResetParam | ResetAll:
+        _expect(words, 1, cls.usage)
+        if words[0] == "all":
+            return ResetAll()
+        if words[0] not in SPECS_BY_NAME:
+            raise ValueError(f"unknown parameter {words[0]!r}; choose all or one of {', '.join(SPECS_BY_NAME)}")
+        return cls(words[0])
+
+
+@dataclass(frozen=True)
+class ResetAll(Input):
+    word: ClassVar[str] = "reset"
+    usage: ClassVar[str] = "reset all"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.reset_all()
+
+    def arguments(self) -> list[str]:
+        return ["all"]
+
+
+@dataclass(frozen=True)
+class Restart(Input):
+    word: ClassVar[str] = "restart"
+    usage: ClassVar[str] = "restart"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.restart()
+
+
+@dataclass(frozen=True)
+class SwitchScene(Input):
+    name: str
+    word: ClassVar[str] = "scene"
+    usage: ClassVar[str] = f"scene {'|'.join(SCENES)}"
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.switch_scene(self.name)
+
+    def arguments(self) -> list[str]:
+        return [self.name]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> SwitchScene:
+        _expect(words, 1, cls.usage)
+        if words[0] not in SCENES:
+            raise ValueError(f"unknown scene {words[0]!r}; choose from {', '.join(SCENES)}")
+        return cls(words[0])
+
+
+@dataclass(frozen=True)
+class Pause(LoopInput):
+    """Stop (True) or resume (False) time; the loop keeps applying inputs."""
+    paused: bool = True
+    word: ClassVar[str] = "pause"
+    usage: ClassVar[str] = "pause"
+
+    def text(self) -> str:
+        return "pause" if self.paused else "resume"
+
+
+@dataclass(frozen=True)
+class Step(LoopInput):
+    """One frame while paused (ignored while running: time already flows)."""
+    word: ClassVar[str] = "step"
+    usage: ClassVar[str] = "step"
+
+
+def _resume(words: list[str]) -> Pause:
+    _expect(words, 0, "resume")
+    return Pause(False)
+
+
+# The reader's table: first word of a line -> how to parse the rest.
+KINDS = {kind.word: kind.parse for kind in (Kick, Grab, Drag, Release, Pin, SetParam, ResetParam,
+                                             Restart, SwitchScene, Pause, Step)}
+KINDS["resume"] = _resume
+ALLOWED = ", ".join([*(kind.usage for kind in (Kick, Grab, Drag, Release, Pin, SetParam, ResetParam,
+                                                Restart, SwitchScene, Pause)), "resume", Step.usage])
+
+
+@dataclass(frozen=True)
+class Stamped:
+    """An input and the frame (from 1) at whose start it is applied."""
+    frame: int
+    input: Input
+
+    def text(self) -> str:
+        return f"{self.frame} {self.input.text()}"
+
+
+def parse_line(line: str) -> Stamped | None:
+    """One line of the format; None for a blank or comment line. ValueError says why not."""
+    words = line.split("#", 1)[0].split()
+    if not words:
+        return None
+    frame_text, *rest = words
+    try:
+        frame = int(frame_text)
+    except ValueError:
+        frame = 0
+    if frame < 1:
+        raise ValueError(f"bad frame number {frame_text!r}: must be a whole number of at least 1")
+    if not rest:
+        raise ValueError(f"frame {frame} has no input; allowed: {ALLOWED}")
+    parse = KINDS.get(rest[0])
+    if parse is None:
+        raise ValueError(f"unknown input {rest[0]!r}; allowed: {ALLOWED}")
+    return Stamped(frame, parse(rest[1:]))
+
+
+def read(text: str, source: str = "inputs") -> list[Stamped]:
+    """Every input of a text, in order; InputError names the first bad line."""
+    inputs: list[Stamped] = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        try:
+            stamped = parse_line(line)
+            if stamped is not None and inputs and stamped.frame < inputs[-1].frame:
+                raise ValueError(f"frame {stamped.frame} comes after frame {inputs[-1].frame}: "
+                                 "lines must be in frame order")
+        except ValueError as error:
+            raise InputError(f"{source} line {number}: {error}") from None
+        if stamped is not None:
+            inputs.append(stamped)
+    return inputs
+
+
+def read_file(path: Path) -> list[Stamped]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"cannot read {path}: {error.strerror or error}") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path} is not a UTF-8 text file") from None
+    return read(text, str(path))
+
+
+def write(inputs: Iterable[Stamped]) -> str:
+    """The text format of `inputs`; `read` gives them back."""
+    return "".join(stamped.text() + "\n" for stamped in inputs)
+
+
+def write_file(path: Path, inputs: Iterable[Stamped]) -> None:
+    path.write_text("# verlet-tui inputs: FRAME INPUT ARGUMENTS, see app/inputs.py\n" + write(inputs),
+                    encoding="utf-8")

@@ -1,0 +1,188 @@
+"""The one frame loop, without Textual: apply the inputs due at a frame's
+start, step every session, render their rows, time each phase.
+
+The live app runs it on a worker thread (`Loop.run`, paced to the frame
+rate); the recorder, the snapshot tests, replay, compare mode and sweeps call
+`Loop.tick` themselves, so what they produce does not depend on the clock.
+Compare mode is several sessions in one loop: every input is applied to each.
+
+Inputs (see `app/inputs.py`) arrive with `Loop.push`, from any thread, either
+unstamped (live: applied at the next frame's start, and stamped with that
+frame) or stamped (replay: applied at the start of that frame). Each is
+applied once, in the order pushed, and appended to `Loop.log` when recording,
+so the log read back and pushed again replays the run. A new kind of input
+needs nothing here unless it changes the loop itself, as `Pause` and `Step`
+do (`_apply_loop_input`).
+
+Everything that touches the sessions happens under `Loop.lock`, which the
+worker holds for a whole frame: another thread that must read a world (a
+screenshot of its state, an export) takes the lock for that read.
+"""
+
+from __future__ import annotations
+
+import itertools
+import threading
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from physics.metrics import Metrics
+from physics.world import PHASES as WORLD_PHASES
+
+from .inputs import Input, LoopInput, Pause, Stamped, Step
+from .render import STYLES, Row, render_rows
+from .session import Session
+
+# The phases a tick is timed in; the app adds the paint.
+PHASES = ("inputs", *WORLD_PHASES, "render")
+
+
+@dataclass
+class Frame:
+    """What one tick produced, for whoever shows it."""
+    frame: int                      # frames stepped since the loop began
+    rows: list[list[Row]]           # one picture a session
+    applied: list[Stamped]          # the inputs applied at this frame's start
+    stepped: int                    # frames stepped by this tick (0 while paused)
+    phases_ms: dict[str, float]     # milliseconds of each of PHASES
+    reset: list[int] = field(default_factory=list)  # sessions restarted after going non-finite
+    errors: list[str] = field(default_factory=list)  # inputs a session refused, and why
+    metrics: list[Metrics] | None = None  # when asked for (`Loop.tick(measure=True)`)
+    realtime_factor: float | None = None  # simulated / wall time, set by `Loop.run`
+    taken: int = 0                  # inputs taken from the queue so far, this frame's included
+
+
+class Loop:
+    def __init__(self, sessions: list[Session], style: str = STYLES[0], *, record: bool = False) -> None:
+        self.sessions = sessions
+        self.style = style  # read at each render; set from any thread
+        self.frame = 0
+        self.paused = False
+        self.lock = threading.Lock()
+        self.log: list[Stamped] | None = [] if record else None
+        self._pending: deque[tuple[int | None, Input]] = deque()
+        self._pushed = itertools.count(1)  # next() is atomic: pushes may come from any thread
+        self.pushed = 0
+        self._taken = 0
+        self._wake = threading.Event()
+
+    # -- inputs -------------------------------------------------------------------
+
+    def push(self, item: Input | Stamped) -> None:
+        """Queue an input: an `Input` for the next frame, a `Stamped` for its own
+        frame. Safe from any thread; wakes a paused loop to apply it."""
+        if isinstance(item, Stamped):
+            self._pending.append((item.frame, item.input))
+        else:
+            self._pending.append((None, item))
+        self.pushed = next(self._pushed)
+        self._wake.set()
+
+    @property
+    def pending(self) -> int:
+        return len(self._pending)
+
+    def _apply_due(self, frame: Frame) -> None:
+        """Apply the queued inputs due by the next frame, in order, counting the
+        frames stepped on the way (each `Step` while paused is one)."""
+        pending = self._pending
+        while pending and (pending[0][0] is None or pending[0][0] <= self.frame + 1):
+            _, item = pending.popleft()
+            self._taken += 1
+            stamped = Stamped(self.frame + 1, item)
+            if isinstance(item, LoopInput):
+                self._apply_loop_input(item, frame)
+            else:
+                try:
+                    for session in self.sessions:
+                        item.apply(session, self.paused)
+                except ValueError as error:
+                    # Refused before it changed anything (sessions validate
+                    # first): not applied, so not recorded.
+                    frame.errors.append(str(error))
+                    continue
+            if self.log is not None:
+                self.log.append(stamped)
+            frame.applied.append(stamped)
+
+    def _apply_loop_input(self, item: LoopInput, frame: Frame) -> None:
+        if isinstance(item, Pause):
+            self.paused = item.paused
+        elif isinstance(item, Step) and self.paused:
+            self._step(frame)
+
+    # -- frames -------------------------------------------------------------------
+
+    def tick(self, *, step: bool = True, measure: bool = False) -> Frame:
+        """One frame: the due inputs, a step of every session (unless paused, or
+        `step` is False), their rows. `measure` adds each session's metrics."""
+        frame = Frame(self.frame, [], [], 0, dict.fromkeys(PHASES, 0.0))
+        phases = frame.phases_ms
+        with self.lock:
+            started = time.perf_counter()
+            self._apply_due(frame)
+            # Less any frames a Step stepped, which are counted in their phases.
+            phases["inputs"] = (time.perf_counter() - started) * 1000.0 - sum(phases.values())
+            if step and not self.paused:
+                self._step(frame)
+            started = time.perf_counter()
+            frame.rows = self._render()
+            phases["render"] = (time.perf_counter() - started) * 1000.0
+            if measure:
+                frame.metrics = [session.metrics() for session in self.sessions]
+        frame.frame, frame.taken = self.frame, self._taken
+        return frame
+
+    def render(self) -> list[list[Row]]:
+        """The sessions' rows now, in the current style (a style change while paused)."""
+        with self.lock:
+            return self._render()
+
+    def _render(self) -> list[list[Row]]:
+        return [render_rows(session.world, self.style) for session in self.sessions]
+
+    def _step(self, frame: Frame) -> None:
+        for index, session in enumerate(self.sessions):
+            if not session.step():
+                frame.reset.append(index)
+            for name, seconds in zip(WORLD_PHASES, session.world.phase_seconds):
+                frame.phases_ms[name] += seconds * 1000.0
+        self.frame += 1
+        frame.stepped += 1
+
+    # -- real time ------------------------------------------------------------------
+
+    def run(self, frame_rate: float, show: Callable[[Frame], None], stop: threading.Event,
+            measure_every: int = 1) -> None:
+        """Tick at `frame_rate` until `stop` is set, handing each frame to `show`.
+
+        A frame that takes longer than its time is not caught up: the
+        simulation runs slower than real time (the frame's `realtime_factor`
+        says how much) and the inputs keep flowing. Paused, it sleeps until an
+        input arrives. `measure_every` ticks, a frame carries metrics.
+        """
+        period = 1.0 / frame_rate
+        recent: deque[tuple[float, int]] = deque(maxlen=int(frame_rate))  # (time, frame), the last second
+        deadline = time.monotonic()
+        ticks = 0
+        while not stop.is_set():
+            self._wake.clear()
+            if self.paused and not self._pending:
+                recent.clear()
+                # A timeout, so that `stop` is noticed without anyone waking us.
+                self._wake.wait(0.2)
+                deadline = time.monotonic()
+                continue
+            frame = self.tick(measure=ticks % measure_every == 0 or self.paused)
+            ticks += 1
+            now = time.monotonic()
+            recent.append((now, self.frame))
+            if not self.paused and len(recent) > 1 and now > recent[0][0]:
+                frame.realtime_factor = (recent[-1][1] - recent[0][1]) / (frame_rate * (now - recent[0][0]))
+            show(frame)
+            deadline = max(deadline + period, now)
+            # Behind time, still a breath: the UI thread gets the GIL for input.
+            stop.wait(max(deadline - time.monotonic(), 0.001))
+

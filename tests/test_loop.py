@@ -1,0 +1,184 @@
+"""The frame loop without Textual (issue 9): inputs applied at frame starts, in
+order, once each, to every session; a recorded log replays the run exactly;
+pause and step; the phases; slow motion instead of a stall."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+from app.inputs import Drag, Grab, Kick, Pause, Release, SetParam, Stamped, Step, SwitchScene, read, write
+from app.loop import PHASES, Loop
+from app.render import render_rows
+from app.session import Session
+
+
+def velocities(world) -> list[float]:
+    return [x - ox for x, ox in zip(world.xs, world.old_xs)]
+
+
+def test_inputs_pushed_during_a_frame_apply_at_the_next_frames_start_once_each():
+    loop = Loop([Session("square")], record=True)
+    for _ in range(3):
+        loop.tick()
+    reference = Session("square")
+    for _ in range(3):
+        reference.step()
+    loop.push(Kick("right"))
+    loop.push(SetParam("kick", 9.0))
+    loop.push(Kick("right"))
+    frame = loop.tick()
+    # In order: a kick at the old strength, the change, a kick at the new.
+    reference.kick("right")
+    reference.set_param("kick", 9.0)
+    reference.kick("right")
+    reference.step()
+    assert loop.sessions[0].world.positions() == reference.world.positions()
+    assert [s.frame for s in frame.applied] == [4, 4, 4]
+    assert loop.log == frame.applied
+    # Applied once: the next frame applies nothing and steps as the reference.
+    frame = loop.tick()
+    reference.step()
+    assert frame.applied == []
+    assert loop.sessions[0].world.positions() == reference.world.positions()
+    assert loop.pending == 0
+
+
+def test_stamped_inputs_wait_for_their_frame():
+    loop = Loop([Session("square")])
+    loop.push(Stamped(3, Kick("left")))
+    assert [loop.tick().applied for _ in range(2)] == [[], []]
+    assert loop.tick().applied == [Stamped(3, Kick("left"))]
+
+
+def test_every_session_gets_every_input():
+    loop = Loop([Session("square"), Session("square", {"damping": 0.5})])
+    loop.push(Kick("right"))
+    loop.tick()
+    first, second = (velocities(s.world) for s in loop.sessions)
+    assert all(v > 0 for v in first) and all(v > 0 for v in second)
+    assert first != second  # each with its own parameters
+    frame = loop.tick()
+    assert len(frame.rows) == 2
+    assert frame.rows[1] == render_rows(loop.sessions[1].world, loop.style)
+
+
+def test_a_recorded_log_replays_the_run_exactly():
+    live = Loop([Session("cloth")], record=True)
+    script = {5: [Grab(20.0, 2.0)], 6: [Drag(25.0, 10.0)], 12: [Release()], 20: [Kick("up")],
+              25: [SetParam("gravity", 40.0)], 30: [Pause(True)], 31: [Step(), Step(), Drag(3.0, 3.0)],
+              32: [Pause(False)], 40: [SwitchScene("rope")], 45: [Kick("left")]}
+    for tick in range(60):
+        for item in script.get(tick, ()):
+            live.push(item)
+        live.tick()
+    text = write(live.log)
+    replay = Loop([Session("cloth")])
+    for stamped in read(text):
+        replay.push(stamped)
+    while replay.frame < live.frame:
+        replay.tick()
+    assert replay.sessions[0].scene == "rope"
+    assert replay.sessions[0].world.positions() == live.sessions[0].world.positions()
+    assert replay.sessions[0].params == live.sessions[0].params
+
+
+def test_paused_the_loop_applies_inputs_but_steps_only_on_step():
+    loop = Loop([Session("square")])
+    loop.push(Pause(True))
+    frame = loop.tick()
+    assert loop.paused and frame.stepped == 0 and loop.frame == 0
+    loop.push(Step())
+    loop.push(Step())
+    frame = loop.tick()
+    assert frame.stepped == 2 and loop.frame == 2
+    assert loop.sessions[0].world.frame == 2
+    loop.push(Pause(False))
+    loop.push(Step())  # ignored: time already flows
+    assert loop.tick().stepped == 1
+
+
+def test_a_drag_while_paused_places_the_point_at_once():
+    loop = Loop([Session("square")])
+    world = loop.sessions[0].world
+    loop.push(Pause(True))
+    loop.push(Grab(world.xs[0], world.ys[0]))
+    loop.push(Drag(3.5, 2.5))
+    loop.tick()
+    assert (world.xs[0], world.ys[0]) == (3.5, 2.5)
+
+
+def test_every_phase_is_timed():
+    loop = Loop([Session("cloth")])
+    frame = loop.tick()
+    assert set(frame.phases_ms) == set(PHASES)
+    assert PHASES == ("inputs", "integrate", "sticks", "bounds", "tear", "render")
+    assert frame.phases_ms["sticks"] > 0 and frame.phases_ms["render"] > 0
+    assert frame.phases_ms["tear"] > 0  # the cloth tears
+    assert all(ms >= 0 for ms in frame.phases_ms.values())
+
+
+def test_a_world_gone_non_finite_is_reported_and_restarted():
+    loop = Loop([Session("square")])
+    loop.sessions[0].world.xs[0] = float("nan")
+    frame = loop.tick()
+    assert frame.reset == [0]
+    assert loop.sessions[0].world.is_finite()
+
+
+def test_run_slows_down_instead_of_stalling(monkeypatch):
+    """A step slower than the frame time: frames keep coming at the step's
+    pace, the factor says how slow, and inputs are still applied."""
+    session = Session("square")
+    real_step = session.step
+
+    def slow_step() -> bool:
+        time.sleep(0.05)  # three frame times
+        return real_step()
+
+    monkeypatch.setattr(session, "step", slow_step)
+    loop = Loop([session])
+    frames, stop = [], threading.Event()
+
+    def show(frame) -> None:
+        frames.append(frame)
+        if len(frames) == 3:
+            loop.push(Kick("right"))
+        if len(frames) >= 12:
+            stop.set()
+
+    worker = threading.Thread(target=loop.run, args=(60, show, stop))
+    worker.start()
+    worker.join(timeout=10)
+    assert not worker.is_alive()
+    factors = [f.realtime_factor for f in frames[4:] if f.realtime_factor is not None]
+    assert factors and all(factor < 0.5 for factor in factors)
+    assert [s.input for f in frames for s in f.applied] == [Kick("right")]
+
+
+def test_run_sleeps_while_paused_and_wakes_for_an_input():
+    loop = Loop([Session("square")])
+    loop.push(Pause(True))
+    frames, stop = [], threading.Event()
+    worker = threading.Thread(target=loop.run, args=(60, frames.append, stop))
+    worker.start()
+    time.sleep(0.3)
+    assert len(frames) == 1  # the pause itself, then nothing
+    loop.push(Step())
+    deadline = time.monotonic() + 5
+    while len(frames) < 2 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    stop.set()
+    worker.join(timeout=5)
+    assert not worker.is_alive()
+    assert frames[1].stepped == 1 and loop.frame == 1
+
+
+def test_an_input_the_session_refuses_is_reported_and_the_rest_applied():
+    loop = Loop([Session("square")], record=True)
+    loop.push(SwitchScene("nope"))
+    loop.push(Kick("right"))
+    frame = loop.tick()
+    assert frame.errors == ["unknown scene 'nope'; choose from square, rope, cloth, bridge, wheel, ragdoll"]
+    assert loop.sessions[0].scene == "square"
+    assert [s.input for s in loop.log] == [Kick("right")]

@@ -1,0 +1,127 @@
+"""The app with its frame loop on a worker thread (issue 9): inputs queued and
+applied at frame starts, in order and once each; a slow frame does not hold
+up keys; slow motion shows its real-time factor.
+
+These run the real clock (`realtime=True`), so they wait for frames to come
+rather than stepping them; they assert order and state, and the 100 ms
+responsiveness the issue asks for against a step several times slower.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+
+import pytest
+
+from app.inputs import Kick, SetParam
+from app.launch import Launch
+from app.session import Session
+from app.tui import VerletApp
+from app.widgets.slider import Slider
+
+SIZE = (80, 24)
+
+
+async def wait_until(pilot, condition, timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert time.monotonic() < deadline, "timed out"
+        await pilot.pause(0.01)
+
+
+async def test_a_kick_and_a_parameter_change_in_one_frame_apply_at_the_next_frames_start_once_each():
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)))
+    async with app.run_test(size=SIZE) as pilot:
+        loop = app.loop
+        await wait_until(pilot, lambda: loop.frame >= 3)
+        with loop.lock:  # the worker waits at the next frame's start
+            loop.log = []
+            world = app.session.world
+            velocity = [x - ox for x, ox in zip(world.xs, world.old_xs)]
+            await pilot.press("right")
+            app.query_one("#slider-gravity", Slider).focus()
+            await pilot.press("end")
+            await pilot.pause()
+            # Queued, not applied: the world is the worker's until then.
+            assert [x - ox for x, ox in zip(world.xs, world.old_xs)] == velocity
+            assert app.session.params.gravity == 20.0
+            frame = loop.frame
+        await wait_until(pilot, lambda: loop.frame >= frame + 3)
+        with loop.lock:
+            log = list(loop.log)
+            assert [s.input for s in log] == [Kick("right"), SetParam("gravity", 100.0)]
+            assert {s.frame for s in log} == {frame + 1}
+            # The live world is exactly a headless replay of that log: each
+            # input applied once, at that frame's start.
+            reference = Session("square")
+            for _ in range(frame):
+                reference.step()
+            reference.kick("right")
+            reference.set_param("gravity", 100.0)
+            while reference.world.frame < app.session.world.frame:
+                reference.step()
+            assert app.session.world.positions() == reference.world.positions()
+
+
+async def test_a_slow_frame_leaves_key_presses_handled_and_painted_within_100_ms(monkeypatch):
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)))
+    step = Session.step
+
+    def slow_step(session: Session) -> bool:
+        # Busy, as pure-Python physics is: it holds the GIL, not a sleep.
+        end = time.perf_counter() + 0.3
+        while time.perf_counter() < end:
+            pass
+        return step(session)
+
+    monkeypatch.setattr(Session, "step", slow_step)
+    painted: list[tuple[float, str]] = []  # what each screen update wrote, and when
+    display = app._display
+
+    def recording_display(screen, renderable) -> None:
+        if renderable is not None:
+            painted.append((time.perf_counter(), "".join(s.text for s in app.console.render(renderable))))
+        display(screen, renderable)
+
+    monkeypatch.setattr(app, "_display", recording_display)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.loop.frame >= 2)
+        app.query_one("#slider-damping", Slider).focus()
+        await pilot.pause()
+        latencies = []
+        for expected in ("0.98", "0.97", "0.96", "0.95", "0.94", "0.93", "0.92"):
+            # The Pilot's press waits for the process to go idle, which a busy
+            # worker never does: a key as the terminal sends it, then the clock.
+            await asyncio.sleep(0.037)  # somewhere inside a slow frame
+            started = time.perf_counter()
+            app.simulate_key("left")
+            await wait_until_painted(painted, started, expected)
+            latencies.append(next(t for t, text in painted if t > started and expected in text) - started)
+        assert app.loop.frame >= 3  # the physics kept going meanwhile
+    # A physics frame takes 300 ms; a key is on screen within 100 (the
+    # median: other processes on a shared machine can delay any one of them).
+    assert sorted(latencies)[len(latencies) // 2] < 0.1, latencies
+
+
+async def wait_until_painted(painted: list[tuple[float, str]], since: float, text: str) -> None:
+    deadline = time.monotonic() + 5
+    while not any(t > since and text in written for t, written in painted):
+        assert time.monotonic() < deadline, f"{text} never painted"
+        await asyncio.sleep(0.005)
+
+
+async def test_slow_motion_shows_the_realtime_factor(monkeypatch):
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)))
+    step = Session.step
+
+    def slow_step(session: Session) -> bool:
+        time.sleep(0.04)
+        return step(session)
+
+    monkeypatch.setattr(Session, "step", slow_step)
+    async with app.run_test(size=SIZE) as pilot:
+        speed = app.query_one("#readout-speed")
+        await wait_until(pilot, lambda: "×" in str(speed.render()))
+        factor = float(str(speed.render()).split("×")[1].split()[0])
+        assert 0.0 < factor < 0.9  # 40 ms a frame: at most 0.4 of real time
