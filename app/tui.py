@@ -390,8 +390,7 @@ class VerletApp(App):
 
     @on(ParamRow.Reset)
     def _param_reset(self, event: ParamRow.Reset) -> None:
-        self.session.reset_param(event.name)
-        self._sync_panel()
+        self.submit(ResetParam(event.name))
 
     @on(Canvas.Pressed)
     def _canvas_pressed(self, event: Canvas.Pressed) -> None:

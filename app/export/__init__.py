@@ -42,6 +42,7 @@ _KNOWN_WORLD_STATE = frozenset({
     "width", "height", "params", "right", "floor", "ceiling",
     "xs", "ys", "old_xs", "old_ys", "inv_mass", "stick_a", "stick_b", "rest",
     "broken", "frame", "_solver_sticks", "_held", "_held_mass", "_target", "_velocity_substeps",
+    "phase_seconds",  # how long the last step took: a measurement, not state
 })
 
 
