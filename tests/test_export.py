@@ -13,7 +13,6 @@ import shutil
 import struct
 import subprocess
 import sys
-import time
 from decimal import Decimal
 from pathlib import Path
 
@@ -418,51 +417,3 @@ def test_kicks_in_the_program_equal_world_kick_bit_for_bit(fmt, case, tmp_path):
     for frame, (line, values) in enumerate(zip(lines, expected), start=1):
         assert [float(t) for t in line.split(" ")] == values, f"frame {frame} differs"
 
-
-# -- the animation, as a person sees it in a terminal ---------------------------------------
-
-TMUX_SOCKET = f"verlet-export-test-{random.Random().getrandbits(32):08x}"
-
-
-def tmux(*args: str) -> str:
-    return subprocess.run(["tmux", "-L", TMUX_SOCKET, *args], check=True, capture_output=True, text=True).stdout
-
-
-def wait_for_screen(session: str, predicate, timeout: float = 20.0) -> str:
-    deadline = time.monotonic() + timeout
-    screen = ""
-    while time.monotonic() < deadline:
-        screen = tmux("capture-pane", "-p", "-t", session)
-        if predicate(screen):
-            return screen
-        time.sleep(0.2)
-    raise AssertionError(f"timed out; the screen was:\n{screen}")
-
-
-def marks(screen: str) -> list[tuple[int, int]]:
-    return [(row, col) for row, line in enumerate(screen.splitlines()[:20]) for col, ch in enumerate(line[:40])
-            if ch == "X"]
-
-
-@pytest.mark.skipif(shutil.which("tmux") is None, reason="tmux is not installed")
-@pytest.mark.parametrize("fmt", language_params())
-def test_with_no_arguments_it_animates_in_the_terminal_kicks_and_quits(fmt, tmp_path):
-    path = tmp_path / f"sim.{FORMATS[fmt].SUFFIX}"
-    path.write_text(export("square", Params(), fmt))
-    if fmt == "csharp":
-        subprocess.run(["mcs", "-nologo", "-r:System.Numerics", f"-out:{tmp_path / 'sim.exe'}", str(path)], check=True)
-    command = {"python": f"{sys.executable} {path}", "javascript": f"{NODE} {path}",
-               "csharp": f"mono {tmp_path / 'sim.exe'}"}[fmt]
-    session = f"sim-{fmt}"
-    tmux("new-session", "-d", "-x", "60", "-y", "24", "-s", session, f"{command}; echo EXITED $?; sleep 30")
-    try:
-        # The square falls onto the floor (row 18) and its four corners show as X.
-        screen = wait_for_screen(session, lambda s: len(marks(s)) == 4 and max(marks(s))[0] == 18)
-        assert "square: arrow keys kick, q quits" in screen
-        resting = min(col for _, col in marks(screen))
-        tmux("send-keys", "-t", session, "Right", "Right")
-        wait_for_screen(session, lambda s: len(marks(s)) == 4 and min(col for _, col in marks(s)) > resting + 5)
-        tmux("send-keys", "-t", session, "q")
-        wait_for_screen(session, lambda s: "EXITED 0" in s)
-    finally:
-        subprocess.run(["tmux", "-L", TMUX_SOCKET, "kill-server"], capture_output=True)

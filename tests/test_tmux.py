@@ -89,3 +89,44 @@ def test_too_small_terminal_explains_and_recovers(session):
     assert "80×24" in small
     tmux("resize-window", "-t", session, "-x", "100", "-y", "30")
     wait_for(session, lambda s: "parameters" in s and "needs a terminal" not in s)
+
+
+def square_marks(screen: str) -> list[tuple[int, int]]:
+    return [(row, col) for row, line in enumerate(canvas_rows(screen)) for col, ch in enumerate(line) if ch == "X"]
+
+
+EXPORT_RUNNERS = {
+    "python": pytest.param("python", id="python"),
+    "javascript": pytest.param("javascript", id="javascript", marks=pytest.mark.skipif(
+        shutil.which("node") is None, reason="node is not on PATH")),
+    "csharp": pytest.param("csharp", id="csharp", marks=pytest.mark.skipif(
+        not (shutil.which("mcs") and shutil.which("mono")), reason="mcs and mono are not installed")),
+}
+
+
+@pytest.mark.parametrize("fmt", EXPORT_RUNNERS.values())
+def test_an_exported_program_animates_kicks_and_quits(fmt, tmp_path):
+    """With no arguments, each exported program draws the original's picture
+    in the terminal, the arrow keys kick, q quits with status 0."""
+    from app.export import FORMATS, export
+    from physics import Params
+
+    path = tmp_path / f"sim.{FORMATS[fmt].SUFFIX}"
+    path.write_text(export("square", Params(), fmt))
+    if fmt == "csharp":
+        subprocess.run(["mcs", "-nologo", "-r:System.Numerics", f"-out:{tmp_path / 'sim.exe'}", str(path)], check=True)
+    command = {"python": f"{sys.executable} {path}", "javascript": f"{shutil.which('node')} {path}",
+               "csharp": f"mono {tmp_path / 'sim.exe'}"}[fmt]
+    name = f"sim-{uuid.uuid4().hex[:8]}"
+    tmux("new-session", "-d", "-x", "60", "-y", "24", "-s", name, f"{command}; echo EXITED $?; sleep 30")
+    try:
+        # The square lands on the floor (row 18), its four corners drawn as X.
+        screen = wait_for(name, lambda s: len(square_marks(s)) == 4 and max(square_marks(s))[0] == 18)
+        assert "square: arrow keys kick, q quits" in screen
+        resting = min(col for _, col in square_marks(screen))
+        tmux("send-keys", "-t", name, "Right", "Right")
+        wait_for(name, lambda s: len(square_marks(s)) == 4 and min(col for _, col in square_marks(s)) > resting + 5)
+        tmux("send-keys", "-t", name, "q")
+        assert "EXITED 0" in wait_for(name, lambda s: "EXITED" in s)
+    finally:
+        subprocess.run(["tmux", "-L", SOCKET, "kill-session", "-t", name], capture_output=True, env=ENV)
