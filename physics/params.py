@@ -85,6 +85,11 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("substeps", 1, 1, 20, 1, "Substeps per frame, each of timestep/substeps"),
     ParamSpec("classic_bounce", 1, 0, 1, 1, "1: bounce on every relaxation pass, as the original (compounds at high iterations); 0: once per contact"),
     ParamSpec("tear", 0.0, 0.0, 3.0, 0.05, "Stretch (fraction of rest length) that snaps a stick; 0 = never"),
+    ParamSpec("collisions", 1, 0, 1, 1, "1: bodies collide with each other; 0: they pass through (obstacles stay solid)"),
+    ParamSpec("radius", 0.5, 0.1, 3.0, 0.05, "Radius of a point in contacts with other bodies and obstacles, in cells"),
+    ParamSpec("friction", 0.0, 0.0, 1.0, 0.05, "Friction at every contact: 0 slides freely, 1 grips"),
+    ParamSpec("self_collision", 0, 0, 1, 1, "1: a body collides with itself too (a cloth folding onto itself)"),
+    ParamSpec("pressure", 1.0, 0.0, 2.0, 0.05, "Area a closed loop (the tyre) keeps, times the area it was built with; 0 = none"),
 )
 
 SPECS_BY_NAME: dict[str, ParamSpec] = {spec.name: spec for spec in PARAM_SPECS}

@@ -1,17 +1,24 @@
-"""The simulation: Verlet points, distance sticks (PBD or XPBD), bounds, kicks, drags.
+"""The simulation: Verlet points, distance sticks (PBD or XPBD), bounds, kicks, drags;
+contacts between bodies and with obstacles, ropes, struts and areas.
 
 State lives in flat lists indexed by point or stick number, because CPython
 pays dearly for attribute lookups on per-point objects in the inner loops.
 With default `Params` a frame is exactly the original program's frame
 (see shared/reference/original.md): kick, integrate, then `iterations` times
-every stick in creation order followed by every point's bounds.
+every stick in creation order followed by every point's bounds. Contacts and
+the shape constraints join that loop only in worlds that have something for
+them (two bodies, an obstacle, a rope, a strut or an area), so the original's
+frame runs exactly as it did.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from time import perf_counter
 
+from . import contacts
+from .constraints import KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided
 from .params import Params
 
 # The phases of a step, in the order `World.phase_seconds` holds them.
@@ -47,9 +54,19 @@ class World:
         self.stick_a: list[int] = []
         self.stick_b: list[int] = []
         self.rest: list[float] = []
+        # STICK, ROPE or STRUT (physics.constraints), per active stick.
+        self.stick_kind: list[int] = []
+        # Static obstacles: circles (x, y, r) and segments (x1, y1, x2, y2).
+        self.circles: list[tuple[float, float, float]] = []
+        self.segments: list[tuple[float, float, float, float]] = []
+        # Closed loops of points whose area is held: (points, rest area).
+        self.areas: list[tuple[list[int], float]] = []
         self.broken = 0
         self.frame = 0
         self._solver_sticks: list[tuple[int, int, float, int]] | None = None
+        self._one_sided: list[tuple[int, int, float, int]] | None = None
+        self._bodies: list[int] | None = None
+        self._body_count = 0
         self._held: int | None = None
         self._held_mass = 0.0
         self._target = (0.0, 0.0)
@@ -67,22 +84,61 @@ class World:
         self.old_xs.append(float(x))
         self.old_ys.append(float(y))
         self.inv_mass.append(0.0 if pinned else 1.0)
-        self._solver_sticks = None
+        self._changed_sticks()
         return len(self.xs) - 1
 
-    def add_stick(self, a: int, b: int) -> int:
-        """Join points a and b at their current distance; returns the stick's index."""
+    def add_stick(self, a: int, b: int, kind: str = "stick", length: float | None = None) -> int:
+        """Join points a and b; returns the stick's index.
+
+        `kind`: "stick" holds the length both ways, "rope" only resists
+        stretching, "strut" only resists squashing. `length`: the rest
+        length, by default the points' current distance.
+        """
         n = len(self.xs)
         if not (0 <= a < n and 0 <= b < n) or a == b:
             raise ValueError(f"a stick needs two different points of 0..{n - 1}, got {a} and {b}")
+        if kind not in KINDS:
+            raise ValueError(f"a stick's kind must be one of {', '.join(KINDS)}, got {kind!r}")
+        if length is not None and not (length > 0.0 and math.isfinite(length)):
+            raise ValueError(f"a stick's length must be a positive number, got {length!r}")
         self.stick_a.append(a)
         self.stick_b.append(b)
+        self.stick_kind.append(KINDS[kind])
         dx, dy = self.xs[b] - self.xs[a], self.ys[b] - self.ys[a]
         # The solver's own formula for the length, so a stick left alone is
         # exactly satisfied.
-        self.rest.append(math.sqrt(dx * dx + dy * dy))
-        self._solver_sticks = None
+        self.rest.append(math.sqrt(dx * dx + dy * dy) if length is None else float(length))
+        self._changed_sticks()
         return len(self.rest) - 1
+
+    def add_circle(self, x: float, y: float, r: float) -> int:
+        """A static circle no point enters; returns its index."""
+        if not (r > 0.0 and all(math.isfinite(v) for v in (x, y, r))):
+            raise ValueError(f"a circle needs a finite centre and a positive radius, got ({x}, {y}, {r})")
+        self.circles.append((float(x), float(y), float(r)))
+        return len(self.circles) - 1
+
+    def add_segment(self, x1: float, y1: float, x2: float, y2: float) -> int:
+        """A static segment no point crosses; returns its index."""
+        if not all(math.isfinite(v) for v in (x1, y1, x2, y2)) or (x1, y1) == (x2, y2):
+            raise ValueError(f"a segment needs two different finite ends, got ({x1}, {y1}) and ({x2}, {y2})")
+        self.segments.append((float(x1), float(y1), float(x2), float(y2)))
+        return len(self.segments) - 1
+
+    def add_area(self, loop: list[int]) -> int:
+        """Hold the area the closed loop of points encloses now (times
+        `params.pressure`); returns the constraint's index."""
+        n = len(self.xs)
+        if len(loop) < 3 or len(set(loop)) != len(loop) or not all(0 <= i < n for i in loop):
+            raise ValueError(f"an area needs three or more different points of 0..{n - 1}, got {loop}")
+        loop = list(loop)
+        self.areas.append((loop, signed_area(self.xs, self.ys, loop)))
+        return len(self.areas) - 1
+
+    def _changed_sticks(self) -> None:
+        self._solver_sticks = None
+        self._one_sided = None
+        self._bodies = None
 
     # -- reading ----------------------------------------------------------------
 
@@ -105,13 +161,47 @@ class World:
         return mass == 0.0
 
     def strains(self) -> list[float]:
-        """|length - rest| / rest of every active stick, in stick order."""
+        """|length - rest| / rest of every active stick, in stick order; a
+        slack rope or a stretched strut is not strained."""
         xs, ys = self.xs, self.ys
         hypot = math.hypot
-        return [
+        strains = [
             abs(hypot(xs[b] - xs[a], ys[b] - ys[a]) - r) / r if r > 0 else 0.0
             for a, b, r in zip(self.stick_a, self.stick_b, self.rest)
         ]
+        if self._one_sided_sticks():
+            for k, kind in enumerate(self.stick_kind):
+                if kind != STICK:
+                    a, b = self.stick_a[k], self.stick_b[k]
+                    if (hypot(xs[b] - xs[a], ys[b] - ys[a]) < self.rest[k]) == (kind == ROPE):
+                        strains[k] = 0.0
+        return strains
+
+    def bodies(self) -> list[int]:
+        """The body of every point: points joined by sticks (of any kind) are
+        one body, numbered from 0 in order of their first point."""
+        if self._bodies is None:
+            parent = list(range(len(self.xs)))
+
+            def root(i: int) -> int:
+                while parent[i] != i:
+                    parent[i] = parent[parent[i]]
+                    i = parent[i]
+                return i
+
+            for a, b in zip(self.stick_a, self.stick_b):
+                ra, rb = root(a), root(b)
+                if ra != rb:
+                    parent[max(ra, rb)] = min(ra, rb)
+            number: dict[int, int] = {}
+            self._bodies = [number.setdefault(root(i), len(number)) for i in range(len(self.xs))]
+            self._body_count = len(number)
+        return self._bodies
+
+    @property
+    def body_count(self) -> int:
+        self.bodies()
+        return self._body_count
 
     def is_finite(self) -> bool:
         isfinite = math.isfinite
@@ -217,10 +307,11 @@ class World:
                     to_x, to_y = target_x, target_y
                 self._place_held(held, from_x, from_y, to_x, to_y)
             integrated = perf_counter()
+            extras = self._extra_solvers()
             if params.compliance > 0.0:
-                bounds += self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h))
+                bounds += self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h), extras)
             else:
-                bounds += self._relax_pbd(sticks, params.iterations)
+                bounds += self._relax_pbd(sticks, params.iterations, extras)
             relaxed = perf_counter()
             integrate += integrated - started
             relax += relaxed - integrated
@@ -259,8 +350,39 @@ class World:
         self.old_xs[i], self.old_ys[i] = from_x, from_y
         self.xs[i], self.ys[i] = x, y
 
+    def _extra_solvers(self) -> list[Callable[[], None]]:
+        """What each relaxation pass solves after the sticks, this substep:
+        ropes and struts, areas, contacts. Empty for a world of one body with
+        no obstacles, ropes, struts or areas (the original's square)."""
+        extras: list[Callable[[], None]] = []
+        xs, ys, w = self.xs, self.ys, self.inv_mass
+        one_sided = self._one_sided_sticks()
+        if one_sided:
+            extras.append(lambda: solve_one_sided(xs, ys, w, one_sided))
+        pressure = self.params.pressure
+        if self.areas and pressure > 0.0:
+            areas = self.areas
+            extras.append(lambda: solve_areas(xs, ys, w, areas, pressure))
+        params = self.params
+        bodies = params.collisions == 1 and (params.self_collision == 1 or self.body_count > 1)
+        if bodies or self.circles or self.segments:
+            solve = contacts.prepare(self, bodies)
+            if solve is not None:
+                extras.append(solve)
+        return extras
+
+    def _one_sided_sticks(self) -> list[tuple[int, int, float, int]]:
+        """(a, b, length, ROPE or STRUT) for every rope and strut."""
+        if self._one_sided is None:
+            self._one_sided = [
+                (a, b, r, kind)
+                for a, b, r, kind in zip(self.stick_a, self.stick_b, self.rest, self.stick_kind)
+                if kind != STICK
+            ]
+        return self._one_sided
+
     def _sticks_for_solver(self) -> list[tuple[int, int, float, int]]:
-        """(a, b, rest, which end moves) for every stick with a free end.
+        """(a, b, rest, which end moves) for every two-way stick with a free end.
 
         Which end: 0 both, half the correction each (the original's equal
         masses); 1 only b, 2 only a, by the whole correction (inverse-mass
@@ -271,18 +393,21 @@ class World:
             w = self.inv_mass
             self._solver_sticks = [
                 (a, b, r, 0 if w[a] and w[b] else 1 if w[b] else 2)
-                for a, b, r in zip(self.stick_a, self.stick_b, self.rest)
-                if w[a] or w[b]
+                for a, b, r, kind in zip(self.stick_a, self.stick_b, self.rest, self.stick_kind)
+                if (w[a] or w[b]) and kind == STICK
             ]
         return self._solver_sticks
 
-    def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int) -> float:
-        """Returns the seconds spent in bounds."""
+    def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int,
+                   extras: list[Callable[[], None]]) -> float:
+        """Returns the seconds spent in bounds; `extras` (contacts, ropes,
+        areas) count as relaxation."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
         cap = self.MAX_SPEED / self.params.substeps
+        friction = self.params.friction
         in_bounds = 0.0
         for _ in range(iterations):
             for a, b, rest, moving in sticks:
@@ -313,13 +438,15 @@ class World:
                 else:
                     xs[a] = xa - off_x - off_x
                     ys[a] = ya - off_y - off_y
+            for solve in extras:
+                solve()
             started = perf_counter()
-            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap)
+            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
             in_bounds += perf_counter() - started
         return in_bounds
 
     def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
-                    iterations: int, alpha_tilde: float) -> float:
+                    iterations: int, alpha_tilde: float, extras: list[Callable[[], None]]) -> float:
         """XPBD (Macklin et al. 2016): one multiplier per stick, reset each
         substep. Returns the seconds spent in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
@@ -327,6 +454,7 @@ class World:
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
         cap = self.MAX_SPEED / self.params.substeps
+        friction = self.params.friction
         lambdas = [0.0] * len(sticks)
         in_bounds = 0.0
         for _ in range(iterations):
@@ -347,19 +475,23 @@ class World:
                 ys[a] -= ny * wa
                 xs[b] += nx * wb
                 ys[b] += ny * wb
+            for solve in extras:
+                solve()
             started = perf_counter()
-            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap)
+            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
             in_bounds += perf_counter() - started
         return in_bounds
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
-                bounce: float, wall_bounce: float, cap: float) -> None:
+                bounce: float, wall_bounce: float, cap: float, friction: float) -> None:
         """The original's history-rewriting bounces: floor first, then one wall.
 
         The original rewrites the old position on every relaxation pass that
         finds a point outside, so a point the sticks push back out bounces
         again, compounding `bounce` per pass. `classic_bounce=0` bounces only
-        a point still moving outwards, so a contact bounces once.
+        a point still moving outwards, so a contact bounces once. Friction
+        (position-based, as at every contact) takes up to `friction` times
+        the depth put right off the point's slip along the bound.
         """
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
         # Most passes find every point inside; min/max run in C and say so fast.
@@ -374,19 +506,27 @@ class World:
                 if every_pass or y > oys[i]:
                     oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
                 ys[i] = floor
+                if friction:
+                    xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
             elif y < ceiling:
                 if every_pass or y < oys[i]:
                     oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
                 ys[i] = ceiling
+                if friction:
+                    xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
             x = xs[i]
             if x > right:
                 if every_pass or x > oxs[i]:
                     oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = right
+                if friction:
+                    ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
             elif x < 0.0:
                 if every_pass or x < oxs[i]:
                     oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = 0.0
+                if friction:
+                    ys[i] = _rubbed(ys[i], oys[i], friction * -x, ceiling, floor)
 
     def _tear(self, threshold: float) -> None:
         """Remove every stick stretched beyond `threshold` of its rest length."""
@@ -398,7 +538,8 @@ class World:
         self.stick_a = [self.stick_a[k] for k in keep]
         self.stick_b = [self.stick_b[k] for k in keep]
         self.rest = [self.rest[k] for k in keep]
-        self._solver_sticks = None
+        self.stick_kind = [self.stick_kind[k] for k in keep]
+        self._changed_sticks()
 
     def pinned_flags(self) -> list[bool]:
         """Whether each point is pinned (a held point counts as it was before)."""
@@ -410,3 +551,12 @@ class World:
 
 def _capped(speed: float, cap: float) -> float:
     return cap if speed > cap else -cap if speed < -cap else speed
+
+
+def _rubbed(x: float, old: float, limit: float, low: float = -math.inf, high: float = math.inf) -> float:
+    """Position-based friction along a bound: the slip x - old is undone up to
+    `limit` (static friction holds a slower point still, a faster one slows),
+    staying within [low, high] (a corner's other bound)."""
+    slip = x - old
+    x = old if -limit <= slip <= limit else x - limit if slip > 0.0 else x + limit
+    return low if x < low else high if x > high else x

@@ -25,6 +25,14 @@ ORIGINAL = {
     "substeps": 1,
     "tear": 0.0,
     "classic_bounce": 1,
+    # Contacts between bodies change nothing in a world of one body; friction
+    # and self-collision are off; pressure acts only on areas, which the
+    # square has none of.
+    "collisions": 1,
+    "radius": 0.5,
+    "friction": 0.0,
+    "self_collision": 0,
+    "pressure": 1.0,
 }
 
 

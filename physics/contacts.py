@@ -1,0 +1,448 @@
+"""Contacts: points against other bodies' sticks and against static obstacles.
+
+Jakobsen's design (Advanced Character Physics, 2001): a contact is one more
+constraint projected in the relaxation loop, beside the sticks, so a stack
+converges as the iterations go. Each substep, `prepare` finds the pairs that
+can touch (a uniform grid, so the cost grows with the number of points, not
+its square), catches the points whose motion crossed a stick or an obstacle
+(the swept test), and returns one function the relaxation loop calls on
+every pass.
+
+A point is a disc of radius `params.radius`; sticks and obstacles are thin.
+A point near a stick is kept on the side it came from (its side at the start
+of the substep), so a point pushed deep by other constraints is pushed back,
+never through. Friction is position-based, as in Müller et al. 2007 and
+Macklin et al. 2014: at a contact the tangential part of the substep's motion
+is undone up to `friction` times the depth just corrected (static friction),
+beyond that reduced by it (dynamic friction).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .world import World
+
+Solve = Callable[[], None]
+
+# Grid keys are cx * _ROW + cy: unique while |cy| < _ROW / 2, far beyond any
+# world (the ceiling is 50 view heights up; a cell is at least one unit).
+_ROW = 1 << 32
+
+
+def prepare(world: World, bodies: bool) -> Solve | None:
+    """The contact pass for this substep, or None when nothing can touch.
+
+    `bodies`: whether to look for contacts between bodies (or, with
+    `self_collision`, within one); obstacles are always solid.
+    """
+    radius = world.params.radius
+    friction = world.params.friction
+    impacts: dict[int, float] = {}
+    pairs = _stick_pairs(world, radius, impacts) if bodies else []
+    circles, segments = _obstacle_pairs(world, radius, impacts)
+    if not (pairs or circles or segments):
+        return None
+    if impacts:
+        _rewind(world, impacts)
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    bounce = world.params.bounce
+    cap = world.MAX_SPEED / world.params.substeps
+    sqrt = math.sqrt
+
+    def solve() -> None:
+        if pairs:
+            _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
+        if circles:
+            _solve_circles(xs, ys, oxs, oys, circles, friction, bounce, cap, sqrt)
+        if segments:
+            _solve_segments(xs, ys, oxs, oys, segments, radius, friction, bounce, cap, sqrt)
+
+    return solve
+
+
+# -- the swept test: a body that would pass through something stops at the impact --------
+
+
+def _impact(impacts: dict[int, float], body: int, u: float) -> None:
+    """Record that `body` hits something at fraction u of its motion."""
+    if u < impacts.get(body, 1.0):
+        impacts[body] = u if u > 0.0 else 0.0
+
+
+def _rewind(world: World, impacts: dict[int, float]) -> None:
+    """Move every body that hit something back along its motion to the moment
+    of its first impact, all its points alike, so it keeps its shape (a point
+    stopped alone would be pulled through by its sticks). Pinned points have
+    no motion to rewind."""
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    get = impacts.get
+    for p, body in enumerate(world.bodies()):
+        u = get(body)
+        if u is not None:
+            ox, oy = oxs[p], oys[p]
+            xs[p] = ox + (xs[p] - ox) * u
+            ys[p] = oy + (ys[p] - oy) * u
+
+
+def _stop(start: float, end: float, length: float, radius: float) -> float | None:
+    """Where a point that crossed a line stops, as a fraction of its motion:
+    `radius` short of the line. `start` and `end` are its cross products with
+    the line's direction, of length `length`, before and after the motion:
+    opposite signs. None when it ends less than `radius` past the line (a
+    resting contact sinks that far each step): the solve pushes that back."""
+    d0 = abs(start) / length
+    d1 = abs(end) / length
+    if d1 <= radius:
+        return None
+    return (d0 - radius) / (d0 + d1) if d0 > radius else 0.0
+
+
+# -- broad phase: a uniform grid of sticks ------------------------------------------------
+
+
+def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[tuple[int, int, int, float]]:
+    """(point, a, b, side) for every point that may touch the stick a–b this
+    substep: a stick of another body (or of its own, not its own stick, with
+    self_collision). Crossings go into `impacts`."""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    body = world.bodies()
+    self_collision = world.params.self_collision == 1
+    stick_a, stick_b = world.stick_a, world.stick_b
+    if not stick_a:
+        return []
+    cell = max(2.0 * radius, sum(world.rest) / len(world.rest), 0.5)
+    inv = 1.0 / cell
+    floor = math.floor
+    grid: dict[int, list[int]] = {}
+    boxes = []
+    # Boxes around each motion this substep, widened by the motion itself:
+    # the relaxation can move a point about as far again (a fast body the
+    # swept test stops can turn about the point that hit).
+    for k, (a, b) in enumerate(zip(stick_a, stick_b)):
+        xa, xb, oxa, oxb = xs[a], xs[b], oxs[a], oxs[b]
+        ya, yb, oya, oyb = ys[a], ys[b], oys[a], oys[b]
+        margin = radius + max(abs(xa - oxa), abs(xb - oxb), abs(ya - oya), abs(yb - oyb))
+        x0 = min(xa, xb, oxa, oxb) - margin
+        x1 = max(xa, xb, oxa, oxb) + margin
+        y0 = min(ya, yb, oya, oyb) - margin
+        y1 = max(ya, yb, oya, oyb) + margin
+        boxes.append((x0, x1, y0, y1))
+        for cx in range(floor(x0 * inv), floor(x1 * inv) + 1):
+            base = cx * _ROW
+            for cy in range(floor(y0 * inv), floor(y1 * inv) + 1):
+                key = base + cy
+                found = grid.get(key)
+                if found is None:
+                    grid[key] = [k]
+                else:
+                    found.append(k)
+    pairs = []
+    get = grid.get
+    for p in range(len(xs)):
+        x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
+        dx = x - ox if x > ox else ox - x
+        dy = y - oy if y > oy else oy - y
+        margin = radius + (dx if dx > dy else dy)
+        px0 = (x if x < ox else ox) - margin
+        px1 = (ox if x < ox else x) + margin
+        py0 = (y if y < oy else oy) - margin
+        py1 = (oy if y < oy else y) + margin
+        cx0, cx1 = floor(px0 * inv), floor(px1 * inv)
+        cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
+        mine = body[p]
+        wp = w[p]
+        seen: set[int] | None = None if cx0 == cx1 and cy0 == cy1 else set()
+        for cx in range(cx0, cx1 + 1):
+            base = cx * _ROW
+            for cy in range(cy0, cy1 + 1):
+                found = get(base + cy)
+                if found is None:
+                    continue
+                for k in found:
+                    a = stick_a[k]
+                    b = stick_b[k]
+                    if body[a] == mine and (not self_collision or a == p or b == p):
+                        continue
+                    if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
+                        continue
+                    x0, x1, y0, y1 = boxes[k]
+                    if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
+                        continue
+                    if seen is not None:
+                        if k in seen:
+                            continue
+                        seen.add(k)
+                    side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts)
+                    if side:
+                        pairs.append((p, a, b, side))
+    return pairs
+
+
+def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
+                    p: int, a: int, b: int, radius: float, body: list[int],
+                    impacts: dict[int, float]) -> float:
+    """The side of stick a–b (+1 or -1) point p started the substep on, and
+    the swept test: if p's motion relative to the stick crossed it, both
+    bodies are to stop short of it. 0 when the three were in line at the
+    start (no side to keep)."""
+    oax, oay, obx, oby = oxs[a], oys[a], oxs[b], oys[b]
+    ex, ey = obx - oax, oby - oay
+    length2 = ex * ex + ey * ey
+    opx, opy = oxs[p], oys[p]
+    t = ((opx - oax) * ex + (opy - oay) * ey) / length2 if length2 > 0.0 else 0.0
+    t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+    # Where the point started, carried along with the stick's nearest point:
+    # its motion in the stick's frame runs from there to where it is now.
+    sx = opx + (1.0 - t) * (xs[a] - oax) + t * (xs[b] - obx)
+    sy = opy + (1.0 - t) * (ys[a] - oay) + t * (ys[b] - oby)
+    ax, ay, bx, by = xs[a], ys[a], xs[b], ys[b]
+    ex, ey = bx - ax, by - ay
+    start = ex * (sy - ay) - ey * (sx - ax)
+    if start == 0.0:
+        return 0.0
+    px, py = xs[p], ys[p]
+    end = ex * (py - ay) - ey * (px - ax)
+    if (end > 0.0) != (start > 0.0):
+        # Crossed the stick's line: on the stick itself, or beside it?
+        mx, my = px - sx, py - sy
+        u = start / (start - end)
+        cx, cy = sx + mx * u, sy + my * u
+        length2 = ex * ex + ey * ey
+        s = ((cx - ax) * ex + (cy - ay) * ey) / length2 if length2 > 0.0 else -1.0
+        if 0.0 <= s <= 1.0:
+            stop = _stop(start, end, math.sqrt(length2), radius)
+            if stop is not None:
+                _impact(impacts, body[p], stop)
+                _impact(impacts, body[a], stop)
+    return 1.0 if start > 0.0 else -1.0
+
+
+def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float]) -> tuple[list, list]:
+    """(point, cx, cy, reach) for every point that may touch a circle, and
+    (point, x1, y1, x2, y2, side) for every one that may touch a segment.
+    Crossings go into `impacts`."""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    circles, segments = [], []
+    if not (world.circles or world.segments):
+        return circles, segments
+    body = world.bodies()
+    moving = [p for p, wp in enumerate(w) if wp != 0.0]
+    for cx, cy, r in world.circles:
+        reach = r + radius
+        x0, x1, y0, y1 = cx - reach, cx + reach, cy - reach, cy + reach
+        for p in moving:
+            x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
+            if (x < x0 and ox < x0) or (x > x1 and ox > x1) or (y < y0 and oy < y0) or (y > y1 and oy > y1):
+                continue
+            u = _circle_entry(x, y, ox, oy, cx, cy, reach)
+            if u is not None:
+                _impact(impacts, body[p], u)
+            circles.append((p, cx, cy, reach))
+    for sx1, sy1, sx2, sy2 in world.segments:
+        x0, x1 = min(sx1, sx2) - radius, max(sx1, sx2) + radius
+        y0, y1 = min(sy1, sy2) - radius, max(sy1, sy2) + radius
+        ex, ey = sx2 - sx1, sy2 - sy1
+        length = math.hypot(ex, ey)
+        for p in moving:
+            x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
+            if (x < x0 and ox < x0) or (x > x1 and ox > x1) or (y < y0 and oy < y0) or (y > y1 and oy > y1):
+                continue
+            start = ex * (oy - sy1) - ey * (ox - sx1)
+            end = ex * (y - sy1) - ey * (x - sx1)
+            if start == 0.0:
+                start = end
+                if start == 0.0:
+                    continue
+            elif (end > 0.0) != (start > 0.0):
+                u = start / (start - end)
+                hx, hy = ox + (x - ox) * u, oy + (y - oy) * u
+                s = ((hx - sx1) * ex + (hy - sy1) * ey) / (ex * ex + ey * ey)
+                if 0.0 <= s <= 1.0:
+                    stop = _stop(start, end, length, radius)
+                    if stop is not None:
+                        _impact(impacts, body[p], stop)
+            segments.append((p, sx1, sy1, sx2, sy2, 1.0 if start > 0.0 else -1.0))
+    return circles, segments
+
+
+def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,
+                  reach: float) -> float | None:
+    """The fraction of the motion (ox, oy) -> (x, y) at which a point that
+    started outside the circle and passed right through it entered it; None
+    if it did not pass through (it missed, or ends inside: the solve pushes
+    that out)."""
+    fx, fy = ox - cx, oy - cy
+    ex, ey = x - cx, y - cy
+    if ex * ex + ey * ey <= reach * reach:
+        return None
+    dx, dy = x - ox, y - oy
+    a = dx * dx + dy * dy
+    half_b = fx * dx + fy * dy
+    if a == 0.0 or half_b >= 0.0:
+        return None     # not moving towards the centre
+    c = fx * fx + fy * fy - reach * reach
+    if c <= 0.0:
+        return 0.0      # from its surface (stopped there before) right through
+    disc = half_b * half_b - a * c
+    if disc <= 0.0:
+        return None
+    u = (-half_b - math.sqrt(disc)) / a
+    return u if u < 1.0 else None
+
+
+# -- the solve, one pass --------------------------------------------------------------------
+
+
+def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
+    for p, a, b, side in pairs:
+        ax = xs[a]
+        ay = ys[a]
+        ex = xs[b] - ax
+        ey = ys[b] - ay
+        length2 = ex * ex + ey * ey
+        if length2 == 0.0:
+            continue
+        px = xs[p]
+        py = ys[p]
+        t = ((px - ax) * ex + (py - ay) * ey) / length2
+        if t <= 0.0 or t >= 1.0:
+            _solve_corner(xs, ys, oxs, oys, w, p, a if t <= 0.0 else b, radius, friction, sqrt)
+            continue
+        length = sqrt(length2)
+        nx = -ey / length * side
+        ny = ex / length * side
+        depth = radius - ((px - ax) * nx + (py - ay) * ny)
+        if depth <= 0.0:
+            continue
+        wp = w[p]
+        wa = w[a] * (1.0 - t)
+        wb = w[b] * t
+        denom = wp + wa * (1.0 - t) + wb * t
+        if denom == 0.0:
+            continue
+        lam = depth / denom
+        xs[p] = px + nx * wp * lam
+        ys[p] = py + ny * wp * lam
+        xs[a] -= nx * wa * lam
+        ys[a] -= ny * wa * lam
+        xs[b] -= nx * wb * lam
+        ys[b] -= ny * wb * lam
+        if friction:
+            # The point's tangential slip over the stick this substep.
+            tx = ex / length
+            ty = ey / length
+            slip = ((xs[p] - oxs[p]) - (1.0 - t) * (xs[a] - oxs[a]) - t * (xs[b] - oxs[b])) * tx \
+                + ((ys[p] - oys[p]) - (1.0 - t) * (ys[a] - oys[a]) - t * (ys[b] - oys[b])) * ty
+            limit = friction * depth
+            slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
+            mu = slip / denom
+            xs[p] -= tx * wp * mu
+            ys[p] -= ty * wp * mu
+            xs[a] += tx * wa * mu
+            ys[a] += ty * wa * mu
+            xs[b] += tx * wb * mu
+            ys[b] += ty * wb * mu
+
+
+def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
+    """Point p against the end q of another body's stick: keep them `radius` apart."""
+    dx = xs[p] - xs[q]
+    dy = ys[p] - ys[q]
+    d2 = dx * dx + dy * dy
+    if d2 >= radius * radius or d2 == 0.0:
+        return
+    wp = w[p]
+    wq = w[q]
+    total = wp + wq
+    if total == 0.0:
+        return
+    d = sqrt(d2)
+    nx = dx / d
+    ny = dy / d
+    depth = radius - d
+    lam = depth / total
+    xs[p] += nx * wp * lam
+    ys[p] += ny * wp * lam
+    xs[q] -= nx * wq * lam
+    ys[q] -= ny * wq * lam
+    if friction:
+        slip = ((xs[p] - oxs[p]) - (xs[q] - oxs[q])) * -ny + ((ys[p] - oys[p]) - (ys[q] - oys[q])) * nx
+        limit = friction * depth
+        slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
+        mu = slip / total
+        xs[p] += ny * wp * mu
+        ys[p] -= nx * wp * mu
+        xs[q] -= ny * wq * mu
+        ys[q] += nx * wq * mu
+
+
+def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, bounce, cap) -> None:
+    """Push point p out of a static surface of normal (nx, ny) by `depth`;
+    bounce its normal speed as the floor does (once, while it moves in), and
+    take friction off its tangential slip."""
+    x = xs[p]
+    y = ys[p]
+    vn = (x - oxs[p]) * nx + (y - oys[p]) * ny
+    x += nx * depth
+    y += ny * depth
+    if vn < 0.0:
+        # Next substep's normal speed is -bounce * vn: move the old position.
+        out = -vn * bounce
+        out = cap if out > cap else out
+        now = (x - oxs[p]) * nx + (y - oys[p]) * ny
+        oxs[p] -= nx * (out - now)
+        oys[p] -= ny * (out - now)
+    if friction:
+        slip = (x - oxs[p]) * -ny + (y - oys[p]) * nx
+        limit = friction * depth
+        slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
+        x += ny * slip
+        y -= nx * slip
+    xs[p] = x
+    ys[p] = y
+
+
+def _solve_circles(xs, ys, oxs, oys, circles, friction, bounce, cap, sqrt) -> None:
+    for p, cx, cy, reach in circles:
+        dx = xs[p] - cx
+        dy = ys[p] - cy
+        d2 = dx * dx + dy * dy
+        if d2 >= reach * reach:
+            continue
+        d = sqrt(d2)
+        if d == 0.0:
+            nx, ny = 0.0, -1.0
+        else:
+            nx, ny = dx / d, dy / d
+        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, bounce, cap)
+
+
+def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, bounce, cap, sqrt) -> None:
+    for p, x1, y1, x2, y2, side in segments:
+        ex = x2 - x1
+        ey = y2 - y1
+        px = xs[p]
+        py = ys[p]
+        length2 = ex * ex + ey * ey
+        t = ((px - x1) * ex + (py - y1) * ey) / length2 if length2 > 0.0 else 0.0
+        if 0.0 < t < 1.0:
+            length = sqrt(length2)
+            nx = -ey / length * side
+            ny = ex / length * side
+            depth = radius - ((px - x1) * nx + (py - y1) * ny)
+        else:
+            # Beyond an end: keep clear of the end point, whichever way.
+            qx, qy = (x1, y1) if t <= 0.0 else (x2, y2)
+            dx = px - qx
+            dy = py - qy
+            d = sqrt(dx * dx + dy * dy)
+            if d >= radius or d == 0.0:
+                continue
+            nx, ny = dx / d, dy / d
+            depth = radius - d
+        if depth > 0.0:
+            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, bounce, cap)

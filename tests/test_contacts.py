@@ -1,0 +1,279 @@
+"""Contacts: bodies against bodies and obstacles, the swept test, friction."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from physics import SCENES, Params, World
+
+SETTLED = Params(bounce=0.2, classic_bounce=0)
+
+
+def add_square(world: World, x: float, y: float, side: float, angle: float = 0.0,
+               pinned: bool = False) -> list[int]:
+    """A braced square with its first corner at (x, y), turned by `angle`."""
+    c, s = math.cos(angle), math.sin(angle)
+    points = [world.add_point(x + dx * c - dy * s, y + dx * s + dy * c, pinned=pinned)
+              for dx, dy in ((0, 0), (side, 0), (side, side), (0, side))]
+    for a, b in ((0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)):
+        world.add_stick(points[a], points[b])
+    return points
+
+
+def centre(world: World, points: list[int]) -> tuple[float, float]:
+    return (sum(world.xs[i] for i in points) / len(points), sum(world.ys[i] for i in points) / len(points))
+
+
+# -- bodies -------------------------------------------------------------------------
+
+
+def test_bodies_are_the_groups_joined_by_sticks():
+    world = World(40, 20)
+    add_square(world, 2, 2, 3)
+    lone = world.add_point(30, 2)
+    add_square(world, 10, 2, 3)
+    assert world.bodies() == [0, 0, 0, 0, 1, 2, 2, 2, 2]
+    assert world.body_count == 3
+    world.add_stick(lone, 5)
+    assert world.bodies() == [0, 0, 0, 0, 1, 1, 1, 1, 1]
+    assert world.body_count == 2
+
+
+def test_a_torn_stick_splits_its_body():
+    world = World(40, 20, Params(gravity=0.0, tear=0.5))
+    pin = world.add_point(10, 10, pinned=True)
+    end = world.add_point(14, 10)
+    world.add_stick(pin, end)
+    assert world.body_count == 1
+    world.grab(end)
+    world.drag_to(30, 10)
+    world.step()
+    assert world.broken == 1
+    assert world.bodies() == [0, 1]
+
+
+def test_one_body_and_no_obstacles_adds_nothing_to_the_relaxation():
+    # The hot path of the original's square, the cloth and the other first
+    # scenes: no contact pass at all, so it costs nothing.
+    for name in ("square", "rope", "cloth", "bridge"):
+        assert SCENES[name]()._extra_solvers() == []
+    assert SCENES["square"](Params(self_collision=1))._extra_solvers() != []
+
+
+# -- body against body ------------------------------------------------------------------
+
+
+def test_a_square_dropped_on_another_rests_on_top():
+    world = World(40, 20, SETTLED)
+    low = add_square(world, 15, 12, 6)
+    high = add_square(world, 16, 2, 5)
+    for _ in range(600):
+        world.step()
+    top_of_low = min(world.ys[i] for i in low)
+    assert max(world.ys[i] for i in high) < top_of_low
+    assert max(world.ys[i] for i in high) == pytest.approx(top_of_low - world.params.radius, abs=0.05)
+    assert max(world.strains()) < 0.1
+
+
+def test_without_collisions_bodies_pass_through_each_other():
+    world = World(40, 20, SETTLED.replace(collisions=0))
+    low = add_square(world, 15, 12, 6)
+    high = add_square(world, 16, 2, 5)
+    for _ in range(600):
+        world.step()
+    assert max(world.ys[i] for i in high) == world.floor
+    assert max(world.ys[i] for i in low) == world.floor
+
+
+@pytest.mark.parametrize("speed", [20.0, 60.0, World.MAX_SPEED])
+@pytest.mark.parametrize("substeps", [1, 4])
+def test_a_square_kicked_hard_into_a_pinned_wall_of_sticks_does_not_pass_through(speed: float, substeps: int):
+    world = World(60, 20, SETTLED.replace(kick=20.0, substeps=substeps))
+    square = add_square(world, 5, 10, 4)
+    wall = [world.add_point(30, y, pinned=True) for y in range(2, 19, 2)]
+    for a, b in zip(wall, wall[1:]):
+        world.add_stick(a, b)
+    if speed == 20.0:
+        world.kick(1)       # `kick` at its maximum
+    else:
+        for i in square:
+            world.old_xs[i] = world.xs[i] - speed / substeps
+    for _ in range(200):
+        world.step()
+        assert max(world.xs[i] for i in square) <= 30.0 - world.params.radius + 0.01
+    assert max(world.strains()) < 0.05  # and it kept its shape
+
+
+def test_a_point_thrown_at_max_speed_at_a_moving_square_is_caught():
+    world = World(400, 40, Params(gravity=0.0, damping=1.0, classic_bounce=0))
+    square = add_square(world, 200, 10, 6)
+    bullet = world.add_point(100, 13)
+    world.old_xs[bullet] = 100 - World.MAX_SPEED
+    for i in square:
+        world.old_xs[i] = world.xs[i] + 3.0   # the square comes to meet it
+    for _ in range(5):
+        world.step()
+        assert world.xs[bullet] < min(world.xs[i] for i in square)
+
+
+def test_dragging_one_body_into_another_pushes_it():
+    world = World(40, 20, SETTLED)
+    pusher = add_square(world, 4, 14, 4)
+    pushed = add_square(world, 12, 14, 4)
+    start = centre(world, pushed)[0]
+    world.grab(pusher[1])
+    for k in range(40):
+        world.drag_to(8 + k * 0.3, world.ys[pusher[1]])
+        world.step()
+    assert centre(world, pushed)[0] > start + 5
+    assert min(world.xs[i] for i in pushed) >= max(world.xs[i] for i in pusher) + world.params.radius - 0.05
+
+
+def test_self_collision_keeps_a_body_off_its_own_sticks():
+    def bob_height(self_collision: int) -> float:
+        world = World(40, 20, SETTLED.replace(self_collision=self_collision))
+        left = world.add_point(10, 10, pinned=True)
+        right = world.add_point(30, 10, pinned=True)
+        top = world.add_point(20, 2, pinned=True)
+        bob = world.add_point(20, 6)
+        world.add_stick(left, right)   # a bar,
+        world.add_stick(left, top)     # joined to the pin the bob hangs from
+        world.add_stick(top, bob, "rope", length=10.0)  # by a slack rope: one body
+        for _ in range(200):
+            world.step()
+        return world.ys[bob]
+
+    assert bob_height(0) == pytest.approx(12.0, abs=0.05)  # hangs through its bar
+    assert bob_height(1) == pytest.approx(10.0 - 0.5, abs=0.05)  # rests on it
+
+
+# -- obstacles ----------------------------------------------------------------------------
+
+
+def test_obstacles_are_numbered_and_checked():
+    world = World(40, 20)
+    assert world.add_circle(10, 10, 2) == 0
+    assert world.add_circle(20, 10, 1.5) == 1
+    assert world.add_segment(0, 5, 10, 6) == 0
+    assert world.circles == [(10.0, 10.0, 2.0), (20.0, 10.0, 1.5)]
+    for bad in ((1, 1, 0), (1, 1, -2), (math.nan, 1, 1), (1, 1, math.inf)):
+        with pytest.raises(ValueError, match="circle"):
+            world.add_circle(*bad)
+    for bad in ((1, 1, 1, 1), (0, 0, math.nan, 3)):
+        with pytest.raises(ValueError, match="segment"):
+            world.add_segment(*bad)
+
+
+def test_a_point_comes_to_rest_on_a_circle_not_in_it():
+    world = World(40, 20, SETTLED)
+    world.add_circle(20, 12, 3)
+    world.add_point(20, 2)
+    for _ in range(300):
+        world.step()
+    assert (world.xs[0], world.ys[0]) == pytest.approx((20, 12 - 3 - 0.5), abs=1e-6)
+
+
+def test_a_point_bounces_off_a_circle():
+    world = World(40, 40, Params(classic_bounce=0, bounce=0.8, gravity=0.0, damping=1.0))
+    world.add_circle(20, 20, 3)
+    world.add_point(20, 10)
+    world.old_ys[0] = 10 - 2.0
+    for _ in range(5):
+        world.step()
+    assert world.ys[0] < 16.5
+    assert world.ys[0] - world.old_ys[0] == pytest.approx(-1.6)
+
+
+@pytest.mark.parametrize("obstacle", ["circle", "segment"])
+def test_a_point_at_max_speed_does_not_tunnel_through_an_obstacle(obstacle: str):
+    world = World(400, 40, Params(gravity=0.0, damping=1.0, classic_bounce=0, bounce=0.0))
+    if obstacle == "circle":
+        world.add_circle(200, 20, 1.0)
+    else:
+        world.add_segment(200, 10, 200, 30)
+    head_on = world.add_point(150, 20)
+    glancing = world.add_point(150, 20.6)
+    for i in (head_on, glancing):
+        world.old_xs[i] = 150 - World.MAX_SPEED
+    for _ in range(10):
+        world.step()
+        assert world.xs[head_on] <= 199.5 + 1e-9
+        if obstacle == "circle":
+            # The glancing one slides round the circle (frictionless), never into it.
+            assert math.dist((world.xs[glancing], world.ys[glancing]), (200, 20)) >= 1.5 - 1e-9
+        else:
+            assert world.xs[glancing] <= 199.5 + 1e-9
+
+
+def test_a_point_slides_down_a_segment_and_off_its_end():
+    world = World(40, 20, SETTLED.replace(bounce=0.0))
+    world.add_segment(5, 5, 25, 10)
+    world.add_point(8, 2)
+    for _ in range(200):
+        world.step()
+        x, y = world.xs[0], world.ys[0]
+        if x > 25:
+            break
+        # On the segment's top side (y grows downward), never below it.
+        assert y <= 5 + (x - 5) * 0.25 - 0.5 + 1e-6
+    for _ in range(50):
+        world.step()
+    assert world.ys[0] == world.floor
+
+
+# -- friction ----------------------------------------------------------------------------
+
+
+def ramp_square(friction: float) -> tuple[World, list[int]]:
+    """A square resting on a ramp of slope 0.2."""
+    world = World(40, 20, SETTLED.replace(bounce=0.0, friction=friction))
+    world.add_segment(1, 8, 37, 8 + 0.2 * 36)
+    angle = math.atan(0.2)
+    side = 4.0
+    reach = side + world.params.radius
+    foot_x = 8.0
+    foot_y = 8 + 0.2 * (foot_x - 1)
+    square = add_square(world, foot_x + math.sin(angle) * reach, foot_y - math.cos(angle) * reach, side, angle)
+    return world, square
+
+
+def test_a_square_on_a_gentle_ramp_stays_put_with_friction_1_and_slides_with_0():
+    travelled = {}
+    for friction in (1.0, 0.0):
+        world, square = ramp_square(friction)
+        x0 = centre(world, square)[0]
+        for _ in range(200):
+            world.step()
+        travelled[friction] = centre(world, square)[0] - x0
+    assert abs(travelled[1.0]) < 0.1
+    assert travelled[0.0] > 15
+
+
+def test_a_kicked_square_slides_less_far_on_the_floor_with_friction():
+    def travel(friction: float) -> float:
+        world = SCENES["square"](Params(bounce=0.0, classic_bounce=0, friction=friction, kick=1.0), width=100)
+        for _ in range(40):
+            world.step()       # down onto the floor
+        x0 = centre(world, range(4))[0]
+        world.kick(1)
+        for _ in range(60):
+            world.step()
+        return centre(world, range(4))[0] - x0
+
+    free, rubbed, gripped = travel(0.0), travel(0.2), travel(1.0)
+    assert free > 40                # nothing stopped it but damping
+    assert free > 2 * rubbed > 2 * gripped > 0.0
+
+
+def test_friction_at_the_walls_slows_a_sliding_point():
+    def fall(friction: float) -> float:
+        world = World(40, 20, Params(classic_bounce=0, wall_bounce=0.0, friction=friction))
+        world.add_point(36, 0)
+        world.old_xs[0] = 36 - 3.0   # thrown at the right wall
+        for _ in range(8):
+            world.step()
+        return world.ys[0]
+
+    assert fall(0.0) > fall(0.5) > 0.0
