@@ -21,11 +21,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import TYPE_CHECKING
+from typing import Any
 
-if TYPE_CHECKING:
-    from .world import World
-
+# A physics.world.World: typed loosely, since world.py imports this module.
+World = Any
 Solve = Callable[[], None]
 
 # Grid keys are cx * _ROW + cy: unique while |cy| < _ROW / 2, far beyond any
