@@ -42,11 +42,13 @@ CASES = {
     "square-falls-up": ("square", {"gravity": -50.0, "timestep": 0.5, "wall_bounce": 1.5,
                                    "classic_bounce": 0}, {"ceiling", "cap"}),
     "ragdoll-classic-bounce": ("ragdoll", {"classic_bounce": 1, "bounce": 1.5, "damping": 1.0}, set()),
-    "cloth-tears": ("cloth", {"tear": 0.05, "gravity": 100.0, "iterations": 2}, {"tear"}),
+    # Torn-off pieces collide in World (collisions = 1); the programs have no contacts.
+    "cloth-tears": ("cloth", {"tear": 0.05, "gravity": 100.0, "iterations": 2, "collisions": 0}, {"tear"}),
     "rope-xpbd-tears": ("rope", {"compliance": 0.1, "tear": 0.3, "substeps": 2, "gravity": 60.0},
                         {"tear"}),
     "wheel-soft-substeps": ("wheel", {"compliance": 0.01, "substeps": 7, "damping": 0.97}, set()),
-    "bridge-tears-in-substeps": ("bridge", {"substeps": 20, "tear": 0.02, "damping": 1.0, "gravity": 100.0},
+    "bridge-tears-in-substeps": ("bridge", {"substeps": 20, "tear": 0.02, "damping": 1.0, "gravity": 100.0,
+                                            "collisions": 0},
                                  {"tear"}),
 }
 

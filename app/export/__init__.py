@@ -9,7 +9,10 @@ the same doubles bit for bit.
 What the templates cannot express is refused, not approximated: a parameter
 away from its neutral default that is not in `SUPPORTED_PARAMS`, or any world
 state the exporter does not know (a feature added to `World` later, such as
-obstacles), names itself in an `ExportError`.
+obstacles), names itself in an `ExportError`. The programs have no contacts:
+that is exact for a world of one body, or with `collisions` 0; a scene of
+several bodies with collisions on is refused. (Pieces that tearing splits off
+later collide in `World` but not in the programs.)
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ from dataclasses import dataclass
 from types import ModuleType
 
 from physics import PARAM_SPECS, SCENES, Params, ParamSpec, World
+from physics.constraints import STICK
 
 from . import csharp, javascript, python
 
@@ -34,6 +38,8 @@ SUPPORTED_PARAMS = frozenset({
     "damping", "bounce", "wall_bounce", "gravity", "iterations", "timestep", "kick",
     "compliance", "substeps", "classic_bounce", "tear",
 })
+# Parameters the programs honour by having no contacts at all (see _check_world).
+CONTACT_FREE_PARAMS = frozenset({"collisions"})
 
 # Every attribute a freshly built World has that the templates express (or that
 # holds nothing before the first step). Anything else a scene fills in is a
@@ -43,6 +49,8 @@ _KNOWN_WORLD_STATE = frozenset({
     "xs", "ys", "old_xs", "old_ys", "inv_mass", "stick_a", "stick_b", "rest",
     "broken", "frame", "_solver_sticks", "_held", "_held_mass", "_target", "_velocity_substeps",
     "phase_seconds",  # how long the last step took: a measurement, not state
+    # Caches of what the sticks make: the one-sided ones and the bodies.
+    "_one_sided", "_bodies", "_body_count",
 })
 
 
@@ -115,7 +123,8 @@ def blueprint(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)
 def unsupported_params(params: Params) -> list[ParamSpec]:
     """Parameters away from their neutral default that no template expresses."""
     return [spec for spec in PARAM_SPECS
-            if spec.name not in SUPPORTED_PARAMS and getattr(params, spec.name) != spec.default]
+            if spec.name not in SUPPORTED_PARAMS | CONTACT_FREE_PARAMS
+            and getattr(params, spec.name) != spec.default]
 
 
 def _check_params(params: Params) -> None:
@@ -127,10 +136,16 @@ def _check_params(params: Params) -> None:
 
 
 def _check_world(world: World, scene: str) -> None:
-    unknown = sorted(name for name, value in vars(world).items()
+    state = dict(vars(world))
+    # Two-way sticks are what the templates draw; ropes and struts are not.
+    state["stick_kind"] = [kind for kind in world.stick_kind if kind != STICK]
+    unknown = sorted(name for name, value in state.items()
                      if name not in _KNOWN_WORLD_STATE and value)
     if unknown:
         raise ExportError(f"scene {scene!r} uses {', '.join(unknown)}, which export cannot express yet")
+    if world.params.collisions == 1 and world.body_count > 1:
+        raise ExportError(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
+                          "set collisions to 0 to export")
     if world.held is not None:
         raise ExportError("export cannot express a held point")
     if world.old_xs != world.xs or world.old_ys != world.ys:
