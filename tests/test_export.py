@@ -364,7 +364,8 @@ def world_frames_kicked(scene: str, params: Params) -> list[list[float]]:
     return lines
 
 
-KICK_CASES = {"square": ("square", {}), "cloth": ("cloth", {}),
+# The kicks tear the cloth; its torn-off pieces would collide (collisions = 1).
+KICK_CASES = {"square": ("square", {}), "cloth": ("cloth", {"collisions": 0}),
               "wheel-7-substeps": ("wheel", {"substeps": 7, "kick": 7.5})}
 
 
