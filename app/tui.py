@@ -249,7 +249,9 @@ class VerletApp(App):
         readout.frame = self.session.world.frame
         readout.metrics = self._latest_metrics
         readout.paused = self.paused
-        self.query_one(ParamPanel).border_subtitle = f"{self.session.scene} · {self.style_name}"
+        subtitle, panel = f"{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
+        if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel
+            panel.border_subtitle = subtitle
 
     def _sync_panel(self) -> None:
         self.query_one(ParamPanel).show(self.session.params, self.session.defaults, self.session.overrides)

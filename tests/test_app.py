@@ -851,6 +851,26 @@ async def test_readout_shows_frame_strain_and_counts():
         assert app.readout.frame == 7
 
 
+async def test_a_frame_like_the_one_on_screen_is_not_repainted(monkeypatch):
+    # Nothing is written for an unchanged picture: in a browser tab every
+    # repaint crosses the network. With no gravity the square hangs still.
+    app = make_app(overrides={"gravity": 0})
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        canvas = app.canvas
+        refreshed = []
+        for widget in (canvas, app.query_one(ParamPanel)):
+            monkeypatch.setattr(widget, "refresh", lambda *args, w=widget, **kwargs: refreshed.append(w.id))
+        painted = canvas.frames_painted
+        for _ in range(5):
+            app.advance()  # the readout too, as it updates with the frame here
+        assert refreshed == []
+        assert canvas.frames_painted == painted + 5  # the screen shows them all the same
+        app.action_kick(1)
+        app.advance()
+        assert refreshed == ["canvas"]
+
+
 async def test_energy_history_is_bounded():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

@@ -59,7 +59,15 @@ class Canvas(Widget, can_focus=True):
         return self.world_size[1]
 
     def show(self, rows: list[Row]) -> None:
-        """Display a new frame; Strips are built lazily on the next paint."""
+        """Display a new frame; Strips are built lazily on the next paint.
+
+        A frame that looks like the one on screen is not repainted, so nothing
+        is written for it: a scene at rest costs no output, which matters most
+        in a browser tab, where every repaint crosses the network. It still
+        counts as painted, because the screen shows it."""
+        if rows == self._rows:
+            self.frames_painted += 1
+            return
         self._rows = rows
         self._strips = None
         self.refresh()
