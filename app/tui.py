@@ -318,7 +318,7 @@ class VerletApp(App):
             self.notify(f"Could not save the screenshot in {self.screenshot_dir}: {error.strerror or error}",
                         title="Screenshot failed", severity="error")
             return
-        self.notify(str(path), title="Screenshot saved")
+        self.notify(str(path.absolute()), title="Screenshot saved")
 
     def action_export_params(self) -> None:
         path = self._stamped_path(Path.cwd(), "toml")

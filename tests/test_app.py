@@ -586,6 +586,16 @@ async def test_s_saves_svg_screenshot(tmp_path):
         assert len(list(shots.glob("*.svg"))) == 2  # never overwrites
 
 
+async def test_s_notification_gives_the_absolute_path(tmp_path, monkeypatch):
+    # So a browser tab of `verlet-tui serve` says where on the server it went.
+    monkeypatch.chdir(tmp_path)
+    app = make_app(screenshot_dir=Path("shots"))
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("s")
+        (saved,) = (tmp_path / "shots").glob("*.svg")
+        assert [n.message for n in notifications(app)] == [str(saved)]
+
+
 async def test_s_into_unwritable_folder_notifies_error_and_carries_on(tmp_path):
     blocker = tmp_path / "a-file"
     blocker.write_text("not a folder")
