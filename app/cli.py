@@ -1,5 +1,6 @@
 """The command line: `verlet-tui [options]` runs the app, `verlet-tui record`
-writes SVG screenshots headless. One flag per row of the parameter table.
+writes SVG screenshots headless, `verlet-tui serve` runs it in web pages. One
+flag per row of the parameter table.
 
 Bad input ends with one line on stderr naming the flag and what is allowed,
 and exit status 2.
@@ -14,7 +15,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
-from physics import PARAM_SPECS, SCENES, ParamSpec
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec
 
 from . import presets
 from .export import FORMATS, ExportError, export
@@ -93,6 +94,16 @@ def _frame_count(text: str) -> int:
     return value
 
 
+def _port(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if not 1 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"must be a port number from 1 to 65535, got {text!r}")
+    return value
+
+
 def flag(spec: ParamSpec) -> str:
     return "--" + spec.name.replace("_", "-")
 
@@ -124,9 +135,8 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="verlet-tui", description="A Verlet / position-based-dynamics sandbox in the terminal.")
     _add_common(parser)
-    parser.add_argument("--screenshot-dir", type=Path, default=Path("screenshots"), metavar="DIR",
-                        help="where 's' saves SVG screenshots (default ./screenshots)")
-    commands = parser.add_subparsers(dest="command", metavar="{record,sweep,export}")
+    _add_screenshot_dir(parser, Path("screenshots"))
+    commands = parser.add_subparsers(dest="command", metavar="{record,sweep,export,serve}")
     record = commands.add_parser("record", help="run the app headless and write SVG screenshots")
     _add_common(record, defaults=False)
     record.add_argument("--frames", type=_frame_count, required=True, metavar="N",
@@ -159,7 +169,20 @@ def build_parser() -> argparse.ArgumentParser:
                         help="the program's language: " + ", ".join(FORMATS))
     export.add_argument("--out", type=Path, default=None, metavar="FILE",
                         help="file to write (default: standard output)")
+    serve = commands.add_parser("serve", help="serve the app in web pages, one app per browser tab "
+                                              "(needs the 'web' extra)")
+    _add_common(serve, defaults=False)
+    _add_screenshot_dir(serve, argparse.SUPPRESS)
+    serve.add_argument("--host", default="127.0.0.1",
+                       help="address to listen on (default 127.0.0.1: this machine only; "
+                            "any other lets whoever reaches it use the app)")
+    serve.add_argument("--port", type=_port, default=8000, help="port to listen on (default 8000)")
     return parser
+
+
+def _add_screenshot_dir(parser: argparse.ArgumentParser, default: Any) -> None:
+    parser.add_argument("--screenshot-dir", type=Path, default=default, metavar="DIR",
+                        help="where 's' saves SVG screenshots (default ./screenshots)")
 
 
 def resolve(args: argparse.Namespace) -> Launch:
@@ -178,6 +201,16 @@ def resolve(args: argparse.Namespace) -> Launch:
     return Launch(args.scene or scene, overrides, args.style or style, args.world)
 
 
+def launch_flags(launch: Launch, screenshot_dir: Path) -> list[str]:
+    """The flags that ask for this launch again, for app processes started
+    elsewhere. The screenshot folder is made absolute so it cannot drift."""
+    flags = ["--scene", launch.scene, "--style", launch.style,
+             "--world", "{}x{}".format(*launch.world_size), "--screenshot-dir", str(screenshot_dir.resolve())]
+    for name, value in launch.overrides.items():
+        flags += [flag(SPECS_BY_NAME[name]), repr(value)]
+    return flags
+
+
 def main(argv: Sequence[str] | None = None) -> None:
     parser = build_parser()
     try:
@@ -191,6 +224,9 @@ def main(argv: Sequence[str] | None = None) -> None:
             return
         if args.command == "export":
             _export(args, launch)
+            return
+        if args.command == "serve":
+            _serve(args, launch)
             return
     except UsageError as error:
         _fail(parser, str(error))
@@ -264,6 +300,20 @@ def _export(args: argparse.Namespace, launch: Launch) -> None:
         return
     _write(args.out, "--out", program)
     print(args.out)
+
+
+def _serve(args: argparse.Namespace, launch: Launch) -> None:
+    try:
+        from . import serve
+    except ModuleNotFoundError as error:
+        if (error.name or "").partition(".")[0] != "textual_serve":
+            raise
+        raise UsageError("serve needs textual-serve, from the 'web' extra: "
+                         "pip install -e '.[web]' (or 'verlet-tui[web]')") from None
+    try:
+        serve.serve(serve.app_command(launch_flags(launch, args.screenshot_dir)), args.host, args.port)
+    except serve.ServeError as error:
+        raise UsageError(str(error)) from None
 
 
 def _run_app(launch: Launch, screenshot_dir: Path) -> None:
