@@ -26,6 +26,7 @@ from textual_serve.server import Server, to_int
 
 # Seconds an app process gets to quit when asked, before it is killed.
 QUIT_GRACE = 3.0
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when its parent dies
 
 
@@ -124,11 +125,18 @@ class VerletServer(Server):
     def serve(self, debug: bool = False) -> None:
         """Serve until ctrl+c or SIGTERM, then end every app process."""
         logging.basicConfig(level=logging.WARNING, format="verlet-tui serve: %(message)s")
-        loop = asyncio.new_event_loop()
-        for signum in (signal.SIGINT, signal.SIGTERM):
-            loop.add_signal_handler(signum, self.request_exit)
-        web.run_app(self._make_app(), sock=self.sock, handle_signals=False, loop=loop,
+        self.loop = asyncio.new_event_loop()
+        for signum in STOP_SIGNALS:
+            self.loop.add_signal_handler(signum, self.request_exit)
+        web.run_app(self._make_app(), sock=self.sock, handle_signals=False, loop=self.loop,
                     print=None, access_log=None)
+
+    def request_exit(self) -> None:
+        # A second ctrl+c must not cut short the ending of the app processes
+        # (which takes at most QUIT_GRACE).
+        for signum in STOP_SIGNALS:
+            self.loop.add_signal_handler(signum, lambda: None)
+        super().request_exit()
 
     async def on_startup(self, app: web.Application) -> None:
         host = f"[{self.host}]" if ":" in self.host else self.host

@@ -293,12 +293,16 @@ def test_a_still_picture_is_not_sent_again(browser, serve):
     assert paused == []
 
 
-@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "ctrl+c"])
-def test_stopping_the_server_ends_every_app_process(browser, serve, signum):
+@pytest.mark.parametrize("signals", [[signal.SIGTERM], [signal.SIGINT], [signal.SIGINT] * 3],
+                         ids=["SIGTERM", "ctrl+c", "ctrl+c three times"])
+def test_stopping_the_server_ends_every_app_process(browser, serve, signals):
     served = serve("--scene", "rope")
     tabs = [Tab(browser, served) for _ in range(2)]
     apps = wait_for(lambda: len(served.apps()) == 2 and served.apps(), "two app processes")
-    status, err = served.stop(signum)
+    for signum in signals[1:]:
+        served.process.send_signal(signum)
+        time.sleep(0.05)
+    status, err = served.stop(signals[0])
     assert status == 0
     assert "Traceback" not in err, err
     assert [pid for pid in apps if alive(pid)] == []
