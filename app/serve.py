@@ -4,13 +4,15 @@ Each browser tab gets its own app process, started with the same flags. The
 page and everything it loads (script, styles, font) come from this server, so
 it works with no internet. The server keeps track of the app processes it
 started and ends every one of them when it stops, which textual-serve as it
-comes does not do.
+comes does not do; on Linux the kernel ends them too should the server be
+killed outright. Tested on Linux only.
 """
 
 from __future__ import annotations
 
 import asyncio
 import ctypes
+import errno
 import ipaddress
 import logging
 import signal
@@ -52,18 +54,17 @@ def listen(host: str, port: int) -> socket.socket:
     try:
         return socket.create_server((host, port), family=family)
     except OSError as error:
-        if error.errno == 98:  # EADDRINUSE
+        if error.errno == errno.EADDRINUSE:
             raise ServeError(f"argument --port: port {port} is in use on {host}; "
                              "pick another with --port") from None
         raise ServeError(f"cannot listen on {host}:{port}: {error.strerror or error}") from None
 
 
 def _end_with_the_server() -> None:
-    """Run in the app process before it starts: on Linux, the kernel sends it
-    SIGTERM (which makes a Textual app quit) should the server die without
-    ending it, even by SIGKILL."""
-    if sys.platform == "linux":
-        ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+    """Run in the app process before it starts: the kernel sends it SIGTERM
+    (which makes a Textual app quit) should the server die without ending it,
+    even by SIGKILL."""
+    ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
 
 
 class AppProcess(AppService):
@@ -77,7 +78,8 @@ class AppProcess(AppService):
 
     def _build_environment(self, width: int = 80, height: int = 24) -> dict[str, str]:
         environment = super()._build_environment(width, height)
-        # The app picks its own repaint rate; textual-serve's 60 loses frames.
+        # The app sets its own repaint rate (see cli._run_app): textual-serve's
+        # 60 would merge frames that land in one repaint slot.
         del environment["TEXTUAL_FPS"]
         return environment
 
@@ -86,13 +88,9 @@ class AppProcess(AppService):
         self._process = await asyncio.create_subprocess_exec(
             *self.argv, stdin=pipe, stdout=pipe, stderr=pipe,
             env=self._build_environment(width, height), start_new_session=True,
-            preexec_fn=_end_with_the_server)
+            preexec_fn=_end_with_the_server if sys.platform == "linux" else None)
         self._stdin = self._process.stdin
         return self._process
-
-    @property
-    def pid(self) -> int | None:
-        return self._process.pid if self._process else None
 
     async def end(self) -> None:
         """Ask the app to quit; kill it if it has not within QUIT_GRACE. Safe to call twice."""
