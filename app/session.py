@@ -5,11 +5,13 @@ command line, the recorder and tests drive it directly.
 
 from __future__ import annotations
 
+import copy
 import time
+from collections.abc import Mapping
 from typing import Any
 
 from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, World, measure
-from physics.metrics import Metrics
+from physics.metrics import Convergence, Metrics, stick_errors, watched_step
 
 GRAB_RADIUS = 2.5  # cells: near enough to a point to pick it up
 
@@ -32,6 +34,7 @@ class Session:
         self.overrides: dict[str, float | int] = {}
         self.params = self.defaults
         self.physics_ms = 0.0
+        self._watch_next = False
         self.world = self._build()
         if overrides:
             self.update(overrides)
@@ -71,6 +74,11 @@ class Session:
         self.overrides.clear()
         return self.update({})
 
+    def choose(self, choices: Mapping[str, float | int]) -> Params:
+        """Make `choices` the user's whole set of choices (undo and redo)."""
+        self.overrides.clear()
+        return self.update(dict(choices))
+
     def _apply(self, params: Params) -> None:
         self.params = params
         self.world.params = params  # takes effect on the next frame
@@ -90,7 +98,10 @@ class Session:
 
     def _build(self) -> World:
         width, height = self.world_size
-        return SCENES[self.scene](self.params, width, height)
+        world = SCENES[self.scene](self.params, width, height)
+        # Until a frame is watched: the errors as built, and no passes.
+        self.convergence: Convergence = stick_errors(world)
+        return world
 
     # -- hands on the world -----------------------------------------------------
 
@@ -126,17 +137,28 @@ class Session:
 
     # -- running ------------------------------------------------------------
 
+    def watch_next_frame(self) -> None:
+        """Measure the next frame's convergence pass by pass (`convergence`).
+
+        The readout asks at its own rate: the frame is replayed on a copy, so
+        frames nobody looks at cost nothing extra."""
+        self._watch_next = True
+
     def step(self) -> bool:
         """One frame. False when the world went non-finite and was restarted."""
+        before = copy.deepcopy(self.world) if self._watch_next else None
         start = time.perf_counter()
         self.world.step()
         elapsed_ms = (time.perf_counter() - start) * 1000.0
         # A short moving average: steady enough to read, quick to follow a change.
         self.physics_ms += (elapsed_ms - self.physics_ms) * 0.1
-        if self.world.is_finite():
-            return True
-        self.restart()
-        return False
+        if not self.world.is_finite():
+            self.restart()
+            return False
+        if before is not None:
+            self._watch_next = False
+            self.convergence = watched_step(before)
+        return True
 
     def metrics(self) -> Metrics:
         return measure(self.world)

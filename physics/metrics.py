@@ -1,7 +1,8 @@
-"""Readouts of a world's state: energy, strain, counts."""
+"""Readouts of a world's state: energy, strain, counts, and how far the solve converged."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from .world import World
@@ -47,3 +48,38 @@ def measure(world: World) -> Metrics:
         sticks=world.stick_count,
         broken=world.broken,
     )
+
+
+@dataclass(frozen=True)
+class Convergence:
+    """How close the sticks came to their rest lengths in one frame.
+
+    An error is |length - rest| / rest. `mean` and `worst` are over the sticks
+    standing after the frame; `passes` holds the worst error after each
+    relaxation pass of the frame, in order (substeps × iterations of them), so
+    it shows where more iterations stop helping.
+    """
+
+    mean: float
+    worst: float
+    passes: tuple[float, ...]
+
+
+def stick_errors(world: World) -> Convergence:
+    """The mean and worst error of the world as it stands, with no passes."""
+    errors = world.strains()
+    mean = math.fsum(errors) / len(errors) if errors else 0.0
+    return Convergence(mean, max(errors, default=0.0), ())
+
+
+def watched_step(world: World) -> Convergence:
+    """Step `world` one frame, measuring the worst error after every pass.
+
+    Run on a copy of a world taken as a frame began, it replays that frame
+    exactly: the real frame's figures at the cost of one more frame, paid only
+    when someone looks, so `World.step` itself stays as fast as it was.
+    """
+    passes: list[float] = []
+    world.step(on_pass=lambda: passes.append(max(world.strains(), default=0.0)))
+    after = stick_errors(world)
+    return Convergence(after.mean, after.worst, tuple(passes))

@@ -8,18 +8,34 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 
+SCALES = ("linear", "log")
+
+
 @dataclass(frozen=True)
 class ParamSpec:
+    """One tunable. `step` is the slider's grid step on a linear scale; on a log
+    scale (for ranges that span decades) it is the smallest value above the
+    minimum that the slider stops at, and the slider moves in equal ratios
+    from there to the maximum."""
+
     name: str
     default: float | int
     minimum: float | int
     maximum: float | int
     step: float | int
     help: str
+    scale: str = "linear"
+
+    def __post_init__(self) -> None:
+        if self.scale not in SCALES:
+            raise ValueError(f"{self.name}: scale must be one of {', '.join(SCALES)}, got {self.scale!r}")
+        if self.scale == "log" and not 0 <= self.minimum < self.step < self.maximum:
+            raise ValueError(f"{self.name}: a log scale needs 0 <= minimum < step < maximum")
 
     @property
     def kind(self) -> type:
@@ -38,7 +54,11 @@ class ParamSpec:
         return f"{self.format(self.minimum)} to {self.format(self.maximum)}"
 
     def format(self, value: float | int) -> str:
-        return f"{value:.{self.decimals}f}"
+        """The value as the panel shows it: on the grid's digits (0.90, 20) or,
+        on a log scale, in the fewest significant digits (0.0005, 1e-06); a
+        value off the grid (typed) in full, so what is shown is what is used."""
+        text = f"{value:g}" if self.scale == "log" else f"{value:.{self.decimals}f}"
+        return text if float(text) == value else repr(value)
 
     def problem(self, value: Any) -> str | None:
         """What is wrong with `value` for this parameter ("must be ..."), or None."""
@@ -81,7 +101,7 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("iterations", 5, 1, 50, 1, "Constraint passes per (sub)step: more is stiffer"),
     ParamSpec("timestep", 0.16, 0.01, 0.5, 0.01, "Integrator time step per frame"),
     ParamSpec("kick", 5.0, 0.0, 20.0, 0.5, "Arrow-key kick, in cells per frame"),
-    ParamSpec("compliance", 0.0, 0.0, 0.1, 0.0005, "XPBD stick compliance: 0 is rigid, more is stretchier"),
+    ParamSpec("compliance", 0.0, 0.0, 0.1, 1e-6, "XPBD stick compliance: 0 is rigid, more is stretchier", "log"),
     ParamSpec("substeps", 1, 1, 20, 1, "Substeps per frame, each of timestep/substeps"),
     ParamSpec("classic_bounce", 1, 0, 1, 1, "1: bounce on every relaxation pass, as the original (compounds at high iterations); 0: once per contact"),
     ParamSpec("tear", 0.0, 0.0, 3.0, 0.05, "Stretch (fraction of rest length) that snaps a stick; 0 = never"),
@@ -122,3 +142,34 @@ Params = dataclasses.make_dataclass(
     kw_only=True,
 )
 Params.__module__ = __name__
+
+
+# -- what the solver makes of the parameters ------------------------------------------
+
+
+def substep_time(params: Any) -> float:
+    """h: the time one substep integrates, as `World.step` computes it."""
+    return params.timestep / params.substeps
+
+
+def alpha_tilde(params: Any) -> float:
+    """The time-scaled compliance the XPBD solve uses, compliance / h²."""
+    h = substep_time(params)
+    return params.compliance / (h * h)
+
+
+@dataclass(frozen=True)
+class Derived:
+    """A value the solver derives from parameters, shown beside the row `beside`."""
+
+    name: str
+    symbol: str
+    formula: str
+    beside: str
+    value: Callable[[Any], float]
+
+
+DERIVED: tuple[Derived, ...] = (
+    Derived("alpha_tilde", "α~", "compliance / h²", "compliance", alpha_tilde),
+    Derived("h", "h", "timestep / substeps", "substeps", substep_time),
+)

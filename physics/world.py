@@ -19,7 +19,7 @@ from time import perf_counter
 
 from . import contacts
 from .constraints import KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided
-from .params import Params
+from .params import Params, alpha_tilde, substep_time
 
 # The phases of a step, in the order `World.phase_seconds` holds them.
 PHASES = ("integrate", "sticks", "bounds", "tear")
@@ -209,7 +209,7 @@ class World:
 
     @property
     def substep_time(self) -> float:
-        return self.params.timestep / self.params.substeps
+        return substep_time(self.params)
 
     # -- input ------------------------------------------------------------------
 
@@ -279,12 +279,17 @@ class World:
 
     # -- stepping ---------------------------------------------------------------
 
-    def step(self) -> None:
-        """Advance one frame: `substeps` times integrate then relax; then tear."""
+    def step(self, on_pass: Callable[[], None] | None = None) -> None:
+        """Advance one frame: `substeps` times integrate then relax; then tear.
+
+        `on_pass`, when given, is called after every relaxation pass (sticks
+        then bounds), so a replay can watch the solve converge; it costs one
+        test a pass, nothing per stick.
+        """
         params = self.params
         self._match_velocity_substeps()
         n = params.substeps
-        h = params.timestep / n
+        h = substep_time(params)
         damping = params.damping if n == 1 else params.damping ** (1.0 / n)
         sticks = self._sticks_for_solver()
         held = self._held
@@ -309,9 +314,9 @@ class World:
             integrated = perf_counter()
             extras = self._extra_solvers()
             if params.compliance > 0.0:
-                bounds += self._relax_xpbd(sticks, params.iterations, params.compliance / (h * h), extras)
+                bounds += self._relax_xpbd(sticks, params.iterations, alpha_tilde(params), extras, on_pass)
             else:
-                bounds += self._relax_pbd(sticks, params.iterations, extras)
+                bounds += self._relax_pbd(sticks, params.iterations, extras, on_pass)
             relaxed = perf_counter()
             integrate += integrated - started
             relax += relaxed - integrated
@@ -399,7 +404,7 @@ class World:
         return self._solver_sticks
 
     def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int,
-                   extras: list[Callable[[], None]]) -> float:
+                   extras: list[Callable[[], None]], on_pass: Callable[[], None] | None) -> float:
         """Returns the seconds spent in bounds; `extras` (contacts, ropes,
         areas) count as relaxation."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
@@ -443,10 +448,13 @@ class World:
             started = perf_counter()
             self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
             in_bounds += perf_counter() - started
+            if on_pass is not None:
+                on_pass()
         return in_bounds
 
     def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
-                    iterations: int, alpha_tilde: float, extras: list[Callable[[], None]]) -> float:
+                    iterations: int, alpha_tilde: float, extras: list[Callable[[], None]],
+                    on_pass: Callable[[], None] | None) -> float:
         """XPBD (Macklin et al. 2016): one multiplier per stick, reset each
         substep. Returns the seconds spent in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
@@ -480,6 +488,8 @@ class World:
             started = perf_counter()
             self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
             in_bounds += perf_counter() - started
+            if on_pass is not None:
+                on_pass()
         return in_bounds
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from physics.params import PARAM_SPECS, SPECS_BY_NAME, ParamSpec, Params
+from physics.params import DERIVED, PARAM_SPECS, SPECS_BY_NAME, ParamSpec, Params, alpha_tilde, substep_time
 
 SPEC_IDS = [spec.name for spec in PARAM_SPECS]
 
@@ -202,3 +202,47 @@ def test_params_are_values():
     assert Params() == Params()
     assert hash(Params()) == hash(Params())
     assert Params(gravity=3) != Params()
+
+
+# -- scales, shown values and derived values ---------------------------------------------
+
+
+def test_compliance_spans_decades_so_it_is_declared_on_a_log_scale():
+    spec = SPECS_BY_NAME["compliance"]
+    assert spec.scale == "log"
+    assert spec.minimum == 0.0  # rigid stays reachable
+    assert spec.maximum / spec.step >= 1e4
+    assert {s.scale for s in PARAM_SPECS} <= {"linear", "log"}
+
+
+def test_a_scale_must_be_one_the_slider_knows_and_a_log_scale_must_fit():
+    with pytest.raises(ValueError, match="scale must be one of linear, log"):
+        ParamSpec("x", 1.0, 0.0, 2.0, 0.1, "help", "cubic")
+    with pytest.raises(ValueError, match="log scale needs"):
+        ParamSpec("x", 1.0, 0.0, 2.0, 5.0, "help", "log")
+
+
+@pytest.mark.parametrize(("name", "value", "text"), [
+    ("damping", 0.99, "0.99"),
+    ("damping", 0.9, "0.90"),
+    ("damping", 0.935, "0.935"),  # typed between the steps: shown as typed
+    ("gravity", 20.0, "20"),
+    ("gravity", 9.81, "9.81"),
+    ("iterations", 7, "7"),
+    ("compliance", 0.0, "0"),
+    ("compliance", 0.0005, "0.0005"),
+    ("compliance", 1.3e-05, "1.3e-05"),
+    ("compliance", 0.000137, "0.000137"),
+])
+def test_the_value_shown_reads_back_as_the_value_used(name, value, text):
+    spec = SPECS_BY_NAME[name]
+    assert spec.format(value) == text
+    assert float(text) == value
+
+
+def test_derived_values_are_the_solvers_own():
+    params = Params(timestep=0.2, substeps=4, compliance=0.001)
+    assert substep_time(params) == 0.2 / 4
+    assert alpha_tilde(params) == 0.001 / (0.05 * 0.05)
+    assert {d.beside for d in DERIVED} <= set(SPECS_BY_NAME)
+    assert {d.symbol for d in DERIVED} == {"h", "α~"}
