@@ -1,0 +1,87 @@
+"""Tests for app.history: the undo/redo list, without Textual."""
+
+from __future__ import annotations
+
+from app.history import CAPACITY, Change, History
+
+
+def change(before: dict, after: dict, **kwargs) -> Change:
+    return Change(before, after, **kwargs)
+
+
+def test_undo_and_redo_walk_the_list_both_ways():
+    history = History()
+    assert history.undo() is None and history.redo() is None
+    assert history.describe() == ""
+    first = change({}, {"gravity": 3.0}, what="gravity")
+    second = change({"gravity": 3.0}, {"gravity": 3.0, "tear": 0.5}, what="tear")
+    history.record(first)
+    history.record(second)
+    assert history.describe() == "undo 2/2"
+    assert history.undo() == second
+    assert history.describe() == "undo 1/2"
+    assert history.undo() == first
+    assert history.undo() is None
+    assert history.describe() == "undo 0/2"
+    assert history.redo() == first
+    assert history.redo() == second
+    assert history.redo() is None
+    assert history.describe() == "undo 2/2"
+
+
+def test_a_new_change_after_undo_forgets_the_undone_ones():
+    history = History()
+    history.record(change({}, {"a": 1}))
+    history.record(change({"a": 1}, {"a": 2}))
+    history.undo()
+    history.record(change({"a": 1}, {"a": 5}))
+    assert len(history) == 2
+    assert history.redo() is None
+    assert history.undo().after == {"a": 5}
+
+
+def test_a_change_that_changes_nothing_is_not_recorded():
+    history = History()
+    history.record(change({"a": 1}, {"a": 1}))
+    assert len(history) == 0
+
+
+def test_keeps_at_least_a_hundred_steps_and_forgets_the_oldest_first():
+    assert CAPACITY >= 100
+    history = History()
+    for k in range(CAPACITY + 30):
+        history.record(change({"a": k}, {"a": k + 1}))
+    assert len(history) == CAPACITY
+    undone = [history.undo() for _ in range(CAPACITY)]
+    assert history.undo() is None
+    assert undone[0].after == {"a": CAPACITY + 30}
+    assert undone[-1].before == {"a": 30}
+
+
+def test_changes_with_the_same_merge_key_are_one_step():
+    history = History()
+    history.record(change({}, {"a": 1}, merge_key=("a", 1)))
+    history.record(change({"a": 1}, {"a": 2}, merge_key=("a", 1)))
+    history.record(change({"a": 2}, {"a": 3}, merge_key=("a", 1)))
+    assert len(history) == 1
+    assert history.undo() == change({}, {"a": 3})
+    history.redo()
+    history.record(change({"a": 3}, {"a": 4}, merge_key=("a", 2)))  # a new drag
+    assert len(history) == 2
+
+
+def test_a_drag_back_to_where_it_started_leaves_no_step():
+    history = History()
+    history.record(change({}, {"b": 1}))
+    history.record(change({"b": 1}, {"a": 1, "b": 1}, merge_key=("a", 7)))
+    history.record(change({"a": 1, "b": 1}, {"b": 1}, merge_key=("a", 7)))
+    assert len(history) == 1
+    assert history.describe() == "undo 1/1"
+
+
+def test_entries_name_their_target():
+    history = History()
+    history.record(change({}, {"a": 1}, target="A"))
+    history.record(change({}, {"a": 2}, target="B"))
+    assert history.undo().target == "B"
+    assert history.undo().target == "A"
