@@ -32,6 +32,8 @@ class VerletCommands(Provider):
             if path.name != "pyproject.toml":
                 yield f"Load preset: {path.name}", partial(app.load_preset, path), str(path)
         yield "Reset all parameters", app.action_reset_all, "Back to the scene's defaults"
+        yield "Undo parameter change", app.action_undo, "Take back the last parameter change (ctrl+z)"
+        yield "Redo parameter change", app.action_redo, "Make the undone change again (ctrl+y)"
         yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
 
     async def discover(self) -> Hits:

@@ -11,6 +11,8 @@ blank lines and `#` comments are ignored:
     123 release             let go of it (it keeps its speed)
     124 pin 3.5 2.5         pin or unpin the point nearest (x, y)
     130 param damping 0.95  set a parameter (checked against physics.params)
+    130 params gravity=5.0 tear=0.5   set several at once, all or none (a preset)
+    131 choose gravity=5.0  make these the user's only choices (undo, redo)
     131 reset damping       back to the scene's value
     132 reset all           every parameter back to the scene's values
     140 restart             the scene from its start
@@ -231,6 +233,50 @@ class ResetAll(Input):
 
 
 @dataclass(frozen=True)
+class _Choices(Input):
+    """Several parameters at once, as NAME=VALUE words."""
+    choices: tuple[tuple[str, float | int], ...]
+
+    def arguments(self) -> list[str]:
+        return [f"{name}={value!r}" for name, value in self.choices]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> _Choices:
+        choices = []
+        for word in words:
+            name, equals, text = word.partition("=")
+            spec = SPECS_BY_NAME.get(name)
+            if not equals or spec is None:
+                raise ValueError(f"expected {cls.usage} with NAME one of {', '.join(SPECS_BY_NAME)}, got {word!r}")
+            try:
+                choices.append((name, spec.read(text)))
+            except ValueError as error:
+                raise ValueError(f"{name} {error}") from None
+        return cls(tuple(choices))
+
+
+@dataclass(frozen=True)
+class SetParams(_Choices):
+    """Set these parameters together, all or none (a preset): one undo step."""
+    word: ClassVar[str] = "params"
+    usage: ClassVar[str] = "params NAME=VALUE ..."
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.update(dict(self.choices))
+
+
+@dataclass(frozen=True)
+class Choose(_Choices):
+    """Make these the user's whole set of choices, every other parameter the
+    scene's (undo and redo)."""
+    word: ClassVar[str] = "choose"
+    usage: ClassVar[str] = "choose NAME=VALUE ..."
+
+    def apply(self, session: Session, paused: bool) -> None:
+        session.choose(dict(self.choices))
+
+
+@dataclass(frozen=True)
 class Restart(Input):
     word: ClassVar[str] = "restart"
     usage: ClassVar[str] = "restart"
@@ -283,11 +329,11 @@ def _resume(words: list[str]) -> Pause:
 
 
 # The reader's table: first word of a line -> how to parse the rest.
-KINDS = {kind.word: kind.parse for kind in (Kick, Grab, Drag, Release, Pin, SetParam, ResetParam,
-                                             Restart, SwitchScene, Pause, Step)}
+KINDS = {kind.word: kind.parse for kind in (Kick, Grab, Drag, Release, Pin, SetParam, SetParams, Choose,
+                                             ResetParam, Restart, SwitchScene, Pause, Step)}
 KINDS["resume"] = _resume
-ALLOWED = ", ".join([*(kind.usage for kind in (Kick, Grab, Drag, Release, Pin, SetParam, ResetParam,
-                                                Restart, SwitchScene, Pause)), "resume", Step.usage])
+ALLOWED = ", ".join([*(kind.usage for kind in (Kick, Grab, Drag, Release, Pin, SetParam, SetParams, Choose,
+                                                ResetParam, Restart, SwitchScene, Pause)), "resume", Step.usage])
 
 
 @dataclass(frozen=True)

@@ -39,6 +39,15 @@ from .session import Session
 PHASES = ("inputs", *WORLD_PHASES, "render")
 
 
+@dataclass(frozen=True)
+class ParamChange:
+    """An input that changed the user's parameter choices, and the choices of
+    every session before and after it (for undo)."""
+    input: Input
+    before: tuple[dict[str, float | int], ...]
+    after: tuple[dict[str, float | int], ...]
+
+
 @dataclass
 class Frame:
     """What one tick produced, for whoever shows it."""
@@ -52,6 +61,7 @@ class Frame:
     metrics: list[Metrics] | None = None  # when asked for (`Loop.tick(measure=True)`)
     realtime_factor: float | None = None  # simulated / wall time, set by `Loop.run`
     taken: int = 0                  # inputs taken from the queue so far, this frame's included
+    changes: list[ParamChange] = field(default_factory=list)  # of the inputs applied
 
 
 class Loop:
@@ -95,6 +105,7 @@ class Loop:
             if isinstance(item, LoopInput):
                 self._apply_loop_input(item, frame)
             else:
+                before = self._choices()
                 try:
                     for session in self.sessions:
                         item.apply(session, self.paused)
@@ -103,9 +114,15 @@ class Loop:
                     # first): not applied, so not recorded.
                     frame.errors.append(str(error))
                     continue
+                after = self._choices()
+                if after != before:
+                    frame.changes.append(ParamChange(item, before, after))
             if self.log is not None:
                 self.log.append(stamped)
             frame.applied.append(stamped)
+
+    def _choices(self) -> tuple[dict[str, float | int], ...]:
+        return tuple(dict(session.overrides) for session in self.sessions)
 
     def _apply_loop_input(self, item: LoopInput, frame: Frame) -> None:
         if isinstance(item, Pause):

@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 import time
 from collections import deque
+from collections.abc import Callable, Mapping
 from datetime import datetime
 from pathlib import Path
 from typing import ClassVar
@@ -29,14 +30,16 @@ from textual.worker import get_current_worker
 from physics import SCENES, Metrics
 
 from . import export, presets
+from .history import Change, History
 from .launch import FRAME_RATE, Launch
 from .commands import VerletCommands
-from .inputs import (Drag, Grab, Input, Kick, Pause, Pin, Release, ResetAll, ResetParam, Restart,
-                     SetParam, Step, SwitchScene)
-from .loop import Frame, Loop
+from .inputs import (Choose, Drag, Grab, Input, Kick, Pause, Pin, Release, ResetAll, ResetParam, Restart,
+                     SetParam, SetParams, Step, SwitchScene)
+from .loop import Frame, Loop, ParamChange
 from .render import STYLES
 from .session import Session
 from .widgets.canvas import Canvas
+from .widgets.convergence import ConvergenceView
 from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
@@ -45,7 +48,7 @@ from .widgets.readout import Readout
 READOUT_RATE = 4
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # Inputs after which the panel shows the session's parameters again.
-PANEL_INPUTS = (SetParam, ResetParam, ResetAll, SwitchScene)
+PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene)
 NEW_START = (Restart, SwitchScene)
 PANEL_WIDTH = 40
 
@@ -76,6 +79,8 @@ class VerletApp(App):
         Binding("s", "screenshot", "svg"),
         Binding("e", "export", "export", show=False),
         Binding("D", "reset_all", "defaults", show=False),
+        Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True)),
+        Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True)),
         Binding("escape", "focus_canvas", "canvas", show=False),
         Binding("q", "quit", "quit"),
         Binding("ctrl+c", "quit", "quit", show=False, priority=True),
@@ -91,6 +96,8 @@ class VerletApp(App):
         super().__init__()
         launch = launch or Launch("square", {}, STYLES[0], (40, 20))
         self.loop = Loop([Session(launch.scene, launch.overrides, launch.world_size)], launch.style)
+        self.history = History()
+        self._merge_keys: dict[int, object] = {}  # id(input) -> its slider gesture
         self.set_reactive(VerletApp.style_name, launch.style)
         self.screenshot_dir = screenshot_dir
         # Recording and snapshot tests step frames themselves (`advance`), so
@@ -204,7 +211,10 @@ class VerletApp(App):
                 self.notify("The simulation went non-finite, so the scene was reset.",
                             title="Scene reset", severity="warning")
                 self.readout.clear_history()
+            for change in frame.changes:
+                self._record(change)
             for stamped in frame.applied:
+                self._merge_keys.pop(id(stamped.input), None)
                 self._follow_up(stamped.input)
             for error in frame.errors:
                 self.notify(error, title="Input refused", severity="error")
@@ -249,12 +259,43 @@ class VerletApp(App):
         readout.frame = self.session.world.frame
         readout.metrics = self._latest_metrics
         readout.paused = self.paused
+        self.query_one(ConvergenceView).convergence = self.session.convergence
+        self.session.watch_next_frame()
         subtitle, panel = f"{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
         if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel
             panel.border_subtitle = subtitle
 
     def _sync_panel(self) -> None:
-        self.query_one(ParamPanel).show(self.session.params, self.session.defaults, self.session.overrides)
+        panel = self.query_one(ParamPanel)
+        panel.show(self.session.params, self.session.defaults, self.session.overrides)
+        panel.show_history(self.history.describe())
+
+    # -- undo and redo ------------------------------------------------------------
+
+    def _record(self, change: ParamChange) -> None:
+        """A parameter change the loop applied becomes one step of the history
+        (one slider drag, one step); undo and redo's own are not steps."""
+        if isinstance(change.input, Choose):
+            return
+        self.history.record(Change(change.before[0], change.after[0], what=change.input.text(),
+                                   merge_key=self._merge_keys.get(id(change.input))))
+        self.query_one(ParamPanel).show_history(self.history.describe())
+
+    def action_undo(self) -> None:
+        self._travel(self.history.undo(), lambda change: change.before, "undo", "Undid")
+
+    def action_redo(self) -> None:
+        self._travel(self.history.redo(), lambda change: change.after, "redo", "Redid")
+
+    def _travel(self, change: Change | None, choices: Callable[[Change], Mapping[str, float | int]],
+                verb: str, done: str) -> None:
+        if change is None:
+            self.notify(f"Nothing to {verb}.", timeout=2)
+            return
+        # A parameter change like any other: applied at the next frame's start.
+        self.submit(Choose(tuple(choices(change).items())))
+        self.query_one(ParamPanel).show_history(self.history.describe())
+        self.notify(f"{done}: {change.what}", timeout=2)
 
     # -- actions ----------------------------------------------------------------
 
@@ -368,8 +409,8 @@ class VerletApp(App):
             return
         if preset.scene and preset.scene != self.session.scene:
             self.submit(SwitchScene(preset.scene))
-        for name, value in preset.params.items():
-            self.submit(SetParam(name, value))
+        if preset.params:
+            self.submit(SetParams(tuple(preset.params.items())))
         if preset.style:
             self.style_name = preset.style
         self.notify(str(path), title="Preset loaded")
@@ -388,7 +429,10 @@ class VerletApp(App):
 
     @on(ParamRow.Changed)
     def _param_changed(self, event: ParamRow.Changed) -> None:
-        self.submit(SetParam(event.name, event.value))
+        item = SetParam(event.name, event.value)
+        if event.gesture is not None:  # one drag of one slider is one undo step
+            self._merge_keys[id(item)] = (event.name, event.gesture)
+        self.submit(item)
 
     @on(ParamRow.Reset)
     def _param_reset(self, event: ParamRow.Reset) -> None:

@@ -27,7 +27,9 @@ def test_readme_parameter_table_matches_param_specs():
         low, high = value_range.split(" – ")
         assert number(default) == spec.default, spec.name
         assert (number(low), number(high)) == (spec.minimum, spec.maximum), spec.name
+        step, log = re.subn(r" \(log\)$", "", step)
         assert number(step) == spec.step, spec.name
+        assert bool(log) == (spec.scale == "log"), spec.name
 
 
 def test_readme_lists_every_scene():

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from textual.app import App, ComposeResult
 from textual.widgets import Button
 
-from app.widgets.slider import EMPTY, FILLED, THUMB, Slider, snap
+from app.widgets.slider import EMPTY, FILLED, THUMB, LinearScale, LogScale, Slider, make_scale, snap
 
 
 class SliderApp(App):
@@ -134,11 +134,12 @@ async def test_small_float_range() -> None:
         assert slider.value == 0.1
 
 
-def test_constructor_snaps_and_validates() -> None:
+def test_constructor_keeps_a_value_between_steps_and_validates() -> None:
+    # A typed value lies between the stops; the slider keeps it as it is.
     slider = Slider(1, 50, 1, 7.4, decimals=0)
-    assert slider.value == 7
-    assert slider.default == 7
-    assert slider.format_value() == "7"
+    assert slider.value == 7.4
+    assert slider.default == 7.4
+    assert Slider(1, 50, 1, 99, decimals=0).value == 50
     assert Slider(0, 1, 0.01, 0.5, default=2).default == 1.0
     with pytest.raises(ValueError):
         Slider(1, 1, 1, 1)
@@ -334,3 +335,111 @@ def test_snap_properties(grid, value: float) -> None:
     # Nearest grid point for in-range values.
     if minimum <= value <= maximum:
         assert abs(result - value) <= step / 2 + 1e-9 * max(1.0, abs(value))
+
+
+# --- scales: where the stops are, both ways ------------------------------------
+
+
+def test_log_scale_stops_from_zero_through_the_decades():
+    scale = LogScale(0.0, 0.1, 1e-6)
+    assert scale.positions == 51  # 0, then 5 decades of 10 stops, ending on 0.1
+    values = [scale.value_at(k) for k in range(scale.positions + 1)]
+    assert values[:4] == [0.0, 1e-6, 1.3e-6, 1.6e-6]
+    assert values[11] == 1e-5 and values[28] == 0.0005 and values[-1] == 0.1
+    assert values == sorted(set(values))  # strictly increasing
+    # Every stop has two significant digits, so what is shown is what is used.
+    assert all(float(f"{v:.2g}") == v for v in values)
+
+
+@given(st.integers(0, 51))
+def test_log_scale_maps_stops_to_positions_and_back(k: int):
+    scale = LogScale(0.0, 0.1, 1e-6)
+    value = scale.value_at(k)
+    assert round(scale.position_of(value)) == k
+    assert scale.snap(value) == value
+    assert scale.at_fraction(scale.fraction(value)) == value
+
+
+@given(st.floats(0.0, 0.1))
+def test_log_scale_positions_grow_with_the_value_and_snap_nearby(value: float):
+    scale = LogScale(0.0, 0.1, 1e-6)
+    position = scale.position_of(value)
+    assert 0.0 <= position <= scale.positions
+    assert scale.position_of(min(value * 1.01 + 1e-9, 0.1)) >= position
+    snapped = scale.snap(value)
+    # Half a stop, plus what rounding a stop to two digits moves it (at most 0.21).
+    assert abs(scale.position_of(snapped) - position) <= 0.5 + 0.21
+
+
+def test_steps_from_between_two_stops_go_to_the_neighbour_that_way():
+    linear = LinearScale(0.0, 1.0, 0.01, 2)
+    assert linear.stepped(0.935, 1) == 0.94
+    assert linear.stepped(0.935, -1) == 0.93
+    assert linear.stepped(0.94, 1) == 0.95
+    assert linear.stepped(0.94, -10) == 0.84
+    log = LogScale(0.0, 0.1, 1e-6)
+    assert log.stepped(0.00045, 1) == 0.0005
+    assert log.stepped(0.00045, -1) == 0.0004
+    assert log.stepped(0.0, -1) == 0.0 and log.stepped(0.1, 1) == 0.1
+    assert log.stepped(5e-7, 1) == 1e-6 and log.stepped(5e-7, -1) == 0.0
+
+
+def test_snap_is_the_linear_scales():
+    assert snap(0.37, 0.0, 1.0, 0.05, 2) == LinearScale(0.0, 1.0, 0.05, 2).snap(0.37) == 0.35
+    assert make_scale(0.0, 1.0, 0.05, 2).snap(0.37) == 0.35
+    assert isinstance(make_scale(0.0, 0.1, 1e-6, 6, "log"), LogScale)
+
+
+async def test_log_slider_keys_and_mouse_move_along_the_decades():
+    app = SliderApp(width=52, minimum=0.0, maximum=0.1, step=1e-6, value=0.0, decimals=6, scale="log")
+    async with app.run_test(size=(80, 5)) as pilot:
+        slider = app.query_one(Slider)
+        slider.focus()
+        await press(pilot, "right")
+        assert slider.value == 1e-6
+        await press(pilot, "pageup")
+        assert slider.value == 1e-5  # ten stops: one decade
+        await press(pilot, "pageup", *["right"] * 7)
+        assert slider.value == 0.0005
+        await press(pilot, "end")
+        assert slider.value == 0.1
+        await press(pilot, "home")
+        assert slider.value == 0.0  # zero stays reachable
+        # Each of the 52 columns is one stop: the thumb is where the value is, and back.
+        await pilot.click(Slider, offset=(28, 0))
+        assert slider.value == 0.0005
+        assert slider.render().plain.index(THUMB) == 28
+        await pilot.click(Slider, offset=(51, 0))
+        assert slider.value == 0.1
+        await pilot.click(Slider, offset=(0, 0))
+        assert slider.value == 0.0
+        slider.value = 0.000137  # typed: between stops, kept, thumb in between
+        assert slider.value == 0.000137
+        assert slider.render().plain.index(THUMB) == round(LogScale(0.0, 0.1, 1e-6).position_of(0.000137))
+
+
+async def test_a_drag_is_one_gesture_and_keys_are_none():
+    app = SliderApp(width=21)
+    async with app.run_test(size=(80, 5)) as pilot:
+        slider = app.query_one(Slider)
+        slider.focus()
+        await press(pilot, "right")
+        await pilot.mouse_down(Slider, offset=(2, 0))
+        await pilot.hover(Slider, offset=(8, 0))
+        await pilot.mouse_up(Slider, offset=(9, 0))
+        await pilot.mouse_down(Slider, offset=(12, 0))
+        await pilot.mouse_up(Slider, offset=(12, 0))
+        await press(pilot, "left")
+        gestures = [m.gesture for m in app.messages]
+        assert gestures[0] is None and gestures[-1] is None
+        first, second = gestures[1], gestures[-2]
+        assert first is not None and second is not None and first != second
+        assert gestures[1:-1] == [first] * (len(gestures) - 3) + [second]
+
+
+@given(st.integers(0, 51), st.integers(-60, 60))
+def test_steps_from_a_stop_count_stops(k: int, steps: int):
+    for scale in (LogScale(0.0, 0.1, 1e-6), LinearScale(-50.0, 1.0, 1.0, 0), LinearScale(0.0, 0.1, 0.002, 3)):
+        start = min(k, scale.positions)
+        expected = scale.value_at(min(max(start + steps, 0), scale.positions))
+        assert scale.stepped(scale.value_at(start), steps) == expected

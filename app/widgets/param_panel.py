@@ -1,4 +1,6 @@
-"""The parameter panel: one `ParamRow` per row of `physics.PARAM_SPECS`."""
+"""The parameter panel: one `ParamRow` per row of `physics.PARAM_SPECS`, under a
+row the values the solver derives from it (`physics.params.DERIVED`), and how
+well the solve converged with them."""
 
 from __future__ import annotations
 
@@ -6,18 +8,23 @@ from collections.abc import Collection
 
 from textual.app import ComposeResult
 from textual.containers import VerticalScroll
-from textual.widgets import Static
+from textual.widgets import Label, Static
 
 from physics import PARAM_SPECS, SCENES, Params
+from physics.params import DERIVED, Derived
 
+from .convergence import ConvergenceView
 from .param_row import ParamRow
 
 KEYS_HELP = (
     "tab sliders  esc canvas  ←→ adjust\n"
-    "d default  D all defaults  e export\n"
-    f"1-{len(SCENES)} scenes  ^p palette\n"
-    "drag pulls  right-click pins"
+    "enter type value  d default  D all\n"
+    "^z undo  ^y redo  ^p palette\n"
+    f"1-{len(SCENES)} scenes  e export  drag pulls\n"
+    "right-click pins"
 )
+
+TITLE = "parameters"
 
 
 class ParamPanel(VerticalScroll, can_focus=False):
@@ -26,11 +33,16 @@ class ParamPanel(VerticalScroll, can_focus=False):
     def __init__(self, params: Params, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self._params = params
-        self.border_title = "parameters"
+        self.border_title = TITLE
 
     def compose(self) -> ComposeResult:
         for spec in PARAM_SPECS:
             yield ParamRow(spec, getattr(self._params, spec.name))
+            for derived in DERIVED:
+                if derived.beside == spec.name:
+                    yield Label(derived_text(derived, self._params), id=f"derived-{derived.name}",
+                                classes="param-derived")
+        yield ConvergenceView(id="convergence")
         yield Static(KEYS_HELP, id="keys-help")
 
     def show(self, params: Params, defaults: Params, mine: Collection[str]) -> None:
@@ -38,3 +50,15 @@ class ParamPanel(VerticalScroll, can_focus=False):
         for row in self.query(ParamRow):
             name = row.spec.name
             row.show_value(getattr(params, name), getattr(defaults, name), name in mine)
+        for derived in DERIVED:
+            self.query_one(f"#derived-{derived.name}", Label).update(derived_text(derived, params))
+
+    def show_history(self, where: str) -> None:
+        """Where the user is in the undo history ("undo 3/12"), in the title."""
+        title = f"{TITLE} · {where}" if where else TITLE
+        if self.border_title != title:  # setting it repaints the whole panel
+            self.border_title = title
+
+
+def derived_text(derived: Derived, params: Params) -> str:
+    return f"{derived.symbol} = {derived.formula} = {derived.value(params):.4g}"

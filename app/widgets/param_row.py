@@ -1,24 +1,36 @@
-"""One parameter: its name, a slider on the table's grid, and its value."""
+"""One parameter: its name, a slider on the table's scale, and its value."""
 
 from __future__ import annotations
 
+from typing import ClassVar
+
+from textual import on
 from textual.app import ComposeResult
+from textual.binding import Binding, BindingType
 from textual.containers import Horizontal
 from textual.message import Message
-from textual.widgets import Label
+from textual.widgets import Input, Label
 
 from physics import ParamSpec
 
 from .slider import Slider
+from .value_input import ValueInput
 
 
 class ParamRow(Horizontal):
-    """Generated from one `ParamSpec`; posts `ParamRow.Changed` when the user moves it."""
+    """Generated from one `ParamSpec`; posts `ParamRow.Changed` when the user moves
+    it or types a value (`enter` on the slider opens the field)."""
+
+    BINDINGS: ClassVar[list[BindingType]] = [
+        Binding("enter", "edit", "type value"),
+    ]
 
     class Changed(Message):
-        def __init__(self, name: str, value: float | int) -> None:
+        """`gesture` is the slider's (one mouse drag shares one); None for keys and typing."""
+
+        def __init__(self, name: str, value: float | int, gesture: int | None = None) -> None:
             super().__init__()
-            self.name, self.value = name, value
+            self.name, self.value, self.gesture = name, value, gesture
 
     class Reset(Message):
         """The user handed the parameter back to the scene (`d`)."""
@@ -31,12 +43,13 @@ class ParamRow(Horizontal):
         super().__init__(id=f"row-{spec.name}")
         self.spec = spec
         self._value = value
+        self._field: ValueInput | None = None
 
     def compose(self) -> ComposeResult:
         spec = self.spec
         yield Label(spec.name.replace("_", " "), classes="param-name")
-        slider = Slider(spec.minimum, spec.maximum, spec.step, self._value,
-                        default=spec.default, decimals=spec.decimals, id=f"slider-{spec.name}")
+        slider = Slider(spec.minimum, spec.maximum, spec.step, self._value, default=spec.default,
+                        decimals=spec.decimals, scale=spec.scale, id=f"slider-{spec.name}")
         yield slider
         yield Label(spec.format(self._value), classes="param-value")
 
@@ -50,21 +63,72 @@ class ParamRow(Horizontal):
         choice, without echoing a Changed."""
         spec, slider = self.spec, self.slider
         slider.default = default
-        slider.tooltip = f"{spec.help}\n{spec.describe_range()}, scene default {spec.format(default)}"
+        log = " on a log scale" if spec.scale == "log" else ""
+        slider.tooltip = (f"{spec.help}\n{spec.describe_range()}{log}, scene default {spec.format(default)}"
+                          "\nenter types an exact value")
         with slider.prevent(Slider.Changed):
             slider.value = value
-        self.query_one(".param-value", Label).update(spec.format(value))
+        self._show(value, mine)
+
+    def _show(self, value: float | int, mine: bool) -> None:
+        self.query_one(".param-value", Label).update(self.spec.format(value))
         self.set_class(mine, "-modified")
 
     def on_slider_changed(self, event: Slider.Changed) -> None:
         event.stop()
         value = self.spec.kind(event.value)
-        self.query_one(".param-value", Label).update(self.spec.format(value))
-        self.add_class("-modified")
-        self.post_message(self.Changed(self.spec.name, value))
+        self._show(value, mine=True)
+        self.post_message(self.Changed(self.spec.name, value, event.gesture))
 
     def on_slider_reset(self, event: Slider.Reset) -> None:
         event.stop()
-        self.query_one(".param-value", Label).update(self.spec.format(event.slider.value))
-        self.remove_class("-modified")
+        self._show(event.slider.value, mine=False)
         self.post_message(self.Reset(self.spec.name))
+
+    # -- typing a value -----------------------------------------------------------
+
+    def action_edit(self) -> None:
+        if self._field is not None:
+            return
+        self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
+                                 compact=True)
+        self.add_class("-editing")
+        self.mount(self._field, after=self.slider)
+        self._field.focus()
+
+    def typed_value(self, text: str) -> float | int:
+        """The typed text as this parameter's value, or ValueError naming the range."""
+        try:
+            return self.spec.read(text)
+        except ValueError as error:
+            raise ValueError(f"{self.spec.name} {error}") from None
+
+    @on(Input.Submitted)
+    def _submitted(self, event: Input.Submitted) -> None:
+        event.stop()
+        try:
+            value = self.typed_value(event.value)
+        except ValueError as error:
+            # The field stays open with the text, to be corrected or abandoned.
+            self.notify(str(error), title="Value not set", severity="error")
+            return
+        slider = self.slider
+        self._close_field()
+        with slider.prevent(Slider.Changed):
+            slider.value = value
+        self._show(value, mine=True)
+        self.post_message(self.Changed(self.spec.name, value))
+
+    @on(ValueInput.Cancelled)
+    def _cancelled(self, event: ValueInput.Cancelled) -> None:
+        event.stop()
+        self._close_field()
+
+    def _close_field(self) -> None:
+        field, self._field = self._field, None
+        if field is None:
+            return
+        self.remove_class("-editing")
+        if self.screen.focused is field:  # not when the user clicked elsewhere
+            self.slider.focus()
+        field.remove()

@@ -1,0 +1,36 @@
+"""How far the last frame's solve left the sticks from their rest lengths."""
+
+from __future__ import annotations
+
+from textual.app import ComposeResult
+from textual.containers import Horizontal, Vertical
+from textual.reactive import reactive
+from textual.widgets import Label, Sparkline
+
+from physics.metrics import Convergence
+
+
+class ConvergenceView(Vertical):
+    """The mean and worst stick error after the frame, and the worst error
+    after each relaxation pass as a sparkline: where it flattens, more
+    iterations stop helping."""
+
+    convergence: reactive[Convergence | None] = reactive(None)
+
+    def compose(self) -> ComposeResult:
+        yield Label(id="error-figures")
+        with Horizontal(id="error-passes"):
+            yield Label("per pass ", classes="caption")
+            yield Sparkline([], id="error-sparkline")
+
+    def watch_convergence(self, convergence: Convergence | None) -> None:
+        if convergence is None:
+            return
+        self.query_one("#error-figures", Label).update(
+            f"error  mean {percent(convergence.mean)}  worst {percent(convergence.worst)}")
+        self.query_one(Sparkline).data = list(convergence.passes)
+
+
+def percent(fraction: float) -> str:
+    """Three significant digits, however small: 14.1%, 0.0312%, 2.1e-13%."""
+    return f"{fraction * 100:.3g}%"

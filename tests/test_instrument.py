@@ -1,0 +1,350 @@
+"""Pilot tests of the panel as an instrument (issue 12): undo and redo of every
+kind of parameter change, typed values, the log-scale compliance slider,
+derived values beside the rows, and the convergence readout.
+
+As in test_app, the app runs with `realtime=False`: nothing moves unless a
+test calls `app.advance()`."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+from textual.widgets import Input, Label, Sparkline
+
+from app.commands import VerletCommands
+from app.history import CAPACITY
+from app.launch import Launch
+from app.tui import VerletApp
+from app.widgets.convergence import ConvergenceView
+from app.widgets.param_panel import ParamPanel
+from app.widgets.param_row import ParamRow
+from app.widgets.slider import LogScale, Slider
+from physics import SCENES, SPECS_BY_NAME
+from physics.metrics import watched_step
+
+SIZE = (80, 24)
+
+
+def make_app(scene: str = "square", overrides: dict | None = None) -> VerletApp:
+    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20)), realtime=False)
+
+
+def slider(app: VerletApp, name: str) -> Slider:
+    return app.query_one(f"#slider-{name}", Slider)
+
+
+def value_label(app: VerletApp, name: str) -> str:
+    return str(app.query_one(f"#row-{name} .param-value", Label).render())
+
+
+def panel_title(app: VerletApp) -> str:
+    return app.query_one(ParamPanel).border_title
+
+
+def errors(app: VerletApp) -> list:
+    return [n for n in app._notifications if n.severity == "error"]
+
+
+async def focus_slider(app: VerletApp, pilot, name: str) -> Slider:
+    widget = slider(app, name)
+    widget.focus()
+    await pilot.pause()
+    return widget
+
+
+async def type_value(app: VerletApp, pilot, name: str, text: str) -> None:
+    await focus_slider(app, pilot, name)
+    await pilot.press("enter")
+    await pilot.pause()
+    assert isinstance(app.focused, Input)
+    await pilot.press("backspace", *text, "enter")  # the old value is selected: replace it
+    await pilot.pause()
+
+
+async def undo(pilot, times: int = 1) -> None:
+    for _ in range(times):
+        await pilot.press("ctrl+z")
+    await pilot.pause()
+
+
+async def redo(pilot, times: int = 1) -> None:
+    for _ in range(times):
+        await pilot.press("ctrl+y")
+    await pilot.pause()
+
+
+def shown(app: VerletApp) -> dict:
+    """What the panel shows: every slider's value."""
+    return {name: slider(app, name).value for name in SPECS_BY_NAME}
+
+
+# -- undo and redo ---------------------------------------------------------------------
+
+
+async def test_undo_and_redo_every_kind_of_change(tmp_path):
+    preset = tmp_path / "soft.toml"
+    preset.write_text("gravity = 5.0\ntear = 0.5\n")
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        states = [(app.session.params, shown(app))]
+
+        def remember() -> None:
+            states.append((app.session.params, shown(app)))
+
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("right")  # a slider key
+        remember()
+        await pilot.mouse_down("#slider-damping", offset=(0, 0))  # one slider drag...
+        await pilot.hover("#slider-damping", offset=(3, 0))
+        await pilot.mouse_up("#slider-damping", offset=(5, 0))
+        remember()
+        await type_value(app, pilot, "timestep", "0.123")  # a typed value
+        remember()
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("d")  # reset one
+        remember()
+        app.load_preset(preset)  # a preset
+        await pilot.pause()
+        remember()
+        await pilot.press("D")  # reset all
+        remember()
+        assert [p.gravity for p, _ in states] == [20.0, 21.0, 21.0, 21.0, 20.0, 5.0, 20.0]
+        assert states[3][0].timestep == 0.123
+        assert app.history.describe() == "undo 6/6" and panel_title(app) == "parameters · undo 6/6"
+        assert all(a != b for a, b in zip(states, states[1:]))
+
+        for k in range(len(states) - 2, -1, -1):
+            await undo(pilot)
+            params, panel = states[k]
+            assert app.session.params == params and app.session.world.params == params
+            assert shown(app) == panel
+            assert panel_title(app) == f"parameters · undo {k}/6"
+        await undo(pilot)  # nothing left: says so, changes nothing
+        assert app.session.params == states[0][0]
+        assert "Nothing to undo" in list(app._notifications)[-1].message
+        for k in range(1, len(states)):
+            await redo(pilot)
+            assert app.session.params == states[k][0]
+            assert shown(app) == states[k][1]
+        await redo(pilot)
+        assert "Nothing to redo" in list(app._notifications)[-1].message
+
+
+async def test_one_slider_drag_is_one_undo_step():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        width = slider(app, "gravity").content_size.width
+        await pilot.mouse_down("#slider-gravity", offset=(0, 0))
+        for x in range(1, width, 3):
+            await pilot.hover("#slider-gravity", offset=(x, 0))
+        await pilot.mouse_up("#slider-gravity", offset=(width - 1, 0))
+        assert app.session.params.gravity == 100.0
+        assert len(app.history) == 1
+        await undo(pilot)
+        assert app.session.params.gravity == 20.0
+
+
+async def test_a_new_change_after_undo_drops_the_redo():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "kick")
+        await pilot.press("right", "right")
+        await undo(pilot)
+        await pilot.press("left")
+        assert app.session.params.kick == 5.0
+        assert app.history.describe() == "undo 2/2"
+        await redo(pilot)
+        assert app.session.params.kick == 5.0
+
+
+async def test_a_hundred_steps_back():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "iterations")
+        values = [app.session.params.iterations]
+        for key in ["right", "end", "left", "home", "right", "right"] * 22:
+            await pilot.press(key)
+            values.append(app.session.params.iterations)
+        assert len(app.history) == min(len(values) - 1, CAPACITY) >= 100 + 30
+        for k in range(1, 101):
+            await pilot.press("ctrl+z")
+            assert app.session.params.iterations == values[-1 - k], k
+        assert app.history.done == len(app.history) - 100
+        await redo(pilot, 100)
+        assert app.session.params.iterations == values[-1]
+
+
+async def test_undo_keeps_the_users_choices_across_a_scene_switch():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("end")
+        await pilot.press("escape", "3")
+        assert app.session.scene == "cloth" and app.session.params.gravity == 100.0
+        await undo(pilot)
+        assert app.session.scene == "cloth"
+        assert app.session.params == SCENES["cloth"].params()
+        assert slider(app, "tear").value == 0.9
+
+
+async def test_undo_and_redo_are_in_the_footer_and_the_palette():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        footer = {key: active.binding.description for key, active in app.screen.active_bindings.items()
+                  if active.binding.show}
+        assert footer["ctrl+z"] == "undo" and footer["ctrl+y"] == "redo"
+        await focus_slider(app, pilot, "bounce")
+        await pilot.press("home")
+        provider = VerletCommands(app.screen)
+        hits = {hit.text: hit async for hit in provider.search("Undo parameter change")}
+        hits["Undo parameter change"].command()
+        await pilot.pause()
+        assert app.session.params.bounce == 1.25
+        hits = {hit.text: hit async for hit in provider.search("Redo parameter change")}
+        hits["Redo parameter change"].command()
+        await pilot.pause()
+        assert app.session.params.bounce == 0.0
+
+
+# -- typed values ----------------------------------------------------------------------
+
+
+async def test_enter_opens_a_field_and_a_value_between_steps_is_kept_as_typed():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await type_value(app, pilot, "damping", "0.935")
+        assert app.session.params.damping == 0.935
+        assert app.session.world.params.damping == 0.935
+        assert value_label(app, "damping") == "0.935"
+        assert slider(app, "damping").value == 0.935
+        assert app.focused is slider(app, "damping")  # back on the slider
+        assert not app.query(Input)
+        assert app.query_one("#row-damping", ParamRow).has_class("-modified")
+        # Keys move on from the typed value to the neighbouring steps.
+        await pilot.press("right")
+        assert app.session.params.damping == 0.94
+        await undo(pilot, 2)
+        assert app.session.params.damping == 0.99
+
+
+async def test_typed_whole_numbers_and_log_values():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await type_value(app, pilot, "iterations", "12")
+        assert app.session.params.iterations == 12 and type(app.session.params.iterations) is int
+        await type_value(app, pilot, "compliance", "0.000137")
+        assert app.session.params.compliance == 0.000137
+        assert value_label(app, "compliance") == "0.000137"
+
+
+@pytest.mark.parametrize(("name", "text", "message"), [
+    ("damping", "1.5", "damping must be from 0.00 to 1.00, got '1.5'"),
+    ("gravity", "-1e9", "gravity must be from -50 to 100, got '-1e9'"),
+    ("damping", "abc", "damping must be a number from 0.00 to 1.00, got 'abc'"),
+    ("damping", "", "damping must be a number from 0.00 to 1.00, got ''"),
+    ("iterations", "2.5", "iterations must be a whole number from 1 to 50, got '2.5'"),
+    ("compliance", "nan", "compliance must be from 0 to 0.1, got 'nan'"),
+])
+async def test_a_bad_typed_value_says_the_range_and_the_old_value_stays(name, text, message):
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        before = app.session.params
+        label = value_label(app, name)
+        await type_value(app, pilot, name, text)
+        assert [n.message for n in errors(app)] == [message]
+        assert app.session.params == before
+        assert value_label(app, name) == label
+        assert len(app.history) == 0
+        # The field stays open with the text, to correct; escape leaves it.
+        field = app.query_one(Input)
+        assert app.focused is field and field.value == text
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not app.query(Input)
+        assert app.focused is slider(app, name)
+        assert app.session.params == before
+
+
+async def test_a_typed_field_can_be_corrected_after_an_error():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await type_value(app, pilot, "gravity", "900")
+        await pilot.press("ctrl+u", *"9.81", "enter")
+        await pilot.pause()
+        assert app.session.params.gravity == 9.81
+        assert value_label(app, "gravity") == "9.81"
+
+
+# -- the log slider in the panel ----------------------------------------------------------
+
+
+async def test_compliance_moves_on_a_log_scale_and_zero_stays_reachable():
+    app = make_app("wheel")
+    async with app.run_test(size=SIZE) as pilot:
+        compliance = await focus_slider(app, pilot, "compliance")
+        assert compliance.value == 0.0005
+        assert value_label(app, "compliance") == "0.0005"
+        await pilot.press("pageup")
+        assert app.session.params.compliance == 0.005  # ten stops: a decade
+        await pilot.press("left")
+        assert app.session.params.compliance == 0.004
+        assert value_label(app, "compliance") == "0.004"
+        await pilot.press("home")
+        assert app.session.params.compliance == 0.0
+        await pilot.press("right")
+        assert app.session.params.compliance == 1e-6
+        assert value_label(app, "compliance") == "1e-06"
+        # The thumb sits where the value is on the log track, and a click there gives it back.
+        width = compliance.content_size.width
+        scale = LogScale(0.0, 0.1, 1e-6)
+        column = round(scale.fraction(0.001) * (width - 1))
+        await pilot.click("#slider-compliance", offset=(column, 0))
+        assert app.session.params.compliance == scale.at_fraction(column / (width - 1))
+        assert compliance.render().plain.index("●") == column
+
+
+# -- derived values ----------------------------------------------------------------------
+
+
+def derived(app: VerletApp, name: str) -> str:
+    return str(app.query_one(f"#derived-{name}", Label).render())
+
+
+async def test_derived_values_follow_the_sliders():
+    app = make_app("wheel")
+    async with app.run_test(size=SIZE) as pilot:
+        assert derived(app, "h") == "h = timestep / substeps = 0.04"
+        assert derived(app, "alpha_tilde") == "α~ = compliance / h² = 0.3125"
+        await focus_slider(app, pilot, "substeps")
+        await pilot.press("right")  # 5 substeps
+        assert derived(app, "h") == "h = timestep / substeps = 0.032"
+        assert derived(app, "alpha_tilde") == f"α~ = compliance / h² = {0.0005 / 0.032 ** 2:.4g}"
+        await type_value(app, pilot, "compliance", "0")
+        assert derived(app, "alpha_tilde") == "α~ = compliance / h² = 0"
+        await undo(pilot, 2)
+        assert derived(app, "h") == "h = timestep / substeps = 0.04"
+
+
+# -- the convergence readout ----------------------------------------------------------------
+
+
+async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(20):
+            app.advance()
+        before = copy.deepcopy(app.session.world)
+        app.advance()
+        await pilot.pause()
+        expected = watched_step(before)
+        view = app.query_one(ConvergenceView)
+        assert view.convergence == expected
+        text = str(app.query_one("#error-figures", Label).render())
+        assert text == f"error  mean {expected.mean * 100:.3g}%  worst {expected.worst * 100:.3g}%"
+        assert app.query_one("#error-sparkline", Sparkline).data == list(expected.passes)
+        assert len(expected.passes) == app.session.params.iterations
+        # On screen at 80×24, however long the panel grows (it stays at the panel's foot).
+        screen = app.export_screenshot().replace("&#160;", " ")
+        assert "error  mean" in screen and "per pass" in screen
+        assert app.screen.region.contains_region(view.region)
