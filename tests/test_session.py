@@ -245,3 +245,15 @@ def test_every_parameter_can_be_set_to_its_range_ends():
             session.set_param(spec.name, value)
             assert getattr(session.params, spec.name) == value
             assert getattr(session.world.params, spec.name) == value
+
+
+def test_choose_makes_the_given_choices_the_whole_set():
+    session = Session("cloth", {"gravity": 5.0, "tear": 2.0})
+    session.choose({"iterations": 3})
+    assert session.overrides == {"iterations": 3}
+    assert session.params == SCENES["cloth"].params().replace(iterations=3)
+    assert session.world.params == session.params
+    session.choose({})
+    assert session.params == SCENES["cloth"].params()
+    with pytest.raises(ValueError, match="gravity"):
+        session.choose({"gravity": 1e9})
