@@ -628,7 +628,7 @@ async def test_e_exports_params_that_load_back_identically(tmp_path, monkeypatch
         assert preset.style == "braille"
         assert preset.resolved() == app.session.params
         # Only what differs from the cloth's own values is the user's.
-        assert preset.params == {"timestep": 0.19, "compliance": 0.0015}
+        assert preset.params == {"timestep": 0.19, "compliance": 1.6e-06}  # three log-scale stops
         assert any(str(files[0]) in str(n.message) for n in notifications(app, "information"))
 
 
