@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from app.inputs import (ALLOWED, Drag, Grab, InputError, Kick, Pause, Pin, Release, ResetAll, ResetParam,
-                        Restart, SetParam, Stamped, Step, SwitchScene, read, read_file, write, write_file)
+from app.inputs import (ALLOWED, Choose, Drag, Grab, InputError, Kick, Pause, Pin, Release, ResetAll, ResetParam,
+                        Restart, SetParam, SetParams, Stamped, Step, SwitchScene, read, read_file, write,
+                        write_file)
 
 EVERY_KIND = [
     Stamped(1, Kick("right")),
@@ -18,6 +19,9 @@ EVERY_KIND = [
     Stamped(6, Pin(3.5, 2.5)),
     Stamped(7, SetParam("damping", 0.95)),
     Stamped(7, SetParam("iterations", 12)),
+    Stamped(7, SetParams((("gravity", 5.0), ("substeps", 3)))),
+    Stamped(7, Choose((("tear", 0.5),))),
+    Stamped(7, Choose(())),
     Stamped(8, ResetParam("damping")),
     Stamped(9, ResetAll()),
     Stamped(10, Restart()),
@@ -34,6 +38,8 @@ def test_every_kind_reads_back_as_written():
     assert text.splitlines()[:3] == ["1 kick right", "1 kick left", "2 kick up"]
     assert "7 param damping 0.95" in text.splitlines()
     assert "7 param iterations 12" in text.splitlines()
+    assert "7 params gravity=5.0 substeps=3" in text.splitlines()
+    assert "7 choose tear=0.5" in text.splitlines() and "7 choose" in text.splitlines()
     assert text.splitlines()[-3:] == ["12 pause", "12 step", "13 resume"]
 
 
@@ -75,6 +81,10 @@ def test_files_round_trip(tmp_path):
     ("12 param iterations 2.5", "iterations must be a whole number from 1 to 50"),
     ("12 param dampin 0.5", "unknown parameter 'dampin'; choose from damping, bounce"),
     ("12 param damping", "expected param NAME VALUE"),
+    ("12 params gravity=1e9", "gravity must be from -50 to 100, got '1e9'"),
+    ("12 params gravity", "expected params NAME=VALUE ... with NAME one of damping, bounce"),
+    ("12 choose gravty=3", "expected choose NAME=VALUE ... with NAME one of damping"),
+    ("12 choose iterations=x", "iterations must be a number from 1 to 50, got 'x'"),
     ("12 reset nothing", "unknown parameter 'nothing'; choose all or one of damping"),
     ("12 scene moon", "unknown scene 'moon'; choose from square, rope"),
     ("12 restart now", "expected restart"),
@@ -94,7 +104,7 @@ def test_lines_must_be_in_frame_order():
 
 
 def test_the_allowed_list_names_every_kind():
-    for word in ("kick", "grab", "drag", "release", "pin", "param", "reset", "restart", "scene",
+    for word in ("kick", "grab", "drag", "release", "pin", "param", "params", "choose", "reset", "restart", "scene",
                  "pause", "resume", "step"):
         assert word in ALLOWED
 

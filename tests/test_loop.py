@@ -182,3 +182,26 @@ def test_an_input_the_session_refuses_is_reported_and_the_rest_applied():
     assert frame.errors == ["unknown scene 'nope'; choose from square, rope, cloth, bridge, wheel, ragdoll"]
     assert loop.sessions[0].scene == "square"
     assert [s.input for s in loop.log] == [Kick("right")]
+
+
+def test_a_frame_lists_the_parameter_changes_it_applied_with_the_choices_around_them():
+    from app.inputs import Choose, SetParams
+    from app.loop import ParamChange
+
+    loop = Loop([Session("cloth"), Session("cloth")])
+    loop.push(Kick("right"))
+    loop.push(SetParam("gravity", 5.0))
+    loop.push(SetParams((("tear", 0.5), ("iterations", 3))))
+    loop.push(SetParam("gravity", 5.0))  # no change: not listed
+    loop.push(SetParam("gravity", 1e9))  # refused: not listed
+    frame = loop.tick()
+    first, second = {}, {"gravity": 5.0}
+    third = {"gravity": 5.0, "tear": 0.5, "iterations": 3}
+    assert frame.changes == [
+        ParamChange(SetParam("gravity", 5.0), (first, first), (second, second)),
+        ParamChange(SetParams((("tear", 0.5), ("iterations", 3))), (second, second), (third, third)),
+    ]
+    loop.push(Choose((("gravity", 5.0),)))
+    frame = loop.tick()
+    assert frame.changes == [ParamChange(Choose((("gravity", 5.0),)), (third, third), (second, second))]
+    assert all(session.overrides == second for session in loop.sessions)
