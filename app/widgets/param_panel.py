@@ -56,7 +56,7 @@ class ParamPanel(VerticalScroll, can_focus=False):
     def show_history(self, where: str) -> None:
         """Where the user is in the undo history ("undo 3/12"), in the title."""
         title = f"{TITLE} · {where}" if where else TITLE
-        if self.border_title != title:  # setting it repaints the whole panel
+        if str(self.border_title) != title:  # setting it repaints the whole panel
             self.border_title = title
 
 
