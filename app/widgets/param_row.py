@@ -87,14 +87,15 @@ class ParamRow(Horizontal):
 
     # -- typing a value -----------------------------------------------------------
 
-    def action_edit(self) -> None:
-        if self._field is not None:
-            return
-        self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
-                                 compact=True)
-        self.add_class("-editing")
-        self.mount(self._field, after=self.slider)
-        self._field.focus()
+    async def action_edit(self) -> None:
+        if self._field is None:
+            self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
+                                     compact=True)
+            self.add_class("-editing")
+            await self.mount(self._field, after=self.slider)
+        # Again on a second enter, should keys typed in the same instant have
+        # reached the slider before the field could take them.
+        self.screen.set_focus(self._field)
 
     def typed_value(self, text: str) -> float | int:
         """The typed text as this parameter's value, or ValueError naming the range."""
