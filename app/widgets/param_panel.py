@@ -33,6 +33,8 @@ class ParamPanel(VerticalScroll, can_focus=False):
     def __init__(self, params: Params, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self._params = params
+        self._where = ""              # the undo history's position
+        self._world: str | None = None  # compare mode: the world edited
         self.border_title = TITLE
 
     def compose(self) -> ComposeResult:
@@ -45,17 +47,31 @@ class ParamPanel(VerticalScroll, can_focus=False):
         yield ConvergenceView(id="convergence")
         yield Static(KEYS_HELP, id="keys-help")
 
-    def show(self, params: Params, defaults: Params, mine: Collection[str]) -> None:
-        """The values in force, the scene's defaults, and the names the user set."""
+    def show(self, params: Params, defaults: Params, mine: Collection[str],
+             other: tuple[str, Params] | None = None) -> None:
+        """The values in force, the scene's defaults, and the names the user
+        set; `other`, in compare mode, is the other world's name and
+        parameters, whose differing values are shown beside these."""
         for row in self.query(ParamRow):
             name = row.spec.name
-            row.show_value(getattr(params, name), getattr(defaults, name), name in mine)
+            row.show_value(getattr(params, name), getattr(defaults, name), name in mine,
+                           (other[0], getattr(other[1], name)) if other else None)
         for derived in DERIVED:
             self.query_one(f"#derived-{derived.name}", Label).update(derived_text(derived, params))
 
     def show_history(self, where: str) -> None:
         """Where the user is in the undo history ("undo 3/12"), in the title."""
-        title = f"{TITLE} · {where}" if where else TITLE
+        self._where = where
+        self._show_title()
+
+    def show_world(self, name: str | None) -> None:
+        """In compare mode, the world the panel edits ("A" or "B"), in the title."""
+        self._world = name
+        self._show_title()
+
+    def _show_title(self) -> None:
+        world = f"world {self._world}" if self._world else ""
+        title = " · ".join(part for part in (TITLE, world, self._where) if part)
         if str(self.border_title) != title:  # setting it repaints the whole panel
             self.border_title = title
 

@@ -52,15 +52,18 @@ class ParamRow(Horizontal):
                         decimals=spec.decimals, scale=spec.scale, id=f"slider-{spec.name}")
         yield slider
         yield Label(spec.format(self._value), classes="param-value")
+        yield Label("", classes="param-other")
 
     @property
     def slider(self) -> Slider:
         return self.query_one(Slider)
 
-    def show_value(self, value: float | int, default: float | int, mine: bool) -> None:
+    def show_value(self, value: float | int, default: float | int, mine: bool,
+                   other: tuple[str, float | int] | None = None) -> None:
         """Reflect the value in force, the default the slider's reset goes back
         to (the scene's recommendation) and whether the value is the user's own
-        choice, without echoing a Changed."""
+        choice, without echoing a Changed. `other` is the other world's name
+        and value in compare mode: shown beside this one when they differ."""
         spec, slider = self.spec, self.slider
         slider.default = default
         log = " on a log scale" if spec.scale == "log" else ""
@@ -69,6 +72,9 @@ class ParamRow(Horizontal):
         with slider.prevent(Slider.Changed):
             slider.value = value
         self._show(value, mine)
+        differs = other is not None and other[1] != value
+        self.set_class(differs, "-differs")
+        self.query_one(".param-other", Label).update(f"{other[0]} {spec.format(other[1])}" if differs else "")
 
     def _show(self, value: float | int, mine: bool) -> None:
         self.query_one(".param-value", Label).update(self.spec.format(value))
