@@ -1,10 +1,12 @@
-"""Compare mode without Textual: two sessions, A and B, of one scene, fed the
-same inputs, and how far apart their worlds have drifted.
+"""Compare mode without Textual: world A and world B, two sessions of one
+scene in one loop, fed the same inputs, and how far apart they have drifted.
 
-The pair holds nothing but the two sessions; whatever drives them (the loop,
-the app, tests) gives both the same inputs at the same frame, so two equal
-parameter sets stay bit-identical and the divergence shows what a change of
-constants alone does.
+Compare mode is nothing but a second session in the loop's list
+(`Loop.sessions`, A first): the loop gives every input to both at the same
+frame, so two equal parameter sets stay bit-identical and the divergence
+shows what a change of constants alone does. The functions here change that
+list in place; the inputs of `app/inputs.py` (compare on/off, copy, swap) call
+them, so they are recorded and replayed like any other input.
 """
 
 from __future__ import annotations
@@ -40,41 +42,34 @@ def divergence(a: World, b: World) -> Divergence:
     return Divergence(math.fsum(distances) / len(distances), max(distances))
 
 
-class Pair:
-    """World A and world B: the same scene and size, each its own parameters."""
+def twin(session: Session) -> Session:
+    """A new session of the same scene, size and parameters, at the scene's start."""
+    return Session(session.scene, session.overrides, session.world_size)
 
-    def __init__(self, a: Session) -> None:
-        self.a = a
-        self.b = Session(a.scene, a.overrides, a.world_size)
 
-    @property
-    def sessions(self) -> tuple[Session, Session]:
-        return self.a, self.b
+def enter(sessions: list[Session], b: Session | None = None) -> None:
+    """Add world B: `b`, or by default a copy of A's parameters. A and B are in
+    lockstep once both restart (entering compare mode restarts them)."""
+    if len(sessions) == 1:
+        sessions.append(b if b is not None else twin(sessions[0]))
 
-    def session(self, name: str) -> Session:
-        """"A" or "B"."""
-        return self.sessions[NAMES.index(name)]
 
-    def copy(self, source: str) -> None:
-        """The other world takes `source`'s parameters ("A" or "B"), from its next
-        frame on, as if the user had set every slider by hand."""
-        origin = self.session(source)
-        target = self.session(NAMES[1 - NAMES.index(source)])
-        target.reset_all()
-        target.update(origin.overrides)
+def leave(sessions: list[Session], keep: int) -> None:
+    """Back to one world: the one at index `keep` (the one being edited)."""
+    if len(sessions) > 1:
+        sessions[:] = [sessions[min(keep, len(sessions) - 1)]]
 
-    def swap(self) -> None:
-        """A becomes B and B becomes A, worlds and parameters together."""
-        self.a, self.b = self.b, self.a
 
-    def restart(self) -> None:
-        for session in self.sessions:
-            session.restart()
+def copy(sessions: list[Session], source: int) -> None:
+    """The other world takes the parameters of world `source` (0 is A, 1 is B)
+    from its next frame on, as if the user had moved every slider to them."""
+    if len(sessions) < 2:
+        return
+    origin, target = sessions[source], sessions[1 - source]
+    target.reset_all()
+    target.update(origin.overrides)
 
-    def lockstep(self) -> None:
-        """B a copy of A's parameters and both restarted: entering compare mode."""
-        self.copy("A")
-        self.restart()
 
-    def divergence(self) -> Divergence:
-        return divergence(self.a.world, self.b.world)
+def swap(sessions: list[Session]) -> None:
+    """A becomes B and B becomes A, worlds and parameters together."""
+    sessions.reverse()

@@ -20,6 +20,15 @@ blank lines and `#` comments are ignored:
     160 pause               time stands still (drags then place the point)
     160 step                one frame while paused
     170 resume
+    200 compare on          compare mode: world B joins, a copy of A's parameters
+    200 restart             (entering compare mode restarts both: lockstep)
+    210 B param damping 0.9 A or B first: the input came from that world's panel
+    211 B grab 12.5 8.0     or canvas: a parameter changes that world only; a
+                            grab or pin picks the point nearest in that world
+                            and holds or pins the same point in both
+    220 copy A              the other world takes A's (or B's) parameters
+    230 swap                A and B change places, worlds and parameters
+    240 compare off B       back to one world, keeping B (or A)
 
 Frames count from 1: `F kick right` is applied at the start of frame F,
 before frame F is stepped, exactly the original's input → update → render
@@ -43,6 +52,8 @@ from typing import TYPE_CHECKING, ClassVar
 
 from physics import SCENES, SPECS_BY_NAME
 
+from . import compare
+
 if TYPE_CHECKING:
     from .session import Session
 
@@ -56,9 +67,25 @@ class Input:
 
     word: ClassVar[str]
     usage: ClassVar[str]
+    # Physical inputs are the user's hand (kicks, drags, pins, restarts,
+    # scenes, pause): what `--inputs-only` replays under other constants.
+    physical: ClassVar[bool] = True
+    # Whether the input can come from one world of a comparison (`B param ...`).
+    targetable: ClassVar[bool] = False
 
     def apply(self, session: Session, paused: bool) -> None:
         raise NotImplementedError
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        """What the loop calls: every session gets the input (compare mode
+        keeps A and B in lockstep so)."""
+        for session in sessions:
+            self.apply(session, paused)
+
+    def apply_from(self, world: int, sessions: list[Session], paused: bool) -> None:
+        """The input came from world `world`'s panel: only that world changes."""
+        if world < len(sessions):
+            self.apply(sessions[world], paused)
 
     def arguments(self) -> list[str]:
         return []
@@ -136,13 +163,35 @@ class _AtPoint(Input):
         return cls(*_coordinates(words, cls.usage))
 
 
+class _PointInput(_AtPoint):
+    """Grab and pin: the point nearest (x, y) in the world the click came
+    from, and the same point in every world, so A and B stay in lockstep."""
+
+    targetable: ClassVar[bool] = True
+
+    def apply(self, session: Session, paused: bool) -> None:
+        self.apply_all([session], paused)
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        self.apply_from(0, sessions, paused)
+
+    def apply_from(self, world: int, sessions: list[Session], paused: bool) -> None:
+        point = sessions[min(world, len(sessions) - 1)].nearest(self.x, self.y)
+        if point is not None:
+            for session in sessions:
+                self.apply_point(session, point)
+
+    def apply_point(self, session: Session, point: int) -> None:
+        raise NotImplementedError
+
+
 @dataclass(frozen=True)
-class Grab(_AtPoint):
+class Grab(_PointInput):
     word: ClassVar[str] = "grab"
     usage: ClassVar[str] = "grab X Y"
 
-    def apply(self, session: Session, paused: bool) -> None:
-        session.grab(self.x, self.y)
+    def apply_point(self, session: Session, point: int) -> None:
+        session.hold(point, self.x, self.y)
 
 
 @dataclass(frozen=True)
@@ -164,16 +213,18 @@ class Release(Input):
 
 
 @dataclass(frozen=True)
-class Pin(_AtPoint):
+class Pin(_PointInput):
     word: ClassVar[str] = "pin"
     usage: ClassVar[str] = "pin X Y"
 
-    def apply(self, session: Session, paused: bool) -> None:
-        session.toggle_pin(self.x, self.y)
+    def apply_point(self, session: Session, point: int) -> None:
+        session.flip_pin(point)
 
 
 @dataclass(frozen=True)
 class SetParam(Input):
+    physical: ClassVar[bool] = False
+    targetable: ClassVar[bool] = True
     name: str
     value: float | int
     word: ClassVar[str] = "param"
@@ -200,6 +251,8 @@ class SetParam(Input):
 
 @dataclass(frozen=True)
 class ResetParam(Input):
+    physical: ClassVar[bool] = False
+    targetable: ClassVar[bool] = True
     name: str
     word: ClassVar[str] = "reset"
     usage: ClassVar[str] = "reset NAME|all"
@@ -222,6 +275,8 @@ class ResetParam(Input):
 
 @dataclass(frozen=True)
 class ResetAll(Input):
+    physical: ClassVar[bool] = False
+    targetable: ClassVar[bool] = True
     word: ClassVar[str] = "reset"
     usage: ClassVar[str] = "reset all"
 
@@ -234,6 +289,8 @@ class ResetAll(Input):
 
 @dataclass(frozen=True)
 class _Choices(Input):
+    physical: ClassVar[bool] = False
+    targetable: ClassVar[bool] = True
     """Several parameters at once, as NAME=VALUE words."""
     choices: tuple[tuple[str, float | int], ...]
 
@@ -328,12 +385,123 @@ def _resume(words: list[str]) -> Pause:
     return Pause(False)
 
 
+# -- compare mode (see app/compare.py) --------------------------------------------------
+
+
+def _world(word: str, usage: str) -> int:
+    if word not in compare.NAMES:
+        raise ValueError(f"expected {usage}, got {word!r}")
+    return compare.NAMES.index(word)
+
+
+@dataclass(frozen=True)
+class CompareOn(Input):
+    """World B joins, with A's parameters; the app restarts both with it."""
+    physical: ClassVar[bool] = False
+    word: ClassVar[str] = "compare"
+    usage: ClassVar[str] = "compare on|off A|off B"
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        compare.enter(sessions)
+
+    def arguments(self) -> list[str]:
+        return ["on"]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> CompareOn | CompareOff:
+        if words == ["on"]:
+            return cls()
+        if len(words) == 2 and words[0] == "off":
+            return CompareOff(_world(words[1], cls.usage))
+        raise ValueError(f"expected {cls.usage}")
+
+
+@dataclass(frozen=True)
+class CompareOff(Input):
+    """Back to one world: `keep` (0 for A, 1 for B)."""
+    keep: int
+    physical: ClassVar[bool] = False
+    word: ClassVar[str] = "compare"
+    usage: ClassVar[str] = CompareOn.usage
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        compare.leave(sessions, self.keep)
+
+    def arguments(self) -> list[str]:
+        return ["off", compare.NAMES[self.keep]]
+
+
+@dataclass(frozen=True)
+class CopyParams(Input):
+    """The other world takes world `source`'s parameters."""
+    source: int
+    physical: ClassVar[bool] = False
+    word: ClassVar[str] = "copy"
+    usage: ClassVar[str] = "copy A|B"
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        compare.copy(sessions, self.source)
+
+    def arguments(self) -> list[str]:
+        return [compare.NAMES[self.source]]
+
+    @classmethod
+    def parse(cls, words: list[str]) -> CopyParams:
+        _expect(words, 1, cls.usage)
+        return cls(_world(words[0], cls.usage))
+
+
+@dataclass(frozen=True)
+class Swap(Input):
+    physical: ClassVar[bool] = False
+    word: ClassVar[str] = "swap"
+    usage: ClassVar[str] = "swap"
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        compare.swap(sessions)
+
+
+@dataclass(frozen=True)
+class FromWorld(Input):
+    """An input from one world's panel or canvas in compare mode (see the
+    format above); `world` 0 is A, 1 is B."""
+    world: int
+    input: Input
+    word: ClassVar[str] = "A|B"
+    usage: ClassVar[str] = "A|B INPUT: a param, reset, grab or pin from one world"
+
+    @property
+    def physical(self) -> bool:  # type: ignore[override]
+        return self.input.physical
+
+    def apply_all(self, sessions: list[Session], paused: bool) -> None:
+        self.input.apply_from(self.world, sessions, paused)
+
+    def text(self) -> str:
+        return f"{compare.NAMES[self.world]} {self.input.text()}"
+
+
+def _from_world(world: int):
+    def parse(words: list[str]) -> FromWorld:
+        if not words or words[0] not in KINDS:
+            raise ValueError(f"expected {FromWorld.usage}")
+        inner = KINDS[words[0]](words[1:])
+        if not inner.targetable:
+            raise ValueError(f"{words[0]!r} reaches both worlds and cannot come from one; expected {FromWorld.usage}")
+        return FromWorld(world, inner)
+
+    return parse
+
+
 # The reader's table: first word of a line -> how to parse the rest.
 KINDS = {kind.word: kind.parse for kind in (Kick, Grab, Drag, Release, Pin, SetParam, SetParams, Choose,
-                                             ResetParam, Restart, SwitchScene, Pause, Step)}
+                                             ResetParam, Restart, SwitchScene, Pause, Step,
+                                             CompareOn, CopyParams, Swap)}
 KINDS["resume"] = _resume
+KINDS.update({name: _from_world(index) for index, name in enumerate(compare.NAMES)})
 ALLOWED = ", ".join([*(kind.usage for kind in (Kick, Grab, Drag, Release, Pin, SetParam, SetParams, Choose,
-                                                ResetParam, Restart, SwitchScene, Pause)), "resume", Step.usage])
+                                                ResetParam, Restart, SwitchScene, Pause)), "resume", Step.usage,
+                   *(kind.usage for kind in (CompareOn, CopyParams, Swap, FromWorld))])
 
 
 @dataclass(frozen=True)

@@ -94,6 +94,16 @@ class Loop:
     def pending(self) -> int:
         return len(self._pending)
 
+    def cancel_stamped(self) -> int:
+        """Drop the queued inputs stamped for a frame of their own (a replay's,
+        when the user takes over); returns how many there were."""
+        with self.lock:
+            kept = deque(item for item in self._pending if item[0] is None)
+            dropped = len(self._pending) - len(kept)
+            self._pending = kept
+            self._taken += dropped  # gone as surely as if applied
+        return dropped
+
     def _apply_due(self, frame: Frame) -> None:
         """Apply the queued inputs due by the next frame, in order, counting the
         frames stepped on the way (each `Step` while paused is one)."""
@@ -107,8 +117,7 @@ class Loop:
             else:
                 before = self._choices()
                 try:
-                    for session in self.sessions:
-                        item.apply(session, self.paused)
+                    item.apply_all(self.sessions, self.paused)
                 except ValueError as error:
                     # Refused before it changed anything (sessions validate
                     # first): not applied, so not recorded.
@@ -132,9 +141,10 @@ class Loop:
 
     # -- frames -------------------------------------------------------------------
 
-    def tick(self, *, step: bool = True, measure: bool = False) -> Frame:
+    def tick(self, *, step: bool = True, measure: bool = False, render: bool = True) -> Frame:
         """One frame: the due inputs, a step of every session (unless paused, or
-        `step` is False), their rows. `measure` adds each session's metrics."""
+        `step` is False), their rows (unless `render` is False: a sweep draws only
+        the frames it shows). `measure` adds each session's metrics."""
         frame = Frame(self.frame, [], [], 0, dict.fromkeys(PHASES, 0.0))
         phases = frame.phases_ms
         with self.lock:
@@ -145,7 +155,7 @@ class Loop:
             if step and not self.paused:
                 self._step(frame)
             started = time.perf_counter()
-            frame.rows = self._render()
+            frame.rows = self._render() if render else []
             phases["render"] = (time.perf_counter() - started) * 1000.0
             if measure:
                 frame.metrics = [session.metrics() for session in self.sessions]

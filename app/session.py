@@ -112,12 +112,14 @@ class Session:
         else:
             self.world.kick(-1 if direction == "left" else 1)
 
-    def grab(self, x: float, y: float) -> None:
-        """Hold the point nearest (x, y), if one is within reach, and pull it there."""
-        nearest = self.world.nearest_point(x, y, GRAB_RADIUS)
-        if nearest is not None:
-            self.world.grab(nearest)
-            self.world.drag_to(x, y)
+    def nearest(self, x: float, y: float) -> int | None:
+        """The point nearest (x, y), if one is within reach of a click there."""
+        return self.world.nearest_point(x, y, GRAB_RADIUS)
+
+    def hold(self, point: int, x: float, y: float) -> None:
+        """Hold `point` and pull it towards (x, y)."""
+        self.world.grab(point)
+        self.world.drag_to(x, y)
 
     def drag(self, x: float, y: float, place: bool = False) -> None:
         """Pull the held point towards (x, y); `place` puts it there at once
@@ -129,11 +131,9 @@ class Session:
     def release(self) -> None:
         self.world.release()
 
-    def toggle_pin(self, x: float, y: float) -> None:
-        """Pin or unpin the point nearest (x, y), if one is within reach."""
-        nearest = self.world.nearest_point(x, y, GRAB_RADIUS)
-        if nearest is not None:
-            self.world.set_pinned(nearest, not self.world.pinned(nearest))
+    def flip_pin(self, point: int) -> None:
+        """Pin `point` where it is, or free it."""
+        self.world.set_pinned(point, not self.world.pinned(point))
 
     # -- running ------------------------------------------------------------
 

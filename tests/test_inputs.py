@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from app.inputs import (ALLOWED, Choose, Drag, Grab, InputError, Kick, Pause, Pin, Release, ResetAll, ResetParam,
-                        Restart, SetParam, SetParams, Stamped, Step, SwitchScene, read, read_file, write,
-                        write_file)
+from app.inputs import (ALLOWED, Choose, CompareOff, CompareOn, CopyParams, Drag, FromWorld, Grab, InputError,
+                        Kick, Pause, Pin, Release, ResetAll, ResetParam, Restart, SetParam, SetParams, Stamped,
+                        Step, Swap, SwitchScene, read, read_file, write, write_file)
 
 EVERY_KIND = [
     Stamped(1, Kick("right")),
@@ -31,6 +31,24 @@ EVERY_KIND = [
     Stamped(13, Pause(False)),
 ]
 
+# Compare mode's inputs (issue 10).
+COMPARE_KINDS = [
+    Stamped(20, CompareOn()),
+    Stamped(21, FromWorld(1, SetParam("damping", 0.9))),
+    Stamped(21, FromWorld(0, ResetAll())),
+    Stamped(22, FromWorld(1, Grab(12.5, 8.0))),
+    Stamped(23, CopyParams(0)),
+    Stamped(24, Swap()),
+    Stamped(25, CompareOff(1)),
+]
+
+
+def test_every_compare_kind_reads_back_as_written():
+    text = write(COMPARE_KINDS)
+    assert read(text) == COMPARE_KINDS
+    assert text.splitlines() == ["20 compare on", "21 B param damping 0.9", "21 A reset all",
+                                 "22 B grab 12.5 8.0", "23 copy A", "24 swap", "25 compare off B"]
+
 
 def test_every_kind_reads_back_as_written():
     text = write(EVERY_KIND)
@@ -50,7 +68,7 @@ def test_the_documented_example_reads():
     lines = [line.strip() for line in example.splitlines() if line.startswith("    ")]
     # The documentation's comments after two spaces are not part of the format.
     stamped = read("\n".join(line.split("  ")[0] for line in lines))
-    assert {type(s.input) for s in stamped} == {type(s.input) for s in EVERY_KIND}
+    assert {type(s.input) for s in stamped} == {type(s.input) for s in EVERY_KIND + COMPARE_KINDS}
 
 
 def test_comments_and_blank_lines_are_skipped_and_types_follow_the_table():
