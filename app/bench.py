@@ -1,13 +1,15 @@
 """Benchmark the app's own per-frame work, headless, and its memory over a
 long run:
 
-    python -m app.bench [--frames N] [--scene NAME]
+    python -m app.bench [--frames N] [--scene NAME] [--tmux SECONDS]
 
 For each style it prints the milliseconds per frame spent stepping the
 physics, turning the world into rows (`render_rows`), and painting the canvas
 (Strips built by `render_line`); then the live Python objects and the
 resident memory after a tenth of the frames and at the end: both must stay
-flat, since nothing keeps a growing history.
+flat, since nothing keeps a growing history. A last row does the same for
+compare mode (worlds A and B). `--tmux` then runs the real app in tmux, one
+world and compare mode, and prints the fps its readout shows and its CPU.
 """
 
 from __future__ import annotations
@@ -15,6 +17,10 @@ from __future__ import annotations
 import argparse
 import asyncio
 import gc
+import os
+import re
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -22,7 +28,7 @@ from physics import SCENES
 
 from .launch import Launch
 from .render import STYLES, render_rows
-from .tui import VerletApp
+from .tui import VerletApp, compare_sizes
 
 
 def _memory() -> tuple[int, int]:
@@ -33,22 +39,28 @@ def _memory() -> tuple[int, int]:
     return len(gc.get_objects()), resident
 
 
-async def _run(scene: str, style: str, frames: int) -> tuple[float, float, float, tuple[int, int], tuple[int, int]]:
-    app = VerletApp(Launch(scene, {}, style, (40, 20)), realtime=False)
-    async with app.run_test(headless=True, size=(80, 24)) as pilot:
+async def _run(scene: str, style: str, frames: int,
+               compare: bool = False) -> tuple[float, float, float, tuple[int, int], tuple[int, int]]:
+    """Per-frame cost of one world, or of A and B in compare mode (B with 3 iterations)."""
+    launch = Launch(scene, {}, style, (40, 20), {"iterations": 3} if compare else None)
+    app = VerletApp(launch, realtime=False)
+    async with app.run_test(headless=True, size=compare_sizes(launch.world_size)[0] if compare else (80, 24)) as pilot:
         world_time = render_time = paint_time = 0.0
+        sessions = app.loop.sessions
+        canvases = app.canvases[:len(sessions)]
         for frame in range(frames):
             if frame == frames // 10:  # after the warm-up: caches filled, sparkline full
                 start_memory = _memory()
             t0 = time.perf_counter()
-            app.session.step()
+            for session in sessions:
+                session.step()
             t1 = time.perf_counter()
-            rows = render_rows(app.session.world, style)
+            pictures = [render_rows(session.world, style) for session in sessions]
             t2 = time.perf_counter()
-            canvas = app.canvas
-            canvas.show(rows)
-            for y in range(len(rows)):
-                canvas.render_line(y)
+            for canvas, rows in zip(canvases, pictures):
+                canvas.show(rows)
+                for y in range(len(rows)):
+                    canvas.render_line(y)
             t3 = time.perf_counter()
             world_time += t1 - t0
             render_time += t2 - t1
@@ -61,10 +73,43 @@ async def _run(scene: str, style: str, frames: int) -> tuple[float, float, float
     return world_time * scale, render_time * scale, paint_time * scale, start_memory, end_memory
 
 
+def _cpu_seconds(pid: int) -> float:
+    """User and system time of a process so far, from /proc."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def in_tmux(arguments: list[str], size: tuple[int, int], seconds: float) -> tuple[list[int], float]:
+    """Run `verlet-tui ARGUMENTS` in a real terminal (a tmux server of its own)
+    for `seconds`: the fps its readout shows once a second, and its CPU use
+    (share of one core) over that time."""
+    socket = f"verlet-bench-{os.getpid()}"
+    command = " ".join(["exec", str(Path(sys.executable).parent / "verlet-tui"), *arguments])
+    tmux = ["tmux", "-L", socket]
+    subprocess.run([*tmux, "new-session", "-d", "-x", str(size[0]), "-y", str(size[1]), command], check=True)
+    try:
+        time.sleep(3.0)  # start-up and the first readout
+        pid = int(subprocess.run([*tmux, "display", "-p", "#{pane_pid}"], check=True,
+                                 capture_output=True, text=True).stdout)
+        started, cpu = time.monotonic(), _cpu_seconds(pid)
+        readings = []
+        while time.monotonic() - started < seconds:
+            time.sleep(1.0)
+            screen = subprocess.run([*tmux, "capture-pane", "-p"], check=True, capture_output=True, text=True).stdout
+            readings += [int(fps) for fps in re.findall(r"(\d+) fps", screen)[:1]]
+        used = (_cpu_seconds(pid) - cpu) / (time.monotonic() - started)
+    finally:
+        subprocess.run([*tmux, "kill-server"], capture_output=True)
+    return readings, used
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m app.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=3000, help="frames per style (default 3000)")
     parser.add_argument("--scene", choices=list(SCENES), default="cloth")
+    parser.add_argument("--tmux", type=float, default=0.0, metavar="SECONDS",
+                        help="also run the app in tmux for SECONDS, one world (100x30) and compare mode "
+                             "(130x30), and print the fps it shows and its CPU use")
     args = parser.parse_args(argv)
     print(f"{args.scene}, {args.frames} frames a style")
     print(f"{'style':<9}{'physics':>9}{'render':>9}{'paint':>9}{'total ms':>10}"
@@ -73,6 +118,17 @@ def main(argv: list[str] | None = None) -> None:
         physics, render, paint, start, end = asyncio.run(_run(args.scene, style, args.frames))
         print(f"{style:<9}{physics:>9.3f}{render:>9.3f}{paint:>9.3f}{physics + render + paint:>10.3f}"
               f"{start[0]:>9} → {end[0]:<6}{start[1]:>9} → {end[1]:<6}")
+    physics, render, paint, start, end = asyncio.run(_run(args.scene, STYLES[0], args.frames, compare=True))
+    print(f"{'A and B':<9}{physics:>9.3f}{render:>9.3f}{paint:>9.3f}{physics + render + paint:>10.3f}"
+          f"{start[0]:>9} → {end[0]:<6}{start[1]:>9} → {end[1]:<6}   (compare mode, {STYLES[0]})")
+    if args.tmux:
+        print(f"\nin tmux, {args.tmux:.0f} s each (load average {os.getloadavg()[0]:.2f} at the start)")
+        for name, arguments, size in (("one world", [], (100, 30)),
+                                      ("compare", ["--compare", "iterations=3"], (130, 30))):
+            readings, cpu = in_tmux(["--scene", args.scene, *arguments], size, args.tmux)
+            low, high = (min(readings), max(readings)) if readings else (0, 0)
+            print(f"{name:<10} {size[0]}x{size[1]}: {low}-{high} fps shown, "
+                  f"median {sorted(readings)[len(readings) // 2] if readings else 0}; CPU {cpu * 100:.0f}% of a core")
 
 
 if __name__ == "__main__":

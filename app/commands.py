@@ -34,7 +34,17 @@ class VerletCommands(Provider):
         yield "Reset all parameters", app.action_reset_all, "Back to the scene's defaults"
         yield "Undo parameter change", app.action_undo, "Take back the last parameter change (ctrl+z)"
         yield "Redo parameter change", app.action_redo, "Make the undone change again (ctrl+y)"
+        if app.comparing:
+            yield "Compare mode: leave", app.action_toggle_compare, "Back to one world, the one being edited"
+            yield "Compare: copy A → B", partial(app.copy_params, 0), "World B takes A's parameters"
+            yield "Compare: copy B → A", partial(app.copy_params, 1), "World A takes B's parameters"
+            yield "Compare: swap A and B", app.swap_worlds, "A and B change places, worlds and parameters"
+            yield "Compare: edit the other world", app.action_edit_other, "The panel edits A or B"
+        else:
+            yield "Compare mode: enter", app.action_toggle_compare, "World B beside A, in lockstep, to tune against"
         yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
+        yield "Save inputs", app.save_inputs, "Every input so far, to replay: verlet-tui --inputs FILE"
+        yield "Save inputs", app.save_inputs, "Every input so far, to replay: verlet-tui --inputs FILE"
 
     async def discover(self) -> Hits:
         for title, callback, help_text in self._commands():

@@ -289,9 +289,9 @@ class ResetAll(Input):
 
 @dataclass(frozen=True)
 class _Choices(Input):
+    """Several parameters at once, as NAME=VALUE words."""
     physical: ClassVar[bool] = False
     targetable: ClassVar[bool] = True
-    """Several parameters at once, as NAME=VALUE words."""
     choices: tuple[tuple[str, float | int], ...]
 
     def arguments(self) -> list[str]:

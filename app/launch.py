@@ -22,3 +22,19 @@ class Launch:
     overrides: dict[str, float | int]
     style: str
     world_size: tuple[int, int]
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None
+    # Compare mode from the start: world B's parameters on top of A's (None: one world).
+    compare: dict[str, float | int] | None = None

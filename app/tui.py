@@ -29,12 +29,12 @@ from textual.worker import get_current_worker
 
 from physics import SCENES, Metrics
 
-from . import export, presets
+from . import compare, export, presets, replay
 from .history import Change, History
 from .launch import FRAME_RATE, Launch
 from .commands import VerletCommands
-from .inputs import (Choose, Drag, Grab, Input, Kick, Pause, Pin, Release, ResetAll, ResetParam, Restart,
-                     SetParam, SetParams, Step, SwitchScene)
+from .inputs import (Choose, CompareOff, CompareOn, CopyParams, Drag, FromWorld, Grab, Input, Kick, Pause, Pin,
+                     Release, ResetAll, ResetParam, Restart, SetParam, SetParams, Stamped, Step, Swap, SwitchScene)
 from .loop import Frame, Loop, ParamChange
 from .render import STYLES
 from .session import Session
@@ -48,9 +48,11 @@ from .widgets.readout import Readout
 READOUT_RATE = 4
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # Inputs after which the panel shows the session's parameters again.
-PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene)
+PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene, FromWorld, CompareOn, CompareOff,
+                CopyParams, Swap)
 NEW_START = (Restart, SwitchScene)
 PANEL_WIDTH = 40
+READOUT_HEIGHT = 3
 
 
 def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
@@ -60,7 +62,17 @@ def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
 def needed_size(world_size: tuple[int, int]) -> tuple[int, int]:
     """The smallest terminal that shows a world of this size, panel and all."""
     width, height = world_size
-    return width + PANEL_WIDTH, height + 4  # readout (3) and footer (1)
+    return width + PANEL_WIDTH, height + READOUT_HEIGHT + 1  # and the footer
+
+
+def compare_sizes(world_size: tuple[int, int]) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The smallest terminals for compare mode: (A and B side by side, one above the other).
+
+    Each world is boxed with its readout; the divergence line and the footer
+    are under them."""
+    width, height = world_size
+    box_width, box_height = width + 2, height + READOUT_HEIGHT + 2
+    return (2 * box_width + PANEL_WIDTH, box_height + 2), (box_width + PANEL_WIDTH, 2 * box_height + 2)
 
 
 class VerletApp(App):
@@ -70,11 +82,16 @@ class VerletApp(App):
 
     paused: reactive[bool] = reactive(False, init=False)
     style_name: reactive[str] = reactive(STYLES[0], init=False)
+    # Compare mode: two sessions in the loop (the loop says so: see _show).
+    comparing: reactive[bool] = reactive(False, init=False)
+    editing: reactive[int] = reactive(0, init=False)  # the world the panel edits: 0 A, 1 B
 
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("space", "toggle_pause", "pause"),
         Binding("full_stop", "step_once", "step"),
         Binding("r", "restart", "reset"),
+        Binding("c", "toggle_compare", "compare"),
+        Binding("b", "edit_other", "edit A/B"),
         Binding("v", "cycle_style", "style"),
         Binding("s", "screenshot", "svg"),
         Binding("e", "export", "export", show=False),
@@ -92,10 +109,24 @@ class VerletApp(App):
         """The worker has finished frames for the UI to show."""
 
     def __init__(self, launch: Launch | None = None, *, screenshot_dir: Path = Path("screenshots"),
-                 realtime: bool = True) -> None:
+                 realtime: bool = True, inputs_path: Path | None = None,
+                 replay_inputs: list[Stamped] | None = None) -> None:
+        """`inputs_path`: where "Save inputs" writes (`--record-inputs`);
+        `replay_inputs`: a recording to replay live until the user takes over."""
         super().__init__()
         launch = launch or Launch("square", {}, STYLES[0], (40, 20))
-        self.loop = Loop([Session(launch.scene, launch.overrides, launch.world_size)], launch.style)
+        sessions = [Session(launch.scene, launch.overrides, launch.world_size)]
+        if launch.compare is not None:
+            compare.enter(sessions, Session(launch.scene, {**sessions[0].overrides, **launch.compare},
+                                            launch.world_size))
+            self.set_reactive(VerletApp.comparing, True)
+        # Every input is kept, so the palette can save them at any time.
+        self.loop = Loop(sessions, launch.style, record=True)
+        self._starting = replay.starting_inputs(sessions)
+        self.inputs_path = inputs_path
+        self.replaying = bool(replay_inputs)
+        for stamped in replay_inputs or ():
+            self.loop.push(stamped)
         self.history = History()
         self._merge_keys: dict[int, object] = {}  # id(input) -> its slider gesture
         self.set_reactive(VerletApp.style_name, launch.style)
@@ -106,7 +137,7 @@ class VerletApp(App):
         self.realtime = realtime
         self._finished: deque[Frame] = deque()  # handed over by the worker, not yet shown
         self._latest: Frame | None = None
-        self._latest_metrics: Metrics | None = None
+        self._latest_metrics: list[Metrics] = []
         self._last_readout = (time.perf_counter(), 0)
 
     @property
@@ -116,28 +147,48 @@ class VerletApp(App):
     # -- layout ---------------------------------------------------------------
 
     def compose(self) -> ComposeResult:
+        # World B's canvas and readout are always there, shown in compare mode.
         with Horizontal(id="main"):
             with Vertical(id="left"):
-                yield Canvas(self.session.world_size, id="canvas")
-                yield Readout(id="readout")
+                with Horizontal(id="worlds"):
+                    for index, name in enumerate(compare.NAMES):
+                        with Vertical(id=f"world-{name.lower()}", classes="world") as box:
+                            box.border_title = name
+                            yield Canvas(self.session.world_size, id="canvas" if index == 0 else "canvas-b")
+                            yield Readout(id="readout" if index == 0 else "readout-b")
+                yield Static(id="divergence")
             yield ParamPanel(self.session.params, id="panel")
         yield Static(id="too-small")
         yield Footer()
 
     @property
     def canvas(self) -> Canvas:
-        return self.query_one(Canvas)
+        return self.query_one("#canvas", Canvas)
+
+    @property
+    def canvases(self) -> tuple[Canvas, Canvas]:
+        return self.canvas, self.query_one("#canvas-b", Canvas)
 
     @property
     def readout(self) -> Readout:
-        return self.query_one(Readout)
+        return self.query_one("#readout", Readout)
 
     @property
-    def needed_size(self) -> tuple[int, int]:
-        return needed_size(self.session.world_size)
+    def readouts(self) -> tuple[Readout, Readout]:
+        return self.readout, self.query_one("#readout-b", Readout)
+
+    @property
+    def edited(self) -> Session:
+        """The session the panel shows and edits."""
+        sessions = self.loop.sessions
+        return sessions[min(self.editing, len(sessions) - 1)]
 
     def on_mount(self) -> None:
+        # Keys reach both worlds from A's canvas; B's is out of the tab order,
+        # so tab still goes from the canvas into the panel.
+        self.canvases[1].can_focus = False
         self.canvas.focus()
+        self._show_compare()
         self._sync_panel()
         self._show([self.loop.tick(step=False, measure=True)])
         if self.realtime:
@@ -151,21 +202,37 @@ class VerletApp(App):
         self._check_size(event.size)
 
     def _check_size(self, size: Size) -> None:
-        need_w, need_h = self.needed_size
-        small = size.width < need_w or size.height < need_h
+        def fits(need: tuple[int, int]) -> bool:
+            return size.width >= need[0] and size.height >= need[1]
+
+        world_size = self.session.world_size
+        if self.comparing:
+            side, stacked = compare_sizes(world_size)
+            small = not (fits(side) or fits(stacked))
+            self.query_one("#worlds").set_class(not fits(side), "-stacked")
+            needs = (f"compare mode needs a terminal of at least {side[0]}×{side[1]} (A and B side by side) "
+                     f"or {stacked[0]}×{stacked[1]} (one above the other)")
+            way_out = "Make it larger, or press c to leave compare mode (q quits)."
+        else:
+            need = needed_size(world_size)
+            small = not fits(need)
+            needs = f"verlet-tui needs a terminal of at least {need[0]}×{need[1]}"
+            way_out = "Make it larger to carry on (q quits)."
         self.screen.set_class(small, "-too-small")
         if small:
             self.query_one("#too-small", Static).update(
-                f"verlet-tui needs a terminal of at least {need_w}×{need_h}; "
-                f"this one is {size.width}×{size.height}.\n"
-                "Make it larger to carry on (q quits)."
-            )
+                f"{needs}; this one is {size.width}×{size.height}.\n{way_out}")
 
     # -- the loop ---------------------------------------------------------------
 
     def submit(self, item: Input) -> None:
         """Queue an input for the world: the worker applies it at the next
-        frame's start. Stepped by hand, it is applied (and shown) at once."""
+        frame's start. Stepped by hand, it is applied (and shown) at once.
+        During a replay, the user's first input ends it: theirs from then on."""
+        if self.replaying:
+            self.replaying = False
+            if self.loop.cancel_stamped():
+                self.notify("The replay stopped: the controls are yours.", title="Replay", timeout=3)
         self.loop.push(item)
         if not self.realtime:
             self._show([self.loop.tick(step=False, measure=True)])
@@ -210,7 +277,8 @@ class VerletApp(App):
             if frame.reset:
                 self.notify("The simulation went non-finite, so the scene was reset.",
                             title="Scene reset", severity="warning")
-                self.readout.clear_history()
+                for index in frame.reset:
+                    self.readouts[index].clear_history()
             for change in frame.changes:
                 self._record(change)
             for stamped in frame.applied:
@@ -219,14 +287,20 @@ class VerletApp(App):
             for error in frame.errors:
                 self.notify(error, title="Input refused", severity="error")
             if frame.metrics is not None:
-                self._latest_metrics = frame.metrics[0]
+                self._latest_metrics = frame.metrics
         self._latest = frames[-1]
-        if self._latest.taken == self.loop.pushed and _applied(frames, PANEL_INPUTS):
+        self.comparing = len(self._latest.rows) > 1
+        if self.replaying and not self.loop.pending:
+            self.replaying = False
+            self.notify("Every recorded input has been replayed.", title="Replay finished", timeout=3)
+        if (self.replaying or self._latest.taken == self.loop.pushed) and _applied(frames, PANEL_INPUTS):
             # Only once every input pushed is applied: a slider moved through
             # several values must not be pulled back to one the world has
-            # only just reached.
+            # only just reached. (A replay's inputs wait for their frames,
+            # and the user is not moving sliders: their first input ends it.)
             self._sync_panel()
-        self.canvas.show(self._latest.rows[0])
+        for canvas, rows in zip(self.canvases, self._latest.rows):
+            canvas.show(rows)
         if self.realtime and self.paused:
             self._update_readout()  # its timer stands still while paused
         elif not self.realtime and (any(frame.stepped for frame in frames) or _applied(frames, NEW_START)):
@@ -237,28 +311,46 @@ class VerletApp(App):
     def _follow_up(self, item: Input) -> None:
         """What the UI says or resets after the worker applied an input."""
         if isinstance(item, SwitchScene):
-            self.readout.clear_history()
+            self._clear_histories()
             self.notify(SCENES[item.name].description, title=f"Scene: {item.name}", timeout=3)
-        elif isinstance(item, Restart):
-            self.readout.clear_history()
-        elif isinstance(item, ResetAll):
+        elif isinstance(item, (Restart, Swap, CompareOff)):
+            self._clear_histories()
+        elif isinstance(item, ResetAll) and not self.replaying:
             self.notify("Every parameter is back to the scene's default.", timeout=3)
+        elif isinstance(item, Pause) and item.paused != self.paused:
+            # A replayed pause: the app shows it, and does not push it again.
+            self.set_reactive(VerletApp.paused, item.paused)
+            self._paused_changed()
+
+    def _clear_histories(self) -> None:
+        for readout in self.readouts:
+            readout.clear_history()
 
     def _update_readout(self) -> None:
         if not self.is_running:  # a last tick of its timer while shutting down
             return
-        readout = self.readout
+        sessions = self.loop.sessions
+        fps = None
         if self.realtime:
             now, painted = time.perf_counter(), self.canvas.frames_painted
             then, painted_then = self._last_readout
             if now > then and not self.paused:
-                readout.fps = (painted - painted_then) / (now - then)
+                fps = (painted - painted_then) / (now - then)
             self._last_readout = (now, painted)
-            readout.physics_ms = self.session.physics_ms
-            readout.realtime_factor = self._latest.realtime_factor if self._latest else None
-        readout.frame = self.session.world.frame
-        readout.metrics = self._latest_metrics
-        readout.paused = self.paused
+        for readout, session, metrics in zip(self.readouts, sessions, self._latest_metrics):
+            if self.realtime:
+                if fps is not None:
+                    readout.fps = fps
+                readout.physics_ms = session.physics_ms
+                readout.realtime_factor = self._latest.realtime_factor if self._latest else None
+            readout.frame = session.world.frame
+            readout.metrics = metrics
+            readout.paused = self.paused
+        if len(sessions) > 1:
+            with self.loop.lock:  # the worker may be stepping them
+                apart = compare.divergence(sessions[0].world, sessions[1].world)
+            self.query_one("#divergence", Static).update(
+                f"divergence A↔B: mean {apart.mean:.3f} · max {apart.max:.3f} cells")
         self.query_one(ConvergenceView).convergence = self.session.convergence
         self.session.watch_next_frame()
         subtitle, panel = f"{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
@@ -267,7 +359,13 @@ class VerletApp(App):
 
     def _sync_panel(self) -> None:
         panel = self.query_one(ParamPanel)
-        panel.show(self.session.params, self.session.defaults, self.session.overrides)
+        edited = self.edited
+        other = None
+        if self.comparing:
+            index = 1 - self.editing
+            other = (compare.NAMES[index], self.loop.sessions[index].params)
+        panel.show_world(compare.NAMES[self.editing] if self.comparing else None)
+        panel.show(edited.params, edited.defaults, edited.overrides, other)
         panel.show_history(self.history.describe())
 
     # -- undo and redo ------------------------------------------------------------
@@ -297,6 +395,67 @@ class VerletApp(App):
         self.query_one(ParamPanel).show_history(self.history.describe())
         self.notify(f"{done}: {change.what}", timeout=2)
 
+    # -- compare mode -------------------------------------------------------------
+
+    def watch_comparing(self) -> None:
+        if not self.comparing:
+            self.editing = 0
+        self._show_compare()
+        self._sync_panel()
+        self.refresh_bindings()
+
+    def watch_editing(self) -> None:
+        self._show_compare()
+        self._sync_panel()
+
+    def _show_compare(self) -> None:
+        self.screen.set_class(self.comparing, "-compare")
+        for index, box in enumerate(self.query(".world")):
+            box.set_class(self.comparing and index == self.editing, "-editing")
+        self._check_size(self.size)
+
+    def action_toggle_compare(self) -> None:
+        """Into compare mode (B a copy of A, both restarted: in lockstep), or
+        out of it keeping the world being edited."""
+        if self.comparing:
+            self.submit(CompareOff(self.editing))
+        else:
+            self.submit(CompareOn())
+            self.submit(Restart())
+
+    def action_edit_other(self) -> None:
+        self.editing = 1 - self.editing
+
+    def copy_params(self, source: int) -> None:
+        self.submit(CopyParams(source))
+
+    def swap_worlds(self) -> None:
+        self.submit(Swap())
+
+    def recording(self) -> list[Stamped]:
+        """Every input so far, after the ones that set the launch up: replayed,
+        they give this session back."""
+        with self.loop.lock:
+            return [*self._starting, *self.loop.log]
+
+    def save_inputs(self, path: Path | None = None) -> Path | None:
+        """Write every input so far (after the ones that set the launch up) to
+        `path`, by default the `--record-inputs` file or a new one here; a
+        failure is a notification."""
+        path = path or self.inputs_path or self._stamped_path(Path.cwd(), "inputs")
+        try:
+            replay.save(path, self.recording())
+        except OSError as error:
+            self.notify(f"Could not write {path}: {error.strerror or error}",
+                        title="Inputs not saved", severity="error")
+            return None
+        self.notify(str(path), title="Inputs saved")
+        return path
+
+    def _from_panel(self, item: Input) -> Input:
+        """A parameter input from the panel: in compare mode, for the world it edits."""
+        return FromWorld(self.editing, item) if self.comparing else item
+
     # -- actions ----------------------------------------------------------------
 
     def action_kick(self, direction: int) -> None:
@@ -309,8 +468,12 @@ class VerletApp(App):
         self.paused = not self.paused
 
     def watch_paused(self, paused: bool) -> None:
-        self.refresh_bindings()
         self.submit(Pause(paused))
+        self._paused_changed()
+
+    def _paused_changed(self) -> None:
+        paused = self.paused
+        self.refresh_bindings()
         if self.realtime:
             # Paused, the worker sleeps and the readout stands still: no CPU
             # spent on an unchanging picture.
@@ -319,8 +482,17 @@ class VerletApp(App):
         self._update_readout()
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        # Stepping one frame only makes sense (and is only offered) while paused.
-        return self.paused if action == "step_once" else True
+        # Stepping one frame only makes sense (and is only offered) while
+        # paused; choosing the world to edit, in compare mode.
+        if action == "step_once":
+            return self.paused
+        if action == "edit_other":
+            return self.comparing
+        if action in ("undo", "redo"):
+            # The history holds world A's choices alone: not offered while
+            # comparing (left for later), so an undo never rewrites B.
+            return not self.comparing
+        return True
 
     def action_step_once(self) -> None:
         self.submit(Step())
@@ -341,14 +513,15 @@ class VerletApp(App):
 
     def watch_style_name(self, style: str) -> None:
         self.loop.style = style
-        self.canvas.show(self.loop.render()[0])
+        for canvas, rows in zip(self.canvases, self.loop.render()):
+            canvas.show(rows)
         self._update_readout()
 
     def action_focus_canvas(self) -> None:
         self.canvas.focus()
 
     def action_reset_all(self) -> None:
-        self.submit(ResetAll())
+        self.submit(self._from_panel(ResetAll()))
 
     def action_screenshot(self) -> None:
         path = self._stamped_path(self.screenshot_dir, "svg")
@@ -364,7 +537,7 @@ class VerletApp(App):
     def action_export_params(self) -> None:
         path = self._stamped_path(Path.cwd(), "toml")
         try:
-            presets.save(path, self.session.params, self.session.scene, self.style_name)
+            presets.save(path, self.edited.params, self.session.scene, self.style_name)
         except OSError as error:
             self.notify(f"Could not write {path}: {error.strerror or error}",
                         title="Export failed", severity="error")
@@ -383,8 +556,9 @@ class VerletApp(App):
             self.export_program(fmt)
 
     def export_program(self, fmt: str) -> None:
-        """The scene with the parameters in force, as a standalone program in cwd."""
-        session = self.session
+        """The scene with the parameters in force (of the world being edited),
+        as a standalone program in cwd."""
+        session = self.edited
         language = export.FORMATS[fmt]
         path = self._stamped_path(Path.cwd(), language.SUFFIX)
         try:
@@ -410,7 +584,7 @@ class VerletApp(App):
         if preset.scene and preset.scene != self.session.scene:
             self.submit(SwitchScene(preset.scene))
         if preset.params:
-            self.submit(SetParams(tuple(preset.params.items())))
+            self.submit(self._from_panel(SetParams(tuple(preset.params.items()))))
         if preset.style:
             self.style_name = preset.style
         self.notify(str(path), title="Preset loaded")
@@ -429,21 +603,28 @@ class VerletApp(App):
 
     @on(ParamRow.Changed)
     def _param_changed(self, event: ParamRow.Changed) -> None:
-        item = SetParam(event.name, event.value)
+        item = self._from_panel(SetParam(event.name, event.value))
         if event.gesture is not None:  # one drag of one slider is one undo step
             self._merge_keys[id(item)] = (event.name, event.gesture)
         self.submit(item)
 
     @on(ParamRow.Reset)
     def _param_reset(self, event: ParamRow.Reset) -> None:
-        self.submit(ResetParam(event.name))
+        self.submit(self._from_panel(ResetParam(event.name)))
 
     @on(Canvas.Pressed)
     def _canvas_pressed(self, event: Canvas.Pressed) -> None:
-        if event.button == 1:
-            self.submit(Grab(event.x, event.y))
-        elif event.button == 3:
-            self.submit(Pin(event.x, event.y))
+        point = {1: Grab, 3: Pin}.get(event.button)
+        if point is None:
+            return
+        item = point(event.x, event.y)
+        if self.comparing:
+            # Clicking a canvas picks its world for the panel, and its point
+            # for both worlds; the keys go on kicking both.
+            self.editing = self.canvases.index(event.canvas)
+            item = FromWorld(self.editing, item)
+            self.canvas.focus()
+        self.submit(item)
 
     @on(Canvas.Dragged)
     def _canvas_dragged(self, event: Canvas.Dragged) -> None:

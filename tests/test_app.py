@@ -487,7 +487,7 @@ async def test_drag_with_posted_messages_when_pointer_moves():
     async with app.run_test(size=SIZE) as pilot:
         world = app.session.world
         canvas = app.canvas
-        canvas.post_message(Canvas.Pressed(20.4, 15.3, 1))
+        canvas.post_message(Canvas.Pressed(canvas, 20.4, 15.3, 1))
         await pilot.pause()
         assert world.held == 2
         canvas.post_message(Canvas.Dragged(30.0, 3.0))

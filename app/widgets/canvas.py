@@ -28,11 +28,11 @@ class Canvas(Widget, can_focus=True):
     ]
 
     class Pressed(Message):
-        """A mouse button went down at world position (x, y)."""
+        """A mouse button went down at world position (x, y) of `canvas`."""
 
-        def __init__(self, x: float, y: float, button: int) -> None:
+        def __init__(self, canvas: Canvas, x: float, y: float, button: int) -> None:
             super().__init__()
-            self.x, self.y, self.button = x, y, button
+            self.canvas, self.x, self.y, self.button = canvas, x, y, button
 
     class Dragged(Message):
         """The pointer moved to (x, y) while a button was held."""
@@ -90,7 +90,7 @@ class Canvas(Widget, can_focus=True):
     def on_mouse_down(self, event: events.MouseDown) -> None:
         self.focus()
         x, y = self._world_position(event)
-        self.post_message(self.Pressed(x, y, event.button))
+        self.post_message(self.Pressed(self, x, y, event.button))
         if event.button == 1:
             self._dragging = True
             self.capture_mouse()
