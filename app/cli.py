@@ -17,8 +17,9 @@ from typing import Any, NoReturn
 
 from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec
 
-from . import presets
+from . import presets, replay
 from .export import FORMATS, ExportError, export
+from .inputs import InputError, Stamped
 from .launch import FRAME_RATE, Launch, UsageError
 from .progress import INTERRUPTED_STATUS, LongRun
 from .render import STYLES
@@ -132,13 +133,47 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
                            help=f"{spec.help} [{spec.describe_range()}, default {spec.format(spec.default)}]")
 
 
+def _compare_change(text: str) -> tuple[str, float | int]:
+    name, equals, value_text = text.partition("=")
+    name = name.strip().replace("-", "_")
+    spec = SPECS_BY_NAME.get(name)
+    if not equals or spec is None:
+        raise argparse.ArgumentTypeError(
+            f"must be NAME=VALUE with NAME one of {', '.join(SPECS_BY_NAME)}, such as damping=0.95; got {text!r}")
+    return name, _number_parser(spec)(value_text.strip())
+
+
+def _add_compare(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
+    """Compare mode from the start, for the app and `record`."""
+    parser.add_argument("--compare", action="append", type=_compare_change,
+                        default=[] if defaults else argparse.SUPPRESS, metavar="NAME=VALUE",
+                        help="start in compare mode, world B being A with this change (repeatable)")
+    parser.add_argument("--compare-params", type=Path, default=None if defaults else argparse.SUPPRESS,
+                        metavar="FILE.toml", help="start in compare mode, world B taking a preset's parameters")
+
+
+def _add_inputs(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
+    """Replaying an inputs file, for the app, `record` and `sweep`."""
+    parser.add_argument("--inputs", type=Path, default=None if defaults else argparse.SUPPRESS, metavar="FILE",
+                        help="replay the inputs recorded in FILE (see --record-inputs)")
+    parser.add_argument("--inputs-only", action="store_true", default=False if defaults else argparse.SUPPRESS,
+                        help="replay only the physical inputs (kicks, drags, pins, restarts, scenes, pauses) "
+                             "under the parameters given here, not the recorded parameter changes")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="verlet-tui", description="A Verlet / position-based-dynamics sandbox in the terminal.")
     _add_common(parser)
+    _add_compare(parser)
+    _add_inputs(parser)
+    parser.add_argument("--record-inputs", type=Path, default=None, metavar="FILE",
+                        help="write every input to FILE when the app quits (the palette saves them at any time)")
     _add_screenshot_dir(parser, Path("screenshots"))
     commands = parser.add_subparsers(dest="command", metavar="{record,sweep,export,serve}")
     record = commands.add_parser("record", help="run the app headless and write SVG screenshots")
     _add_common(record, defaults=False)
+    _add_compare(record, defaults=False)
+    _add_inputs(record, defaults=False)
     record.add_argument("--frames", type=_frame_count, required=True, metavar="N",
                         help=f"frames to step, at most {MAX_FRAMES}")
     record.add_argument("--every", type=_frame_count, default=1, metavar="K",
@@ -153,6 +188,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep = commands.add_parser("sweep", help="run every combination of a few parameter values headless "
                                               "and draw them on one SVG sheet")
     _add_common(sweep, defaults=False)
+    _add_inputs(sweep, defaults=False)
     sweep.add_argument("--vary", action="append", default=[], required=True, metavar="NAME=V1,V2,...",
                        help="a parameter and its values (repeatable; the first heads the rows, "
                             "the others the columns; at most 36 combinations)")
@@ -161,6 +197,9 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--every", type=_frame_count, default=None, metavar="K",
                        help="show a strip of every K-th frame (default: frame N alone)")
     sweep.add_argument("--out", type=Path, required=True, metavar="SHEET.svg", help="the SVG sheet to write")
+    sweep.add_argument("--keys", default="", metavar="FRAME:KEY,...",
+                       help="keys pressed before given frames in every combination, e.g. '10:right,40:r' "
+                            "(left, right, up, r, 1-6)")
     sweep.add_argument("--csv", type=Path, default=None, metavar="FILE",
                        help="also write every combination's metrics, frame by frame")
     export = commands.add_parser("export", help="write the scene with these parameters as a standalone program")
@@ -172,6 +211,7 @@ def build_parser() -> argparse.ArgumentParser:
     serve = commands.add_parser("serve", help="serve the app in web pages, one app per browser tab "
                                               "(needs the 'web' extra)")
     _add_common(serve, defaults=False)
+    _add_compare(serve, defaults=False)
     _add_screenshot_dir(serve, argparse.SUPPRESS)
     serve.add_argument("--host", default="127.0.0.1",
                        help="address to listen on (default 127.0.0.1: this machine only; "
@@ -198,7 +238,38 @@ def resolve(args: argparse.Namespace) -> Launch:
         overrides.update(preset.params)
     overrides.update({spec.name: getattr(args, spec.name) for spec in PARAM_SPECS
                       if getattr(args, spec.name) is not None})
-    return Launch(args.scene or scene, overrides, args.style or style, args.world)
+    scene = args.scene or scene
+    return Launch(scene, overrides, args.style or style, args.world, _compare(args, scene))
+
+
+def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | None:
+    """World B's changes on top of A's parameters, or None for one world."""
+    if args.compare_params is None and not args.compare:
+        return None
+    changes: dict[str, float | int] = {}
+    if args.compare_params is not None:
+        try:
+            preset = presets.load(args.compare_params)
+        except presets.PresetError as error:
+            raise UsageError(f"argument --compare-params: {error}") from None
+        if preset.scene not in (None, scene):
+            raise UsageError(f"argument --compare-params: {args.compare_params} is for the {preset.scene} "
+                             f"scene, and world A shows {scene}: A and B show one scene")
+        changes.update(preset.params)
+    changes.update(args.compare)
+    return changes
+
+
+def _replayed(args: argparse.Namespace) -> list[Stamped]:
+    """The inputs file's inputs (`--inputs`), or none; UsageError names a bad line."""
+    if args.inputs is None:
+        if args.inputs_only:
+            raise UsageError("argument --inputs-only: needs --inputs FILE, the inputs to replay")
+        return []
+    try:
+        return replay.load(args.inputs, args.inputs_only)
+    except InputError as error:
+        raise UsageError(f"argument --inputs: {error}") from None
 
 
 def launch_flags(launch: Launch, screenshot_dir: Path) -> list[str]:
@@ -208,6 +279,8 @@ def launch_flags(launch: Launch, screenshot_dir: Path) -> list[str]:
              "--world", "{}x{}".format(*launch.world_size), "--screenshot-dir", str(screenshot_dir.resolve())]
     for name, value in launch.overrides.items():
         flags += [flag(SPECS_BY_NAME[name]), repr(value)]
+    for name, value in (launch.compare or {}).items():
+        flags += ["--compare", f"{name}={value!r}"]
     return flags
 
 
@@ -228,21 +301,25 @@ def main(argv: Sequence[str] | None = None) -> None:
         if args.command == "serve":
             _serve(args, launch)
             return
+        inputs = _replayed(args)
+        _check_writable(args.record_inputs, "--record-inputs")
     except UsageError as error:
         _fail(parser, str(error))
-    _run_app(launch, args.screenshot_dir)
+    _run_app(launch, args.screenshot_dir, inputs, args.record_inputs)
 
 
 def _record(args: argparse.Namespace, launch: Launch) -> None:
     from .recorder import parse_keys, record, write_flipbook
 
     keys = parse_keys(args.keys, args.frames)
+    inputs = _replayed(args)
     if args.every > args.frames:
         raise UsageError(f"argument --every: must be at most --frames ({args.frames}), "
                          f"got {args.every}: nothing would be written")
     written: list[Path] = []
     with LongRun(args.frames, f"recording {launch.scene}") as run:
-        record(launch, args.frames, args.every, args.out, keys, args.size, written=written, stepped=run.advance)
+        record(launch, args.frames, args.every, args.out, keys, args.size, written=written, stepped=run.advance,
+               inputs=inputs)
     if run.interrupted:
         _stopped(run, written, args.out)
     if args.flipbook:
@@ -254,7 +331,13 @@ def _record(args: argparse.Namespace, launch: Launch) -> None:
 def _sweep(args: argparse.Namespace, launch: Launch) -> None:
     from . import sweep
 
-    plan = sweep.Sweep(launch, tuple(sweep.parse_vary(text) for text in args.vary), args.frames, args.every)
+    if launch.compare is not None:
+        raise UsageError("argument --compare: a sweep compares the combinations of its --vary values; "
+                         "compare mode is for the app and record")
+    inputs = sorted([*sweep.key_inputs(args.keys, args.frames), *sweep.sweep_inputs(_replayed(args))],
+                    key=lambda stamped: stamped.frame)
+    plan = sweep.Sweep(launch, tuple(sweep.parse_vary(text) for text in args.vary), args.frames, args.every,
+                       tuple(inputs))
     targets = [(args.out, "--out")] + ([(args.csv, "--csv")] if args.csv else [])
     for path, name in targets:
         try:
@@ -316,7 +399,13 @@ def _serve(args: argparse.Namespace, launch: Launch) -> None:
         raise UsageError(str(error)) from None
 
 
-def _run_app(launch: Launch, screenshot_dir: Path) -> None:
+def _check_writable(path: Path | None, name: str) -> None:
+    if path is not None and (path.is_dir() or not path.parent.is_dir()):
+        raise UsageError(f"argument {name}: cannot write {path}: "
+                         f"{'it is a folder' if path.is_dir() else 'no such folder ' + str(path.parent)}")
+
+
+def _run_app(launch: Launch, screenshot_dir: Path, inputs: list[Stamped], record_inputs: Path | None) -> None:
     # Textual repaints at most TEXTUAL_FPS times a second, on its own clock; at
     # the frame rate, two frames landing in one repaint slot lose one (55 fps
     # measured). Twice the rate paints every frame, and costs nothing extra:
@@ -324,7 +413,16 @@ def _run_app(launch: Launch, screenshot_dir: Path) -> None:
     os.environ.setdefault("TEXTUAL_FPS", str(2 * FRAME_RATE))
     from .tui import VerletApp
 
-    VerletApp(launch, screenshot_dir=screenshot_dir).run()
+    app = VerletApp(launch, screenshot_dir=screenshot_dir, inputs_path=record_inputs, replay_inputs=inputs)
+    app.run()
+    if record_inputs is not None:
+        try:
+            replay.save(record_inputs, app.recording())
+        except OSError as error:
+            print(f"verlet-tui: could not write the inputs to {record_inputs}: {error.strerror or error}",
+                  file=sys.stderr)
+            raise SystemExit(1) from None
+        print(f"verlet-tui: inputs written to {record_inputs}", file=sys.stderr)
 
 
 def _fail(parser: argparse.ArgumentParser, message: str) -> NoReturn:

@@ -1,18 +1,22 @@
 """Regenerate the README's screenshots with the recorder:
 
-    python -m app.gallery [DIR]      (default: screenshots/)
+    python -m app.gallery [DIR [NAME ...]]   (default: screenshots/, every shot)
 
 Each shot is `verlet-tui record` of one scene and style, stopped at a frame
 chosen to show it at its best; the file is named after the shot. The
-flip-books are animated SVGs of every `every`-th frame.
+flip-books are animated SVGs of every `every`-th frame. The compare shots
+record compare mode; the sweep sheets are `verlet-tui sweep`.
 """
 
 from __future__ import annotations
 
 import sys
 import tempfile
+from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 
+from . import sweep
 from .launch import FRAME_RATE, Launch
 from .recorder import flipbook, parse_keys, record
 
@@ -34,22 +38,56 @@ SHOTS = (
 )
 
 
-def shoot(scene: str, style: str, frames: int, keys: str, every: int) -> str:
+# name, scene, style, frames, keys, world B's changes
+COMPARE_SHOTS = (
+    # The cloth against itself with too few iterations, kicked twice.
+    ("compare-cloth", "cloth", "strain", 50, "1:b,10:right,11:right", {"iterations": 3}),
+)
+
+# name, scene, style, frames, keys, the values that vary
+SWEEPS = (
+    ("cloth-sweep", "cloth", "strain", 45, "10:right,11:right",
+     (sweep.Vary("damping", (0.9, 0.97, 1.0)), sweep.Vary("iterations", (2, 5, 20)))),
+)
+
+
+def shoot(scene: str, style: str, frames: int, keys: str, every: int,
+          compare: dict[str, float | int] | None = None) -> str:
     """The SVG text of one shot."""
     with tempfile.TemporaryDirectory() as scratch:
-        written = record(Launch(scene, {}, style, (40, 20)), frames, every or frames,
+        written = record(Launch(scene, {}, style, (40, 20), compare), frames, every or frames,
                          Path(scratch), parse_keys(keys, frames))
         pictures = [path.read_text(encoding="utf-8") for path in written]
     return flipbook(pictures, every / FRAME_RATE) if every else pictures[-1]
+
+
+def sheet(scene: str, style: str, frames: int, keys: str, varies: tuple[sweep.Vary, ...]) -> str:
+    plan = sweep.Sweep(Launch(scene, {}, style, (40, 20)), varies, frames,
+                       inputs=tuple(sweep.key_inputs(keys, frames)))
+    return sweep.sheet_svg(plan, sweep.run(plan))
+
+
+def shots() -> dict[str, Callable[[], str]]:
+    """Every shot by name, as a function that makes its SVG text."""
+    made = {name: partial(shoot, *shot) for name, *shot in SHOTS}
+    made.update({name: partial(shoot, scene, style, frames, keys, 0, compare)
+                 for name, scene, style, frames, keys, compare in COMPARE_SHOTS})
+    made.update({name: partial(sheet, *shot) for name, *shot in SWEEPS})
+    return made
 
 
 def main(argv: list[str] | None = None) -> None:
     args = sys.argv[1:] if argv is None else argv
     out = Path(args[0] if args else "screenshots")
     out.mkdir(parents=True, exist_ok=True)
-    for name, *shot in SHOTS:
+    made = shots()
+    names = args[1:] or list(made)
+    unknown = [name for name in names if name not in made]
+    if unknown:
+        raise SystemExit(f"unknown shot {unknown[0]!r}; choose from {', '.join(made)}")
+    for name in names:
         target = out / f"{name}.svg"
-        target.write_text(shoot(*shot), encoding="utf-8")
+        target.write_text(made[name](), encoding="utf-8")
         print(target)
 
 

@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import asyncio
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from .inputs import Stamped
 from .launch import Launch, UsageError
-from .tui import VerletApp, needed_size
+from .tui import VerletApp, compare_sizes, needed_size
 from .widgets.canvas import Canvas
 from .widgets.slider import Slider
 
@@ -47,32 +48,39 @@ def parse_keys(text: str, frames: int) -> dict[int, list[str]]:
 
 def record(launch: Launch, frames: int, every: int, out: Path,
            keys: dict[int, list[str]], size: tuple[int, int] | None = None, *,
-           written: list[Path] | None = None, stepped: Callable[[], None] | None = None) -> list[Path]:
-    """Write the SVGs; `size` is the terminal's, by default just what the world needs.
+           written: list[Path] | None = None, stepped: Callable[[], None] | None = None,
+           inputs: Sequence[Stamped] = ()) -> list[Path]:
+    """Write the SVGs; `size` is the terminal's, by default just what the world
+    needs (both worlds side by side in compare mode).
 
     The paths go into `written` as each file is made, so a caller that is
     interrupted knows what was kept; `stepped` is called after every frame.
+    `inputs` are replayed, each at the start of its frame.
     """
-    smallest = needed_size(launch.world_size)
+    smallest = needed_size(launch.world_size) if launch.compare is None else compare_sizes(launch.world_size)[0]
     if size is None:
         size = smallest
     elif size[0] < smallest[0] or size[1] < smallest[1]:
         width, height = launch.world_size
-        raise UsageError(f"argument --size: must be at least {smallest[0]}x{smallest[1]} to show a "
-                         f"{width}x{height} world beside the panel, got {size[0]}x{size[1]}")
+        worlds = f"a {width}x{height} world" if launch.compare is None else f"two {width}x{height} worlds"
+        raise UsageError(f"argument --size: must be at least {smallest[0]}x{smallest[1]} to show "
+                         f"{worlds} beside the panel, got {size[0]}x{size[1]}")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise UsageError(f"argument --out: cannot create {out}: {error.strerror or error}") from None
     written = [] if written is None else written
-    asyncio.run(_record(launch, frames, every, out, keys, size, written, stepped or (lambda: None)))
+    asyncio.run(_record(launch, frames, every, out, keys, size, written, stepped or (lambda: None), inputs))
     return written
 
 
 async def _record(launch: Launch, frames: int, every: int, out: Path, keys: dict[int, list[str]],
-                  size: tuple[int, int], written: list[Path], stepped: Callable[[], None]) -> None:
+                  size: tuple[int, int], written: list[Path], stepped: Callable[[], None],
+                  inputs: Sequence[Stamped]) -> None:
     app = VerletApp(launch, screenshot_dir=out, realtime=False)
     async with app.run_test(headless=True, size=size) as pilot:
+        for stamped in inputs:
+            app.loop.push(stamped)
         for frame in range(1, frames + 1):
             for key in keys.get(frame, ()):
                 await pilot.press(key)

@@ -19,10 +19,13 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
-from physics import SPECS_BY_NAME
+from physics import SCENES, SPECS_BY_NAME
 
+from .inputs import Input, Kick, LoopInput, Restart, Stamped, SwitchScene
 from .launch import Launch, UsageError
-from .render import Row, render_rows
+from .loop import Loop
+from .render import Row
+from .replay import physical_only
 from .session import Session
 from .sheet import Picture, sheet
 
@@ -79,6 +82,8 @@ class Sweep:
     varies: tuple[Vary, ...]
     frames: int
     every: int | None = None  # None: only frame `frames`
+    # The same hand in every combination: each at the start of its frame.
+    inputs: tuple[Stamped, ...] = ()
 
     def __post_init__(self) -> None:
         names = [vary.name for vary in self.varies]
@@ -117,19 +122,50 @@ class Result:
 
 def run_one(sweep: Sweep, changes: dict[str, float | int],
             stepped: Callable[[int], None] = lambda count: None) -> Result:
-    """One combination, stepped frame by frame; `stepped(1)` after each frame."""
+    """One combination, through the frame loop; `stepped(1)` after each frame."""
     launch = sweep.launch
-    session = Session(launch.scene, {**launch.overrides, **changes}, launch.world_size)
+    loop = Loop([Session(launch.scene, {**launch.overrides, **changes}, launch.world_size)], launch.style)
+    for stamped in sweep.inputs:
+        loop.push(stamped)
     shown = set(sweep.shown())
     pictures, metrics = [], []
     for frame in range(1, sweep.frames + 1):
-        session.step()
-        measured = session.metrics()
+        ticked = loop.tick(measure=True, render=frame in shown)
+        measured = ticked.metrics[0]
         metrics.append((frame, measured.energy, measured.max_strain, measured.broken))
-        if frame in shown:
-            pictures.append((frame, render_rows(session.world, launch.style)))
+        if ticked.rows:
+            pictures.append((frame, ticked.rows[0]))
         stepped(1)
     return Result(tuple(pictures), tuple(metrics))
+
+
+# Keys a sweep can press (`--keys`), as the app's canvas would take them.
+KEY_INPUTS: dict[str, Input] = {
+    "left": Kick("left"), "right": Kick("right"), "up": Kick("up"), "r": Restart(),
+    **{str(number): SwitchScene(name) for number, name in enumerate(SCENES, start=1)},
+}
+
+
+def key_inputs(text: str, frames: int) -> list[Stamped]:
+    """'10:right,40:r' -> the inputs those keys give, at the start of those frames."""
+    stamped = []
+    for item in filter(None, (part.strip() for part in text.split(","))):
+        frame_text, _, key = item.partition(":")
+        try:
+            frame = int(frame_text)
+        except ValueError:
+            frame = 0
+        if not 1 <= frame <= frames or key not in KEY_INPUTS:
+            raise UsageError(f"argument --keys: {item!r} must be FRAME:KEY with FRAME from 1 to {frames} "
+                             f"and KEY one of {', '.join(KEY_INPUTS)}")
+        stamped.append(Stamped(frame, KEY_INPUTS[key]))
+    return sorted(stamped, key=lambda item: item.frame)
+
+
+def sweep_inputs(inputs: Sequence[Stamped]) -> tuple[Stamped, ...]:
+    """What a sweep replays of an inputs file: the hand alone (the sweep sets
+    the parameters) and no pauses (every combination steps every frame)."""
+    return tuple(item for item in physical_only(inputs) if not isinstance(item.input, LoopInput))
 
 
 # In a worker process: the count of frames stepped, shared with the parent.

@@ -386,6 +386,7 @@ def test_without_textual_serve_serve_names_the_extra(capsys, monkeypatch):
     [],
     ["--scene", "bridge", "--style", "classic", "--world", "60x30", "--gravity", "-3.25", "--iterations", "7"],
     ["--timestep", "0.1", "--damping", "0.95", "--tear", "0.3"],
+    ["--scene", "cloth", "--compare", "damping=0.9", "--compare", "iterations=3"],
 ])
 def test_launch_flags_ask_for_the_same_launch_again(argv, tmp_path):
     launch = resolve(build_parser().parse_args(argv))

@@ -1,0 +1,283 @@
+"""Inputs recorded and replayed (issue 10): the exact replay of a pilot
+session, the same hand under other constants (`--inputs-only`), live replay
+and taking over, `--record-inputs` and the palette's save, `record --inputs`
+and `--compare`, sweeps with keys and inputs, and bad files exiting 2."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from app import replay
+from app.cli import main
+from app.commands import VerletCommands
+from app.inputs import Kick, Restart, SetParam, Stamped, read_file
+from app.launch import Launch
+from app.loop import Loop
+from app.session import Session
+from app.tui import VerletApp
+
+SIZE = (80, 24)
+
+
+def make_app(scene: str = "cloth", overrides: dict | None = None, **kwargs) -> VerletApp:
+    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20)), realtime=False, **kwargs)
+
+
+def replayed(inputs: list[Stamped], frames: int, session: Session | None = None) -> Loop:
+    """A bare loop, launched some other way, fed `inputs` and stepped `frames` frames."""
+    loop = Loop([session or Session("square", {"gravity": 50.0, "damping": 0.5})])
+    for stamped in inputs:
+        loop.push(stamped)
+    for _ in range(frames):
+        loop.tick()
+    return loop
+
+
+async def pilot_session(app: VerletApp, pilot, frames: int = 60) -> None:
+    """Kicks, a drag and a slider move, at chosen frames."""
+    for frame in range(1, frames + 1):
+        if frame in (5, 30):
+            await pilot.press("right")
+        if frame == 12:
+            await pilot.press("left")
+        if frame == 15:
+            await pilot.mouse_down("#canvas", offset=(12, 6))
+        if frame == 18:
+            await pilot.hover("#canvas", offset=(25, 12))
+        if frame == 21:
+            await pilot.mouse_up("#canvas", offset=(25, 12))
+        if frame == 25:
+            app.query_one("#slider-damping").focus()
+            await pilot.press("left", "left", "left")
+            await pilot.press("escape")
+        app.advance()
+
+
+async def test_a_replay_with_the_sessions_parameters_is_bit_for_bit(tmp_path):
+    app = make_app("cloth", {"gravity": 12.0})
+    path = tmp_path / "hand.inputs"
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot_session(app, pilot)
+        live = app.session.world.positions()
+        assert app.session.params.damping == 0.96 and app.session.world.frame == 60
+        app.save_inputs(path)
+    kinds = {stamped.input.word for stamped in read_file(path)}
+    assert {"kick", "grab", "drag", "release", "param"} <= kinds
+    loop = replayed(read_file(path), 60)
+    assert loop.sessions[0].scene == "cloth" and loop.sessions[0].params == app.session.params
+    assert loop.sessions[0].world.positions() == live
+    # and live, in the app, stepped by hand
+    again = make_app("rope", replay_inputs=read_file(path))
+    async with again.run_test(size=SIZE):
+        for _ in range(60):
+            again.advance()
+        assert again.session.world.positions() == live
+
+
+async def test_inputs_only_replays_the_hand_under_other_constants(tmp_path):
+    app = make_app("cloth")
+    path = tmp_path / "hand.inputs"
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot_session(app, pilot)
+        app.save_inputs(path)
+    hand = replay.load(path, inputs_only=True)
+    assert all(stamped.input.physical for stamped in hand)
+    assert "param" not in {stamped.input.word for stamped in hand}
+    other = Session("cloth", {"damping": 0.8})
+    loop = replayed(hand, 60, other)
+    assert other.params.damping == 0.8  # the recorded slider move was not replayed
+    # exactly the physical inputs, applied by hand to the same launch
+    direct = replayed([s for s in read_file(path) if s.input.physical], 60, Session("cloth", {"damping": 0.8}))
+    assert loop.sessions[0].world.positions() == direct.sessions[0].world.positions()
+    assert loop.sessions[0].world.positions() != app.session.world.positions()
+
+
+async def test_a_live_replay_ends_at_the_users_first_input():
+    inputs = [Stamped(3, Kick("right")), Stamped(40, Kick("left")), Stamped(50, SetParam("gravity", 5.0))]
+    app = make_app("square", replay_inputs=inputs)
+    async with app.run_test(size=SIZE) as pilot:
+        assert app.replaying
+        for _ in range(10):
+            app.advance()
+        assert app.loop.pending == 2
+        await pilot.press("up")
+        assert not app.replaying and app.loop.pending == 0
+        for _ in range(50):
+            app.advance()
+        assert app.session.params.gravity == 20.0
+        assert [s.input for s in app.loop.log] == [Kick("right"), Kick("up")]
+
+
+async def test_a_live_replay_that_runs_out_says_so():
+    app = make_app("square", replay_inputs=[Stamped(2, Kick("right"))])
+    async with app.run_test(size=SIZE, notifications=True) as pilot:
+        app.advance()
+        app.advance()
+        await pilot.pause()
+        assert not app.replaying
+        assert any(n.title == "Replay finished" for n in app._notifications)
+
+
+async def test_palette_saves_the_inputs_at_any_time(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app("rope", {"gravity": 30.0})
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("right")
+        provider = VerletCommands(app.screen)
+        hit = max([hit async for hit in provider.search("Save inputs")], key=lambda hit: hit.score)
+        hit.command()
+        await pilot.pause()
+    (written,) = tmp_path.glob("verlet-rope-*.inputs")
+    text = written.read_text()
+    assert text.splitlines()[1:] == ["1 reset all", "1 scene rope", "1 param gravity 30.0", "1 kick right"]
+
+
+def test_record_inputs_is_written_when_the_app_quits(tmp_path, monkeypatch, capsys):
+    path = tmp_path / "session.inputs"
+
+    def run(self):
+        self.loop.push(Kick("right"))
+        self.loop.tick()
+
+    monkeypatch.setattr(VerletApp, "run", run)
+    monkeypatch.delenv("TEXTUAL_FPS", raising=False)
+    main(["--scene", "cloth", "--compare", "damping=0.9", "--record-inputs", str(path)])
+    assert read_file(path)[-1] == Stamped(1, Kick("right"))
+    assert "1 compare on\n1 B param damping 0.9\n" in path.read_text()
+    assert str(path) in capsys.readouterr().err
+
+
+def test_starting_inputs_rebuild_a_compare_launch():
+    a = Session("cloth", {"gravity": 12.0, "tear": 2.0})
+    b = Session("cloth", {"gravity": 12.0, "damping": 0.9})
+    loop = replayed(replay.starting_inputs([a, b]), 0)
+    loop.tick(step=False)
+    assert [s.params for s in loop.sessions] == [a.params, b.params]
+
+
+# -- the command line ----------------------------------------------------------------------
+
+
+def svg_text(path: Path) -> str:
+    root = ET.parse(path).getroot()
+    text = "".join(element.text or "" for element in root.iter("{http://www.w3.org/2000/svg}text"))
+    return text.replace("\xa0", " ")
+
+
+def braille(path: Path) -> str:
+    """The canvas's dots, in order: what the world looks like, without the readout."""
+    return "".join(ch for ch in svg_text(path) if "\u2800" < ch <= "\u28ff")
+
+
+def test_record_replays_an_inputs_file_as_keys_would(tmp_path, capsys):
+    path = tmp_path / "kicks.inputs"
+    path.write_text("# two kicks\n3 kick right\n8 kick left   # back\n")
+    main(["record", "--scene", "square", "--frames", "12", "--every", "12", "--out", str(tmp_path / "a"),
+          "--inputs", str(path)])
+    main(["record", "--scene", "square", "--frames", "12", "--every", "12", "--out", str(tmp_path / "b"),
+          "--keys", "3:right,8:left"])
+    (a,), (b,) = (list((tmp_path / name).glob("*.svg")) for name in "ab")
+    assert braille(a) == braille(b) != ""
+    capsys.readouterr()
+
+
+def test_record_in_compare_mode_shows_both_worlds(tmp_path, capsys):
+    preset = tmp_path / "soft.toml"
+    preset.write_text("gravity = 5\n")
+    main(["record", "--scene", "square", "--frames", "8", "--every", "8", "--out", str(tmp_path),
+          "--compare-params", str(preset), "--compare", "damping=0.5", "--keys", "2:right"])
+    (shot,) = tmp_path.glob("*.svg")
+    text = svg_text(shot)
+    assert "divergence" in text and "parameters · world A" in text
+    assert "B 5" in text and "B 0.50" in text  # the panel shows B's differing values
+
+
+@pytest.mark.parametrize(("text", "fragments"), [
+    ("3 kick right\n4 jump\n", ["line 2", "unknown input 'jump'", "kick left|right|up"]),
+    ("x kick right\n", ["line 1", "bad frame number 'x'"]),
+    ("5 kick right\n2 kick left\n", ["line 2", "frame order"]),
+    ("1 param damping 7\n", ["line 1", "damping must be from 0.00 to 1.00"]),
+    ("1 B kick right\n", ["line 1", "cannot come from one"]),
+    ("1 compare sideways\n", ["line 1", "compare on|off A|off B"]),
+], ids=["unknown", "bad-frame", "order", "out-of-range", "kick-from-one-world", "bad-compare"])
+@pytest.mark.parametrize("command", [[], ["record", "--frames", "5", "--out", "OUT"],
+                                     ["sweep", "--frames", "5", "--vary", "damping=0.9", "--out", "OUT/s.svg"]],
+                         ids=["app", "record", "sweep"])
+def test_a_bad_inputs_file_exits_2_naming_the_line(tmp_path, capsys, monkeypatch, text, fragments, command):
+    monkeypatch.setattr(VerletApp, "run", lambda self: pytest.fail("the app must not start"))
+    path = tmp_path / "bad.inputs"
+    path.write_text(text)
+    argv = [part.replace("OUT", str(tmp_path / "out")) for part in command]
+    with pytest.raises(SystemExit) as exit_info:
+        main([*argv, "--inputs", str(path)])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("verlet-tui: error: argument --inputs: ") and err.count("\n") == 1
+    for fragment in fragments:
+        assert fragment in err
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(("argv", "fragment"), [
+    (["--inputs-only"], "--inputs-only: needs --inputs FILE"),
+    (["--inputs", "/nonexistent/x.inputs"], "--inputs: cannot read /nonexistent/x.inputs"),
+    (["--compare", "damping"], "--compare: must be NAME=VALUE"),
+    (["--compare", "dampin=0.5"], "--compare: must be NAME=VALUE with NAME one of damping"),
+    (["--compare", "damping=5"], "--compare: must be from 0.00 to 1.00, got '5'"),
+    (["--scene", "rope", "--compare-params", "PRESET"], "is for the cloth scene, and world A shows rope"),
+    (["--record-inputs", "/nonexistent/dir/x.inputs"], "--record-inputs: cannot write"),
+], ids=["only-without-file", "missing-file", "no-equals", "unknown", "out-of-range", "other-scene", "no-folder"])
+def test_bad_replay_and_compare_flags_exit_2(tmp_path, capsys, monkeypatch, argv, fragment):
+    monkeypatch.setattr(VerletApp, "run", lambda self: pytest.fail("the app must not start"))
+    preset = tmp_path / "cloth.toml"
+    preset.write_text('scene = "cloth"\n')
+    with pytest.raises(SystemExit) as exit_info:
+        main([part.replace("PRESET", str(preset)) for part in argv])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert fragment in err and err.count("\n") == 1
+
+
+# -- sweeps replay the hand ------------------------------------------------------------------
+
+
+def test_a_sweep_presses_keys_and_replays_inputs_in_every_combination(tmp_path, capsys):
+    common = ["sweep", "--scene", "square", "--vary", "damping=0.9,0.99", "--frames", "20"]
+    main([*common, "--out", str(tmp_path / "still.svg"), "--csv", str(tmp_path / "still.csv")])
+    main([*common, "--out", str(tmp_path / "keys.svg"), "--csv", str(tmp_path / "keys.csv"), "--keys", "5:right,9:up"])
+    hand = tmp_path / "hand.inputs"
+    hand.write_text("1 param damping 0.1\n5 kick right\n7 pause\n9 kick up\n")
+    main([*common, "--out", str(tmp_path / "file.svg"), "--csv", str(tmp_path / "file.csv"), "--inputs", str(hand)])
+    capsys.readouterr()
+    still, keys, file = ((tmp_path / f"{name}.csv").read_text() for name in ("still", "keys", "file"))
+    assert keys != still
+    # the file's parameter change and pause are not replayed: only the hand
+    assert file == keys
+    assert (tmp_path / "file.svg").read_text() == (tmp_path / "keys.svg").read_text()
+
+
+def test_a_sweep_refuses_unknown_keys_and_compare_mode(tmp_path, capsys):
+    for extra, fragment in ((["--keys", "3:space"], "KEY one of left, right, up, r, 1"),
+                            (["--keys", "99:right"], "FRAME from 1 to 20"),
+                            (["--compare", "damping=0.5"], "compare mode is for the app and record")):
+        with pytest.raises(SystemExit) as exit_info:
+            main([*extra[:0], *(["--compare", "damping=0.5"] if extra[0] == "--compare" else []),
+                  "sweep", "--vary", "damping=0.9", "--frames", "20", "--out", str(tmp_path / "s.svg"),
+                  *([] if extra[0] == "--compare" else extra)])
+        assert exit_info.value.code == 2
+        assert fragment in capsys.readouterr().err
+    assert Restart().physical
+
+
+def test_the_readmes_example_inputs_file_reads_and_replays():
+    from app.inputs import read
+
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+    start = readme.index("# verlet-tui inputs:")
+    inputs = read(readme[start:readme.index("```", start)], "README")
+    assert len(inputs) == 12
+    loop = replayed(inputs, 80)
+    assert len(loop.sessions) == 2 and loop.sessions[1].params.damping == 0.9
