@@ -85,8 +85,10 @@ def test_too_small_terminal_explains_and_recovers(session):
     wait_for(session, lambda s: "fps" in s)
     time.sleep(1)  # a resize while Textual is still starting up can go unseen
     tmux("resize-window", "-t", session, "-x", "60", "-y", "20")
-    small = wait_for(session, lambda s: "needs a terminal" in s)
-    assert "80×24" in small
+    # The first frame after a resize can still be laid out at the old width
+    # (the message cut at 60 columns) for a few milliseconds: wait it out.
+    small = wait_for(session, lambda s: "needs a terminal of at least 80×24" in s)
+    assert "60×20" in small
     tmux("resize-window", "-t", session, "-x", "100", "-y", "30")
     wait_for(session, lambda s: "parameters" in s and "needs a terminal" not in s)
 
