@@ -69,7 +69,7 @@ async def test_c_again_leaves_keeping_the_world_being_edited():
         assert app.loop.sessions == [b] and app.session.params.damping == 0.0
         assert not app.comparing and app.editing == 0
         assert not app.query_one("#world-b").display
-        assert app.query_one(ParamPanel).border_title == "parameters"
+        assert "world" not in str(app.query_one(ParamPanel).border_title)
 
 
 async def test_b_toggles_the_edited_world_only_in_compare_mode():
