@@ -304,16 +304,25 @@ def _export(args: argparse.Namespace, launch: Launch) -> None:
 
 def _serve(args: argparse.Namespace, launch: Launch) -> None:
     try:
+        _import_serve().serve(_serve_command(launch, args.screenshot_dir), args.host, args.port)
+    except KeyboardInterrupt:  # ctrl+c before the server has taken the signals over
+        raise SystemExit(INTERRUPTED_STATUS) from None
+
+
+def _import_serve():
+    try:
         from . import serve
     except ModuleNotFoundError as error:
         if (error.name or "").partition(".")[0] != "textual_serve":
             raise
         raise UsageError("serve needs textual-serve, from the 'web' extra: "
                          "pip install -e '.[web]' (or 'verlet-tui[web]')") from None
-    try:
-        serve.serve(serve.app_command(launch_flags(launch, args.screenshot_dir)), args.host, args.port)
-    except serve.ServeError as error:
-        raise UsageError(str(error)) from None
+    return serve
+
+
+def _serve_command(launch: Launch, screenshot_dir: Path) -> list[str]:
+    """The command that runs the app for one browser tab, with this interpreter."""
+    return [sys.executable, "-m", "app", *launch_flags(launch, screenshot_dir)]
 
 
 def _run_app(launch: Launch, screenshot_dir: Path) -> None:

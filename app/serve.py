@@ -26,14 +26,12 @@ from aiohttp import web
 from textual_serve.app_service import AppService
 from textual_serve.server import Server, to_int
 
+from .launch import UsageError
+
 # Seconds an app process gets to quit when asked, before it is killed.
 QUIT_GRACE = 3.0
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 PR_SET_PDEATHSIG = 1  # prctl(2): the signal a process gets when its parent dies
-
-
-class ServeError(Exception):
-    """The server cannot start: its message says why, in one line."""
 
 
 def is_loopback(host: str) -> bool:
@@ -46,18 +44,18 @@ def is_loopback(host: str) -> bool:
 
 
 def listen(host: str, port: int) -> socket.socket:
-    """A listening socket on host:port, or a ServeError saying what stands in the way."""
+    """A listening socket on host:port, or a UsageError saying what stands in the way."""
     try:
         family = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0][0]
     except socket.gaierror:
-        raise ServeError(f"argument --host: no such host or address, got {host!r}") from None
+        raise UsageError(f"argument --host: no such host or address, got {host!r}") from None
     try:
         return socket.create_server((host, port), family=family)
     except OSError as error:
         if error.errno == errno.EADDRINUSE:
-            raise ServeError(f"argument --port: port {port} is in use on {host}; "
+            raise UsageError(f"argument --port: port {port} is in use on {host}; "
                              "pick another with --port") from None
-        raise ServeError(f"cannot listen on {host}:{port}: {error.strerror or error}") from None
+        raise UsageError(f"cannot listen on {host}:{port}: {error.strerror or error}") from None
 
 
 def _end_with_the_server() -> None:
@@ -184,9 +182,4 @@ def serve(app_argv: list[str], host: str, port: int) -> None:
     sock = listen(host, port)
     warn_if_exposed(host)
     VerletServer(app_argv, sock).serve()
-
-
-def app_command(flags: list[str]) -> list[str]:
-    """The command that runs the app with these flags, with this interpreter."""
-    return [sys.executable, "-m", "app", *flags]
 

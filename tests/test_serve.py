@@ -89,7 +89,9 @@ class Served:
         self.url = f"http://127.0.0.1:{self.port}/"
         ready, _, _ = select.select([self.process.stdout], [], [], WAIT)
         self.banner = self.process.stdout.readline() if ready else ""
-        assert f":{self.port}/" in self.banner, f"no 'serving on' line: {self.banner!r}"
+        if f":{self.port}/" not in self.banner:
+            self.clean_up()  # the fixture never sees a server that failed to start
+            raise AssertionError(f"no 'serving on' line: {self.banner!r}")
 
     def apps(self) -> list[int]:
         return children(self.process.pid)
