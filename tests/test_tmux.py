@@ -85,8 +85,9 @@ def test_too_small_terminal_explains_and_recovers(session):
     wait_for(session, lambda s: "fps" in s)
     time.sleep(1)  # a resize while Textual is still starting up can go unseen
     tmux("resize-window", "-t", session, "-x", "60", "-y", "20")
-    small = wait_for(session, lambda s: "needs a terminal" in s)
-    assert "80×24" in small
+    # The message's last words, so that a half-painted screen is not read.
+    small = " ".join(wait_for(session, lambda s: "this one is 60×20" in " ".join(s.split())).split())
+    assert "needs a terminal of at least 80×24" in small
     tmux("resize-window", "-t", session, "-x", "100", "-y", "30")
     wait_for(session, lambda s: "parameters" in s and "needs a terminal" not in s)
 
