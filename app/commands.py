@@ -35,6 +35,7 @@ class VerletCommands(Provider):
         yield "Undo parameter change", app.action_undo, "Take back the last parameter change (ctrl+z)"
         yield "Redo parameter change", app.action_redo, "Make the undone change again (ctrl+y)"
         yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
+        yield "Profile", app.action_toggle_profile, "Milliseconds of each phase of a frame, the real-time factor and CPU (p)"
 
     async def discover(self) -> Hits:
         for title, callback, help_text in self._commands():

@@ -43,6 +43,7 @@ from .widgets.convergence import ConvergenceView
 from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
+from .widgets.profile import Profile
 from .widgets.readout import Readout
 
 READOUT_RATE = 4
@@ -81,6 +82,7 @@ class VerletApp(App):
         Binding("D", "reset_all", "defaults", show=False),
         Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True)),
         Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True)),
+        Binding("p", "toggle_profile", "profile", show=False),
         Binding("escape", "focus_canvas", "canvas", show=False),
         Binding("q", "quit", "quit"),
         Binding("ctrl+c", "quit", "quit", show=False, priority=True),
@@ -107,7 +109,8 @@ class VerletApp(App):
         self._finished: deque[Frame] = deque()  # handed over by the worker, not yet shown
         self._latest: Frame | None = None
         self._latest_metrics: Metrics | None = None
-        self._last_readout = (time.perf_counter(), 0)
+        self._last_readout = (time.perf_counter(), 0, time.process_time())
+        self._painted = 0.0  # the canvas's paint time already given to the profile
 
     @property
     def session(self) -> Session:
@@ -121,6 +124,7 @@ class VerletApp(App):
                 yield Canvas(self.session.world_size, id="canvas")
                 yield Readout(id="readout")
             yield ParamPanel(self.session.params, id="panel")
+            yield Profile(id="profile")
         yield Static(id="too-small")
         yield Footer()
 
@@ -220,6 +224,7 @@ class VerletApp(App):
                 self.notify(error, title="Input refused", severity="error")
             if frame.metrics is not None:
                 self._latest_metrics = frame.metrics[0]
+            self._profile_frame(frame, last=frame is frames[-1])
         self._latest = frames[-1]
         if self._latest.taken == self.loop.pushed and _applied(frames, PANEL_INPUTS):
             # Only once every input pushed is applied: a slider moved through
@@ -244,18 +249,33 @@ class VerletApp(App):
         elif isinstance(item, ResetAll):
             self.notify("Every parameter is back to the scene's default.", timeout=3)
 
+    def _profile_frame(self, frame: Frame, last: bool) -> None:
+        """The frame's phases, and the paint of the frames shown before it
+        (painting happens after showing), to the profile panel."""
+        phases = dict(frame.phases_ms)
+        if last:
+            painted = self.canvas.paint_seconds
+            phases["paint"] = (painted - self._painted) * 1000.0
+            self._painted = painted
+        self.query_one(Profile).add(phases)
+
     def _update_readout(self) -> None:
         if not self.is_running:  # a last tick of its timer while shutting down
             return
         readout = self.readout
+        cpu = None
         if self.realtime:
-            now, painted = time.perf_counter(), self.canvas.frames_painted
-            then, painted_then = self._last_readout
+            now, painted, used = time.perf_counter(), self.canvas.frames_painted, time.process_time()
+            then, painted_then, used_then = self._last_readout
             if now > then and not self.paused:
                 readout.fps = (painted - painted_then) / (now - then)
-            self._last_readout = (now, painted)
+                cpu = (used - used_then) / (now - then) * 100.0
+            self._last_readout = (now, painted, used)
             readout.physics_ms = self.session.physics_ms
             readout.realtime_factor = self._latest.realtime_factor if self._latest else None
+        if self.screen.has_class("-profile"):
+            self.query_one(Profile).show_totals(self._latest.realtime_factor if self._latest else None,
+                                                cpu, self.paused)
         readout.frame = self.session.world.frame
         readout.metrics = self._latest_metrics
         readout.paused = self.paused
@@ -315,7 +335,7 @@ class VerletApp(App):
             # Paused, the worker sleeps and the readout stands still: no CPU
             # spent on an unchanging picture.
             self._readout_timer.pause() if paused else self._readout_timer.resume()
-            self._last_readout = (time.perf_counter(), self.canvas.frames_painted)
+            self._last_readout = (time.perf_counter(), self.canvas.frames_painted, time.process_time())
         self._update_readout()
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
@@ -342,6 +362,11 @@ class VerletApp(App):
     def watch_style_name(self, style: str) -> None:
         self.loop.style = style
         self.canvas.show(self.loop.render()[0])
+        self._update_readout()
+
+    def action_toggle_profile(self) -> None:
+        """The profile panel in place of the parameters, or back."""
+        self.screen.toggle_class("-profile")
         self._update_readout()
 
     def action_focus_canvas(self) -> None:

@@ -125,3 +125,23 @@ async def test_slow_motion_shows_the_realtime_factor(monkeypatch):
         await wait_until(pilot, lambda: "×" in str(speed.render()))
         factor = float(str(speed.render()).split("×")[1].split()[0])
         assert 0.0 < factor < 0.9  # 40 ms a frame: at most 0.4 of real time
+
+
+async def test_p_shows_the_profile_with_every_phase_and_the_cpu():
+    app = VerletApp(Launch("cloth", {}, "braille", (40, 20)))
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.loop.frame >= 10)
+        await pilot.press("p")
+        profile = app.query_one("#profile")
+        assert profile.display and not app.query_one("#panel").display
+        await wait_until(pilot, lambda: "CPU" in str(profile.render()) and "%" in str(profile.render()))
+        text = str(profile.render())
+        for phase in ("inputs", "integrate", "sticks", "bounds", "tear", "render", "paint", "total"):
+            line = next(line for line in text.splitlines() if line.startswith(phase))
+            now, average, most = (float(v) for v in line.split()[1:])
+            assert 0 <= now <= most and 0 <= average <= most
+        sticks = next(line for line in text.splitlines() if line.startswith("sticks"))
+        assert float(sticks.split()[2]) > 0  # the cloth's sticks take time
+        assert "real time" in text
+        await pilot.press("p")
+        assert app.query_one("#panel").display and not profile.display

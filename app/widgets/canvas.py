@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from time import perf_counter
 from typing import ClassVar
 
 from textual import events
 from textual.binding import Binding, BindingType
-from textual.geometry import Size
+from textual.geometry import Region, Size
 from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
@@ -15,7 +16,11 @@ from ..render import Row, row_segments
 
 
 class Canvas(Widget, can_focus=True):
-    """Draws one frame of rows with `render_line`, from Strips built once per frame.
+    """Draws one frame of rows with `render_line`.
+
+    Only the rows that differ from the frame before are repainted, and each
+    row's Strip is built once, when first painted: a settled or paused picture
+    costs nothing, and a swinging cloth only the rows it crosses.
 
     Mouse positions are posted in world units (a cell is one unit; its centre
     is at +0.5), so the app never needs to know how the view is laid out.
@@ -48,8 +53,9 @@ class Canvas(Widget, can_focus=True):
         super().__init__(id=id)
         self.world_size = world_size
         self._rows: list[Row] = []
-        self._strips: list[Strip] | None = None
-        self.frames_painted = 0
+        self._strips: list[Strip | None] = []
+        self.frames_painted = 0  # frames shown, changed or not: the fps
+        self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._dragging = False
 
     def get_content_width(self, container: Size, viewport: Size) -> int:
@@ -61,25 +67,37 @@ class Canvas(Widget, can_focus=True):
     def show(self, rows: list[Row]) -> None:
         """Display a new frame; Strips are built lazily on the next paint.
 
-        A frame that looks like the one on screen is not repainted, so nothing
-        is written for it: a scene at rest costs no output, which matters most
-        in a browser tab, where every repaint crosses the network. It still
-        counts as painted, because the screen shows it."""
-        if rows == self._rows:
-            self.frames_painted += 1
+        Only rows unlike the ones on screen are repainted, so a scene at rest
+        writes nothing, which matters most in a browser tab, where every
+        repaint crosses the network. Every frame counts as painted, because
+        the screen shows it."""
+        old, self._rows = self._rows, rows
+        self.frames_painted += 1
+        if len(old) != len(rows):
+            self._strips = [None] * len(rows)
+            self.refresh()
             return
-        self._rows = rows
-        self._strips = None
-        self.refresh()
+        width, strips = self.world_size[0], self._strips
+        for y, (before, now) in enumerate(zip(old, rows)):
+            if before != now:
+                strips[y] = None
+                self.refresh(Region(0, y, width, 1))
+
+    def notify_style_update(self) -> None:
+        # Focus changes the background: every Strip has it baked in.
+        super().notify_style_update()
+        self._strips = [None] * len(self._rows)
 
     def render_line(self, y: int) -> Strip:
-        if self._strips is None:
-            width, base = self.world_size[0], self.rich_style
-            self._strips = [Strip(row_segments(row), width).apply_style(base) for row in self._rows]
-            self.frames_painted += 1
-        if y < len(self._strips):
-            return self._strips[y]
-        return Strip.blank(self.size.width, self.rich_style)
+        if y >= len(self._rows):
+            return Strip.blank(self.size.width, self.rich_style)
+        strip = self._strips[y]
+        if strip is None:
+            started = perf_counter()
+            strip = Strip(row_segments(self._rows[y]), self.world_size[0]).apply_style(self.rich_style)
+            self._strips[y] = strip
+            self.paint_seconds += perf_counter() - started
+        return strip
 
     # -- mouse ------------------------------------------------------------------
 

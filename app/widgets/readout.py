@@ -69,8 +69,12 @@ class Readout(Vertical):
 
 
     def _refresh_texts(self) -> None:
-        self.query_one("#readout-speed", Static).update(self._speed_text())
-        self.query_one("#readout-counts", Static).update(self._counts_text())
+        # Each line is one row high (app.tcss), so a new text needs no layout
+        # of the screen; and an unchanged one no repaint.
+        for selector, text in (("#readout-speed", self._speed_text()), ("#readout-counts", self._counts_text())):
+            line = self.query_one(selector, Static)
+            if line.content != text:
+                line.update(text, layout=False)
 
     def on_mount(self) -> None:
         for name in ("fps", "physics_ms", "metrics", "paused", "frame", "realtime_factor"):
