@@ -4,8 +4,9 @@ long run:
     python -m app.bench [--frames N] [--scene NAME]
 
 For each style it prints the milliseconds per frame spent stepping the
-physics, turning the world into rows (`render_rows`), and painting the canvas
-(Strips built by `render_line`); then the live Python objects and the
+physics, turning the world into rows (`render_rows`), both timed by the app's
+own loop, and painting the canvas (Strips built by `render_line` for the rows
+that changed); then the live Python objects and the
 resident memory after a tenth of the frames and at the end: both must stay
 flat, since nothing keeps a growing history.
 """
@@ -19,9 +20,10 @@ import time
 from pathlib import Path
 
 from physics import SCENES
+from physics.world import PHASES as WORLD_PHASES
 
 from .launch import Launch
-from .render import STYLES, render_rows
+from .render import STYLES
 from .tui import VerletApp
 
 
@@ -40,18 +42,18 @@ async def _run(scene: str, style: str, frames: int) -> tuple[float, float, float
         for frame in range(frames):
             if frame == frames // 10:  # after the warm-up: caches filled, sparkline full
                 start_memory = _memory()
-            t0 = time.perf_counter()
-            app.session.step()
-            t1 = time.perf_counter()
-            rows = render_rows(app.session.world, style)
+            # The app's own loop, as its worker ticks it; then the canvas
+            # builds the Strips of the rows that changed.
+            frame_done = app.loop.tick()
+            phases = frame_done.phases_ms
             t2 = time.perf_counter()
             canvas = app.canvas
-            canvas.show(rows)
-            for y in range(len(rows)):
+            canvas.show(frame_done.rows[0])
+            for y in range(app.session.world_size[1]):
                 canvas.render_line(y)
             t3 = time.perf_counter()
-            world_time += t1 - t0
-            render_time += t2 - t1
+            world_time += sum(phases[name] for name in WORLD_PHASES) / 1000.0
+            render_time += phases["render"] / 1000.0
             paint_time += t3 - t2
             if frame % 15 == 0:  # the readout's rate at 60 fps
                 app._update_readout()

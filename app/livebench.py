@@ -47,7 +47,7 @@ def _app_pid(socket: str, session: str) -> int:
 
 
 def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
-            keys: list[str]) -> dict[str, float]:
+            keys: list[str]) -> dict:
     socket, session = f"livebench-{uuid.uuid4().hex[:8]}", "bench"
     cols, rows = size.split("x")
     subprocess.run(["tmux", "-L", socket, "new-session", "-d", "-x", cols, "-y", rows, "-s", session,
@@ -70,8 +70,7 @@ def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
         cpu = (_cpu_ticks(pid) - start_ticks) / TICKS / (time.monotonic() - start) * 100
     finally:
         subprocess.run(["tmux", "-L", socket, "kill-server"], capture_output=True)
-    return {"cpu": cpu, "fps_min": min(fps, default=0), "fps_mean": sum(fps) / max(len(fps), 1),
-            "factor_min": min(factors, default=0.0)}
+    return {"cpu": cpu, "fps": fps, "factors": factors}
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -87,9 +86,11 @@ def main(argv: list[str] | None = None) -> None:
         parser.error("needs tmux")
     result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys)
     load = os.getloadavg()
+    fps, factors = result["fps"], result["factors"]
+    shown = (f"fps min {min(fps)} mean {sum(fps) / len(fps):.1f}, real-time factor min {min(factors):.2f}"
+             if fps else "no fps shown (paused?)")
     print(f"{args.scene} --world {args.world} in tmux {args.size}, {args.seconds:.0f} s: "
-          f"CPU {result['cpu']:.1f}% of one core, fps min {result['fps_min']} mean {result['fps_mean']:.1f}, "
-          f"real-time factor min {result['factor_min']:.2f}  (load average {load[0]:.2f} {load[1]:.2f}, "
+          f"CPU {result['cpu']:.1f}% of one core, {shown}  (load average {load[0]:.2f} {load[1]:.2f}, "
           f"{os.cpu_count()} cores)")
 
 

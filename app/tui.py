@@ -109,7 +109,9 @@ class VerletApp(App):
         self._finished: deque[Frame] = deque()  # handed over by the worker, not yet shown
         self._latest: Frame | None = None
         self._latest_metrics: Metrics | None = None
-        self._last_readout = (time.perf_counter(), 0, time.process_time())
+        # (time, frames shown, CPU seconds) of the last second's readouts: the
+        # fps and CPU are over a second, steady enough at a few frames a second.
+        self._samples: deque[tuple[float, int, float]] = deque(maxlen=READOUT_RATE + 1)
         self._painted = 0.0  # the canvas's paint time already given to the profile
 
     @property
@@ -266,11 +268,11 @@ class VerletApp(App):
         cpu = None
         if self.realtime:
             now, painted, used = time.perf_counter(), self.canvas.frames_painted, time.process_time()
-            then, painted_then, used_then = self._last_readout
-            if now > then and not self.paused:
+            if self._samples and now > self._samples[0][0] and not self.paused:
+                then, painted_then, used_then = self._samples[0]
                 readout.fps = (painted - painted_then) / (now - then)
                 cpu = (used - used_then) / (now - then) * 100.0
-            self._last_readout = (now, painted, used)
+            self._samples.append((now, painted, used))
             readout.physics_ms = self.session.physics_ms
             readout.realtime_factor = self._latest.realtime_factor if self._latest else None
         if self.screen.has_class("-profile"):
@@ -335,7 +337,7 @@ class VerletApp(App):
             # Paused, the worker sleeps and the readout stands still: no CPU
             # spent on an unchanging picture.
             self._readout_timer.pause() if paused else self._readout_timer.resume()
-            self._last_readout = (time.perf_counter(), self.canvas.frames_painted, time.process_time())
+            self._samples.clear()
         self._update_readout()
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:

@@ -1,6 +1,7 @@
 """Benchmark: ms per frame for every scene and for cloths of 200, 800 and 3200
-points, against the literal object-per-point port of the original, and the
-floor that the original's arithmetic alone sets on the 800-point cloth.
+points, against the literal object-per-point port of the original, the
+floor that the original's arithmetic alone sets on the 800-point cloth, and
+the largest cloth whose physics alone keeps 60 fps on this machine.
 
     python -m physics.bench [--frames N]
 """
@@ -103,6 +104,26 @@ def ms_per_frame(step: Callable[[], None], frames: int) -> float:
     return best * 1000.0
 
 
+def largest_cloth_at(fps: float, frames: int) -> tuple[int, int, float]:
+    """(cols, rows, ms/frame) of the largest 2:1 cloth whose physics alone,
+    with the cloth scene's parameters, steps within 1/fps of a second."""
+    budget = 1000.0 / fps
+    params = SCENES["cloth"].params()
+
+    def ms(rows: int) -> float:
+        world = cloth_world(2 * rows, rows)
+        world.params = params
+        return ms_per_frame(world.step, frames)
+
+    low, high = 2, 4  # low fits; grow high until it does not
+    while ms(high) <= budget:
+        low, high = high, high * 2
+    while high - low > 1:
+        middle = (low + high) // 2
+        low, high = (middle, high) if ms(middle) <= budget else (low, middle)
+    return 2 * low, low, ms(low)
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m physics.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=60, help="frames per timing run (default 60)")
@@ -135,6 +156,12 @@ def main(argv: list[str] | None = None) -> None:
     print(f"original's arithmetic and nothing else: {floor:.3f} ms/frame. The literal port takes")
     print(f"{theirs / floor:.2f}x as long: the most that the fastest form we know of the")
     print("original's arithmetic in Python can gain over it.")
+
+    cols, rows, ms = largest_cloth_at(60, max(frames // 6, 5))
+    print()
+    print(f"The largest cloth whose physics alone runs at 60 fps here, with the cloth scene's")
+    print(f"parameters: {cols}x{rows} ({cols * rows} points), {ms:.2f} ms/frame. A --world of at least")
+    print(f"{cols + 6}x{rows + 10} holds it.")
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@ in with send-keys, and the screen comes back with capture-pane."""
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -129,5 +130,26 @@ def test_an_exported_program_animates_kicks_and_quits(fmt, tmp_path):
         wait_for(name, lambda s: len(square_marks(s)) == 4 and min(col for _, col in square_marks(s)) > resting + 5)
         tmux("send-keys", "-t", name, "q")
         assert "EXITED 0" in wait_for(name, lambda s: "EXITED" in s)
+    finally:
+        subprocess.run(["tmux", "-L", SOCKET, "kill-session", "-t", name], capture_output=True, env=ENV)
+
+
+def test_a_heavy_world_runs_in_slow_motion_and_keys_still_work(tmp_path):
+    """The cloth in the largest view a 200x64 terminal holds: its physics takes
+    longer than a frame, so the readout shows the real-time factor, and the
+    keys (profile, pause, quit) still get through."""
+    name = f"verlet-heavy-{uuid.uuid4().hex[:8]}"
+    tmux("new-session", "-d", "-x", "200", "-y", "64", "-s", name, "-c", str(tmp_path),
+         f"{COMMAND} --scene cloth --world 160x60; echo EXITED $?; sleep 30")
+    try:
+        wait_for(name, lambda s: re.search(r"\d+ fps ×0\.\d\d", s) is not None, timeout=60)
+        tmux("send-keys", "-t", name, "p")
+        profile = wait_for(name, lambda s: "profile" in s and "sticks" in s and "CPU" in s, timeout=30)
+        assert "real time" in profile and "×0." in profile
+        tmux("send-keys", "-t", name, "space")
+        wait_for(name, lambda s: "PAUSED" in s, timeout=30)
+        tmux("send-keys", "-t", name, "q")
+        final = wait_for(name, lambda s: "EXITED" in s, timeout=30)
+        assert "EXITED 0" in final and "Traceback" not in final
     finally:
         subprocess.run(["tmux", "-L", SOCKET, "kill-session", "-t", name], capture_output=True, env=ENV)

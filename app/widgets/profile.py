@@ -8,6 +8,7 @@ measures nothing itself.
 
 from __future__ import annotations
 
+import math
 from collections import deque
 
 from textual.widgets import Static
@@ -40,9 +41,14 @@ class Profile(Static):
         frames = self._frames
         for name in (*PROFILE_PHASES, "total"):
             values = [sum(f.values()) if name == "total" else f.get(name, 0.0) for f in frames] or [0.0]
-            lines.append(f"{name:<10}{values[-1]:>8.3f}{sum(values) / len(values):>8.3f}{max(values):>8.3f}")
+            lines.append(f"{name:<10}{_ms(values[-1]):>8}{_ms(sum(values) / len(values)):>8}{_ms(max(values)):>8}")
         factor = "paused" if paused else "–" if realtime_factor is None else f"×{realtime_factor:.2f}"
         cpu = "–" if cpu_percent is None else f"{cpu_percent:.0f}%"
         lines.append(f"{'real time':<10}{factor:>8}   {'CPU':<5}{cpu:>5}")
         lines.append(f"over the last {len(frames)} frames")
         self.update("\n".join(lines), layout=False)
+
+
+def _ms(value: float) -> str:
+    """Four significant digits, at most seven characters: 0.123, 12.35, 1234."""
+    return f"{value:.{max(3 - int(math.log10(value)) if value >= 1 else 3, 0)}f}"
