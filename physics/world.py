@@ -22,7 +22,7 @@ from .constraints import KINDS, ROPE, STICK, signed_area, solve_areas, solve_one
 from .params import Params, alpha_tilde, substep_time
 
 # The phases of a step, in the order `World.phase_seconds` holds them.
-PHASES = ("integrate", "sticks", "bounds", "tear")
+PHASES = ("integrate", "sticks", "contacts", "bounds", "tear")
 
 
 class World:
@@ -74,7 +74,7 @@ class World:
         self._velocity_substeps = self.params.substeps
         # Seconds the last step spent in each of PHASES: a few clock reads a
         # frame, nothing per point.
-        self.phase_seconds = (0.0, 0.0, 0.0, 0.0)
+        self.phase_seconds = (0.0, 0.0, 0.0, 0.0, 0.0)
 
     # -- building ---------------------------------------------------------------
 
@@ -296,7 +296,7 @@ class World:
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
             target_x, target_y = self._target
-        integrate = relax = bounds = 0.0
+        integrate = relax = extra = bounds = 0.0
         for sub in range(1, n + 1):
             started = perf_counter()
             if held is not None:
@@ -314,15 +314,18 @@ class World:
             integrated = perf_counter()
             extras = self._extra_solvers()
             if params.compliance > 0.0:
-                bounds += self._relax_xpbd(sticks, params.iterations, alpha_tilde(params), extras, on_pass)
+                in_extras, in_bounds = self._relax_xpbd(sticks, params.iterations, alpha_tilde(params), extras,
+                                                        on_pass)
             else:
-                bounds += self._relax_pbd(sticks, params.iterations, extras, on_pass)
+                in_extras, in_bounds = self._relax_pbd(sticks, params.iterations, extras, on_pass)
+            extra += in_extras
+            bounds += in_bounds
             relaxed = perf_counter()
             integrate += integrated - started
             relax += relaxed - integrated
         if params.tear > 0.0:
             self._tear(params.tear)
-        self.phase_seconds = (integrate, relax - bounds, bounds, perf_counter() - relaxed)
+        self.phase_seconds = (integrate, relax - extra - bounds, extra, bounds, perf_counter() - relaxed)
         self.frame += 1
 
     def _match_velocity_substeps(self) -> None:
@@ -404,16 +407,16 @@ class World:
         return self._solver_sticks
 
     def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int,
-                   extras: list[Callable[[], None]], on_pass: Callable[[], None] | None) -> float:
-        """Returns the seconds spent in bounds; `extras` (contacts, ropes,
-        areas) count as relaxation."""
+                   extras: list[Callable[[], None]], on_pass: Callable[[], None] | None) -> tuple[float, float]:
+        """Returns the seconds spent in `extras` (contacts, ropes, struts,
+        areas: the profile's "contacts") and in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
         bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
         cap = self.MAX_SPEED / self.params.substeps
         friction = self.params.friction
-        in_bounds = 0.0
+        in_extras = in_bounds = 0.0
         for _ in range(iterations):
             for a, b, rest, moving in sticks:
                 xa = xs[a]
@@ -443,20 +446,22 @@ class World:
                 else:
                     xs[a] = xa - off_x - off_x
                     ys[a] = ya - off_y - off_y
+            started = perf_counter()
             for solve in extras:
                 solve()
-            started = perf_counter()
+            solved = perf_counter()
             self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
-            in_bounds += perf_counter() - started
+            in_extras += solved - started
+            in_bounds += perf_counter() - solved
             if on_pass is not None:
                 on_pass()
-        return in_bounds
+        return in_extras, in_bounds
 
     def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
                     iterations: int, alpha_tilde: float, extras: list[Callable[[], None]],
-                    on_pass: Callable[[], None] | None) -> float:
+                    on_pass: Callable[[], None] | None) -> tuple[float, float]:
         """XPBD (Macklin et al. 2016): one multiplier per stick, reset each
-        substep. Returns the seconds spent in bounds."""
+        substep. Returns the seconds spent in `extras` and in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         right, floor, ceiling = self.right, self.floor, self.ceiling
@@ -464,7 +469,7 @@ class World:
         cap = self.MAX_SPEED / self.params.substeps
         friction = self.params.friction
         lambdas = [0.0] * len(sticks)
-        in_bounds = 0.0
+        in_extras = in_bounds = 0.0
         for _ in range(iterations):
             for k, (a, b, rest, _moving) in enumerate(sticks):
                 dx = xs[b] - xs[a]
@@ -483,14 +488,16 @@ class World:
                 ys[a] -= ny * wa
                 xs[b] += nx * wb
                 ys[b] += ny * wb
+            started = perf_counter()
             for solve in extras:
                 solve()
-            started = perf_counter()
+            solved = perf_counter()
             self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
-            in_bounds += perf_counter() - started
+            in_extras += solved - started
+            in_bounds += perf_counter() - solved
             if on_pass is not None:
                 on_pass()
-        return in_bounds
+        return in_extras, in_bounds
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
                 bounce: float, wall_bounce: float, cap: float, friction: float) -> None:

@@ -878,7 +878,7 @@ async def test_a_frame_like_the_one_on_screen_is_not_repainted(monkeypatch):
         assert canvas.frames_painted == painted + 5  # the screen shows them all the same
         app.action_kick(1)
         app.advance()
-        assert refreshed == ["canvas"]
+        assert set(refreshed) == {"canvas"}  # once for each row the square moved in
 
 
 async def test_energy_history_is_bounded():

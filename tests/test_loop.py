@@ -112,7 +112,7 @@ def test_every_phase_is_timed():
     loop = Loop([Session("cloth")])
     frame = loop.tick()
     assert set(frame.phases_ms) == set(PHASES)
-    assert PHASES == ("inputs", "integrate", "sticks", "bounds", "tear", "render")
+    assert PHASES == ("inputs", "integrate", "sticks", "contacts", "bounds", "tear", "render")
     assert frame.phases_ms["sticks"] > 0 and frame.phases_ms["render"] > 0
     assert frame.phases_ms["tear"] > 0  # the cloth tears
     assert all(ms >= 0 for ms in frame.phases_ms.values())

@@ -139,7 +139,7 @@ async def test_p_shows_the_profile_with_every_phase_and_the_cpu():
         assert profile.display and not app.query_one("#panel").display
         await wait_until(pilot, lambda: "CPU" in str(profile.render()) and "%" in str(profile.render()))
         text = str(profile.render())
-        for phase in ("inputs", "integrate", "sticks", "bounds", "tear", "render", "paint", "total"):
+        for phase in ("inputs", "integrate", "sticks", "contacts", "bounds", "tear", "render", "paint", "total"):
             line = next(line for line in text.splitlines() if line.startswith(phase))
             now, average, most = (float(v) for v in line.split()[1:])
             assert 0 <= now <= most and 0 <= average <= most
