@@ -4,8 +4,9 @@ long run:
     python -m app.bench [--frames N] [--scene NAME] [--tmux SECONDS]
 
 For each style it prints the milliseconds per frame spent stepping the
-physics, turning the world into rows (`render_rows`), and painting the canvas
-(Strips built by `render_line`); then the live Python objects and the
+physics, turning the world into rows (`render_rows`), both timed by the app's
+own loop, and painting the canvas (Strips built by `render_line` for the rows
+that changed); then the live Python objects and the
 resident memory after a tenth of the frames and at the end: both must stay
 flat, since nothing keeps a growing history. A last row does the same for
 compare mode (worlds A and B). `--tmux` then runs the real app in tmux, one
@@ -25,9 +26,10 @@ import time
 from pathlib import Path
 
 from physics import SCENES
+from physics.world import PHASES as WORLD_PHASES
 
 from .launch import Launch
-from .render import STYLES, render_rows
+from .render import STYLES
 from .tui import VerletApp, compare_sizes
 
 
@@ -51,19 +53,18 @@ async def _run(scene: str, style: str, frames: int,
         for frame in range(frames):
             if frame == frames // 10:  # after the warm-up: caches filled, sparkline full
                 start_memory = _memory()
-            t0 = time.perf_counter()
-            for session in sessions:
-                session.step()
-            t1 = time.perf_counter()
-            pictures = [render_rows(session.world, style) for session in sessions]
+            # The app's own loop, as its worker ticks it; then the canvases
+            # build the Strips of the rows that changed.
+            frame_done = app.loop.tick()
+            phases = frame_done.phases_ms
             t2 = time.perf_counter()
-            for canvas, rows in zip(canvases, pictures):
+            for canvas, rows in zip(canvases, frame_done.rows):
                 canvas.show(rows)
                 for y in range(len(rows)):
                     canvas.render_line(y)
             t3 = time.perf_counter()
-            world_time += t1 - t0
-            render_time += t2 - t1
+            world_time += sum(phases[name] for name in WORLD_PHASES) / 1000.0
+            render_time += phases["render"] / 1000.0
             paint_time += t3 - t2
             if frame % 15 == 0:  # the readout's rate at 60 fps
                 app._update_readout()

@@ -44,7 +44,7 @@ class VerletCommands(Provider):
             yield "Compare mode: enter", app.action_toggle_compare, "World B beside A, in lockstep, to tune against"
         yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
         yield "Save inputs", app.save_inputs, "Every input so far, to replay: verlet-tui --inputs FILE"
-        yield "Save inputs", app.save_inputs, "Every input so far, to replay: verlet-tui --inputs FILE"
+        yield "Profile", app.action_toggle_profile, "Milliseconds of each phase of a frame, the real-time factor and CPU (p)"
 
     async def discover(self) -> Hits:
         for title, callback, help_text in self._commands():

@@ -43,6 +43,7 @@ from .widgets.convergence import ConvergenceView
 from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
+from .widgets.profile import Profile
 from .widgets.readout import Readout
 
 READOUT_RATE = 4
@@ -98,6 +99,7 @@ class VerletApp(App):
         Binding("D", "reset_all", "defaults", show=False),
         Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True)),
         Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True)),
+        Binding("p", "toggle_profile", "profile", show=False),
         Binding("escape", "focus_canvas", "canvas", show=False),
         Binding("q", "quit", "quit"),
         Binding("ctrl+c", "quit", "quit", show=False, priority=True),
@@ -138,7 +140,10 @@ class VerletApp(App):
         self._finished: deque[Frame] = deque()  # handed over by the worker, not yet shown
         self._latest: Frame | None = None
         self._latest_metrics: list[Metrics] = []
-        self._last_readout = (time.perf_counter(), 0)
+        # (time, frames shown, CPU seconds) of the last second's readouts: the
+        # fps and CPU are over a second, steady enough at a few frames a second.
+        self._samples: deque[tuple[float, int, float]] = deque(maxlen=READOUT_RATE + 1)
+        self._painted = 0.0  # the canvas's paint time already given to the profile
 
     @property
     def session(self) -> Session:
@@ -158,6 +163,7 @@ class VerletApp(App):
                             yield Readout(id="readout" if index == 0 else "readout-b")
                 yield Static(id="divergence")
             yield ParamPanel(self.session.params, id="panel")
+            yield Profile(id="profile")
         yield Static(id="too-small")
         yield Footer()
 
@@ -288,6 +294,7 @@ class VerletApp(App):
                 self.notify(error, title="Input refused", severity="error")
             if frame.metrics is not None:
                 self._latest_metrics = frame.metrics
+            self._profile_frame(frame, last=frame is frames[-1])
         self._latest = frames[-1]
         self.comparing = len(self._latest.rows) > 1
         if self.replaying and not self.loop.pending:
@@ -326,17 +333,31 @@ class VerletApp(App):
         for readout in self.readouts:
             readout.clear_history()
 
+    def _profile_frame(self, frame: Frame, last: bool) -> None:
+        """The frame's phases, and the paint of the frames shown before it
+        (painting happens after showing), to the profile panel."""
+        phases = dict(frame.phases_ms)
+        if last:
+            painted = self.canvas.paint_seconds
+            phases["paint"] = (painted - self._painted) * 1000.0
+            self._painted = painted
+        self.query_one(Profile).add(phases)
+
     def _update_readout(self) -> None:
         if not self.is_running:  # a last tick of its timer while shutting down
             return
         sessions = self.loop.sessions
-        fps = None
+        fps = cpu = None
         if self.realtime:
-            now, painted = time.perf_counter(), self.canvas.frames_painted
-            then, painted_then = self._last_readout
-            if now > then and not self.paused:
+            now, painted, used = time.perf_counter(), self.canvas.frames_painted, time.process_time()
+            if self._samples and now > self._samples[0][0] and not self.paused:
+                then, painted_then, used_then = self._samples[0]
                 fps = (painted - painted_then) / (now - then)
-            self._last_readout = (now, painted)
+                cpu = (used - used_then) / (now - then) * 100.0
+            self._samples.append((now, painted, used))
+        if self.screen.has_class("-profile"):
+            self.query_one(Profile).show_totals(self._latest.realtime_factor if self._latest else None,
+                                                cpu, self.paused)
         for readout, session, metrics in zip(self.readouts, sessions, self._latest_metrics):
             if self.realtime:
                 if fps is not None:
@@ -478,7 +499,7 @@ class VerletApp(App):
             # Paused, the worker sleeps and the readout stands still: no CPU
             # spent on an unchanging picture.
             self._readout_timer.pause() if paused else self._readout_timer.resume()
-            self._last_readout = (time.perf_counter(), self.canvas.frames_painted)
+            self._samples.clear()
         self._update_readout()
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
@@ -515,6 +536,11 @@ class VerletApp(App):
         self.loop.style = style
         for canvas, rows in zip(self.canvases, self.loop.render()):
             canvas.show(rows)
+        self._update_readout()
+
+    def action_toggle_profile(self) -> None:
+        """The profile panel in place of the parameters, or back."""
+        self.screen.toggle_class("-profile")
         self._update_readout()
 
     def action_focus_canvas(self) -> None:
