@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -26,8 +26,15 @@ from .session import Session
 
 
 class _Parser(argparse.ArgumentParser):
+    # Text printed after the help, made only when help is asked for.
+    more_help: Callable[[], str] | None = None
+
     def error(self, message: str) -> NoReturn:
         raise UsageError(message)
+
+    def format_help(self) -> str:
+        text = super().format_help()
+        return text + "\n" + self.more_help() if self.more_help else text
 
     def parse_known_args(self, args=None, namespace=None):
         args = sys.argv[1:] if args is None else list(args)
@@ -134,6 +141,7 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="verlet-tui", description="A Verlet / position-based-dynamics sandbox in the terminal.")
+    parser.more_help = _keys_help
     _add_common(parser)
     _add_screenshot_dir(parser, Path("screenshots"))
     commands = parser.add_subparsers(dest="command", metavar="{record,sweep,export,serve}")
@@ -183,6 +191,14 @@ def build_parser() -> argparse.ArgumentParser:
 def _add_screenshot_dir(parser: argparse.ArgumentParser, default: Any) -> None:
     parser.add_argument("--screenshot-dir", type=Path, default=default, metavar="DIR",
                         help="where 's' saves SVG screenshots (default ./screenshots)")
+
+
+def _keys_help() -> str:
+    """The app's keys and mouse actions, from its bindings (as its `?` screen)."""
+    from .tui import help_owners
+    from .widgets.help_screen import help_text
+
+    return "keys and mouse in the app (? shows them there too):\n\n" + help_text(help_owners())
 
 
 def resolve(args: argparse.Namespace) -> Launch:

@@ -1,4 +1,4 @@
-"""Command palette entries: scenes, styles, presets, screenshots."""
+"""Command palette entries: scenes, styles, presets, exports (the app adds Keys and Screenshot)."""
 
 from __future__ import annotations
 
@@ -34,7 +34,6 @@ class VerletCommands(Provider):
         yield "Reset all parameters", app.action_reset_all, "Back to the scene's defaults"
         yield "Undo parameter change", app.action_undo, "Take back the last parameter change (ctrl+z)"
         yield "Redo parameter change", app.action_redo, "Make the undone change again (ctrl+y)"
-        yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
         yield "Profile", app.action_toggle_profile, "Milliseconds of each phase of a frame, the real-time factor and CPU (p)"
 
     async def discover(self) -> Hits:

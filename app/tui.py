@@ -15,15 +15,17 @@ from collections import deque
 from collections.abc import Callable, Mapping
 from datetime import datetime
 from pathlib import Path
+from collections.abc import Iterable
 from typing import ClassVar
 
 from textual import events, on
-from textual.app import App, ComposeResult
+from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.geometry import Size
 from textual.message import Message
 from textual.reactive import reactive
+from textual.screen import Screen
 from textual.widgets import Footer, Static
 from textual.worker import get_current_worker
 
@@ -40,11 +42,13 @@ from .render import STYLES
 from .session import Session
 from .widgets.canvas import Canvas
 from .widgets.convergence import ConvergenceView
+from .widgets.help_screen import HelpScreen
 from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
 from .widgets.profile import Profile
 from .widgets.readout import Readout
+from .widgets.slider import Slider
 
 READOUT_RATE = 4
 GIL_SWITCH_INTERVAL = 0.001  # seconds
@@ -56,6 +60,11 @@ PANEL_WIDTH = 40
 
 def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
     return any(isinstance(stamped.input, kinds) for frame in frames for stamped in frame.applied)
+
+
+def help_owners() -> list[tuple[str, type]]:
+    """Whose bindings the help screen and `--help` list, under what title."""
+    return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider))]
 
 
 def needed_size(world_size: tuple[int, int]) -> tuple[int, int]:
@@ -73,20 +82,25 @@ class VerletApp(App):
     style_name: reactive[str] = reactive(STYLES[0], init=False)
 
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("space", "toggle_pause", "pause"),
-        Binding("full_stop", "step_once", "step"),
-        Binding("r", "restart", "reset"),
-        Binding("v", "cycle_style", "style"),
-        Binding("s", "screenshot", "svg"),
-        Binding("e", "export", "export", show=False),
-        Binding("D", "reset_all", "defaults", show=False),
-        Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True)),
-        Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True)),
-        Binding("p", "toggle_profile", "profile", show=False),
-        Binding("escape", "focus_canvas", "canvas", show=False),
-        Binding("q", "quit", "quit"),
-        Binding("ctrl+c", "quit", "quit", show=False, priority=True),
-        *(Binding(str(n), f"scene({n})", f"scene {name}", show=False)
+        Binding("space", "toggle_pause", "pause", tooltip="pause / run (paused, nothing ticks)"),
+        Binding("full_stop", "step_once", "step", tooltip="step one frame while paused"),
+        Binding("r", "restart", "reset", tooltip="restart the scene with the parameters in force"),
+        Binding("v", "cycle_style", "style", tooltip="next style: " + " → ".join(STYLES)),
+        Binding("s", "screenshot", "svg", tooltip="save an SVG screenshot in the screenshot folder"),
+        Binding("e", "export", "export", show=False, tooltip="export the parameters: a preset or a program"),
+        Binding("D", "reset_all", "defaults", show=False,
+                tooltip="hand every parameter back to the scene's default"),
+        Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True),
+                tooltip="take back the last parameter change"),
+        Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True),
+                tooltip="make the undone change again"),
+        Binding("p", "toggle_profile", "profile", show=False,
+                tooltip="the profile: milliseconds of each phase of a frame, the real-time factor, CPU"),
+        Binding("escape", "focus_canvas", "canvas", show=False, tooltip="back to the canvas"),
+        Binding("question_mark", "help", "help", tooltip="this list of every key and mouse action"),
+        Binding("q", "quit", "quit", tooltip="quit"),
+        Binding("ctrl+c", "quit", "quit", show=False, priority=True, tooltip="quit"),
+        *(Binding(str(n), f"scene({n})", f"scene {name}", show=False, tooltip=f"scene: {name}")
           for n, name in enumerate(SCENES, start=1)),
     ]
 
@@ -373,6 +387,25 @@ class VerletApp(App):
 
     def action_focus_canvas(self) -> None:
         self.canvas.focus()
+
+    def action_help(self) -> None:
+        if not isinstance(self.screen, HelpScreen):
+            self.push_screen(HelpScreen(help_owners()))
+
+    # Textual's own "Keys" panel squashes the sliders and esc does not close it.
+    action_show_help_panel = action_help
+
+    def get_system_commands(self, screen: Screen) -> Iterable[SystemCommand]:
+        """Textual's, but "Keys" is the help screen and "Screenshot" is ours
+        (Textual's saves to a Downloads folder that may not exist)."""
+        for command in super().get_system_commands(screen):
+            if command.title == "Keys":
+                yield SystemCommand("Keys", "Every key and mouse action (?)", self.action_help)
+            elif command.title == "Screenshot":
+                yield SystemCommand("Screenshot", f"Save an SVG screenshot in {self.screenshot_dir} (s)",
+                                    self.action_screenshot)
+            else:
+                yield command
 
     def action_reset_all(self) -> None:
         self.submit(ResetAll())

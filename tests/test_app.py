@@ -902,3 +902,157 @@ async def test_scene_switch_clears_energy_history():
         await pilot.press("2")
         readout = app.query_one(Readout)
         assert len(readout._energy) <= 1
+
+
+# -- panel navigation (issue 8) ----------------------------------------------------------
+
+
+async def test_up_and_down_move_between_sliders_like_tab():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("down")
+        assert app.focused is slider(app, "iterations")
+        await pilot.press("down", "down")
+        assert app.focused is slider(app, "kick")
+        await pilot.press("up")
+        assert app.focused is slider(app, "timestep")
+        assert app.session.overrides == {}          # moving changes nothing
+
+
+async def test_the_focused_row_has_a_marker_that_is_not_colour_alone():
+    from app.widgets.param_row import FOCUS_MARKER
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "bounce")
+
+        def shown() -> list[str]:
+            return [row.spec.name for row in app.query(ParamRow)
+                    if row.query_one(".param-marker").styles.visibility == "visible"]
+
+        assert shown() == ["bounce"]
+        assert str(app.query_one("#row-bounce .param-marker", Label).render()) == FOCUS_MARKER
+        await pilot.press("down")
+        assert shown() == ["wall_bounce"]
+        await pilot.press("escape")
+        assert shown() == []
+
+
+async def test_the_mouse_wheel_over_a_slider_steps_it():
+    from textual import events
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot._post_mouse_events([events.MouseScrollUp], "#slider-gravity", times=1)
+        await pilot._post_mouse_events([events.MouseScrollUp], "#slider-gravity", times=1)
+        await pilot.pause()
+        assert app.session.params.gravity == 22.0
+        await pilot._post_mouse_events([events.MouseScrollDown], "#slider-kick")
+        await pilot.pause()
+        assert app.session.params.kick == 4.5
+
+
+# -- help (issue 8) -----------------------------------------------------------------------
+
+
+def every_binding() -> list[tuple[str, str]]:
+    """(key as shown, what it does) for every binding the help must list."""
+    from app.tui import help_owners
+    from app.widgets.help_screen import key_label
+
+    return [(key_label(key.strip()), binding.tooltip or binding.description)
+            for _, owner in help_owners() for binding in owner.BINDINGS
+            for key in binding.key.split(",")]
+
+
+async def test_question_mark_opens_the_help_generated_from_the_bindings_and_esc_closes_it():
+    from app.widgets.help_screen import HelpScreen
+
+    app = make_app()
+    async with app.run_test(size=(100, 40)) as pilot:
+        await pilot.press("question_mark")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        text = str(app.screen.query_one("#help Static", Static).render())
+        for key, what in every_binding():
+            line = next((line for line in text.splitlines() if f"  {what}" in line), None)
+            assert line is not None and key in line.split(f"  {what}")[0], (key, what)
+        for widget in (Canvas, Slider):
+            for action, what in widget.MOUSE_ACTIONS:
+                assert action in text and what in text
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+        assert isinstance(app.focused, Canvas)
+
+
+async def test_a_new_binding_shows_up_in_the_help_by_itself(monkeypatch):
+    from textual.binding import Binding
+
+    from app.widgets.help_screen import help_text
+    from app.tui import help_owners
+
+    monkeypatch.setattr(Canvas, "BINDINGS", [*Canvas.BINDINGS, Binding("w", "app.bell", "ring", tooltip="ring a bell")])
+    assert "w  " in help_text(help_owners()) and "ring a bell" in help_text(help_owners())
+
+
+def test_dash_dash_help_lists_the_keys(capsys):
+    from app.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    out = capsys.readouterr().out
+    for key, what in every_binding():
+        assert what in out and key in out
+
+
+async def test_the_energy_sparkline_shows_its_max():
+    from app.widgets.readout import _compact
+
+    app = make_app("cloth")
+    async with app.run_test(size=SIZE) as pilot:
+        energies = [float(f"{app.session.metrics().energy:.3g}")]   # the first sample, at launch
+        for _ in range(10):
+            app.advance()
+            energies.append(float(f"{app.session.metrics().energy:.3g}"))
+        await pilot.pause()
+        shown = str(app.query_one("#energy-max", Static).render())
+        assert shown == f"max {_compact(max(energies))}"
+        await pilot.press("r")
+        await pilot.pause()
+        assert str(app.query_one("#energy-max", Static).render()).startswith("max")
+
+
+# -- the palette's own entries (issue 8) ------------------------------------------------
+
+
+async def test_one_screenshot_command_ours_saving_where_s_saves(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    app = make_app(screenshot_dir=tmp_path / "shots")
+    async with app.run_test(size=SIZE) as pilot:
+        system = [command for command in app.get_system_commands(app.screen)]
+        ours = [hit.text async for hit in VerletCommands(app.screen).discover()]
+        titles = [command.title for command in system] + ours
+        assert [t for t in titles if "creenshot" in t] == ["Screenshot"]
+        next(c for c in system if c.title == "Screenshot").callback()
+        await pilot.pause()
+        assert len(list((tmp_path / "shots").glob("*.svg"))) == 1
+
+
+async def test_the_palettes_keys_entry_is_the_help_screen_and_esc_closes_it():
+    from app.widgets.help_screen import HelpScreen
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        keys = next(c for c in app.get_system_commands(app.screen) if c.title == "Keys")
+        keys.callback()
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        assert not app.screen.query("HelpPanel") and not app.query("HelpPanel")
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+        app.action_show_help_panel()                 # Textual's own way in: the same screen
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)

@@ -27,10 +27,18 @@ class Canvas(Widget, can_focus=True):
     """
 
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("left", "app.kick(-1)", "kick", group=Binding.Group("kick", compact=True)),
-        Binding("right", "app.kick(1)", "kick", group=Binding.Group("kick", compact=True)),
-        Binding("up", "app.kick_up", "kick up", show=False),
+        Binding("left", "app.kick(-1)", "kick", group=Binding.Group("kick", compact=True),
+                tooltip="kick every free point left / right (the original's kick)"),
+        Binding("right", "app.kick(1)", "kick", group=Binding.Group("kick", compact=True),
+                tooltip="kick every free point left / right (the original's kick)"),
+        Binding("up", "app.kick_up", "kick up", show=False, tooltip="kick every free point up"),
     ]
+
+    HELP_TITLE = "On the canvas"
+    MOUSE_ACTIONS: ClassVar[tuple[tuple[str, str], ...]] = (
+        ("drag", "pull the nearest point; let go to throw it"),
+        ("right click", "pin or unpin the nearest point"),
+    )
 
     class Pressed(Message):
         """A mouse button went down at world position (x, y)."""

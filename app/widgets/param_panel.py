@@ -17,9 +17,9 @@ from .convergence import ConvergenceView
 from .param_row import ParamRow
 
 KEYS_HELP = (
-    "tab sliders  esc canvas  ←→ adjust\n"
+    "tab ↑↓ sliders  ←→ adjust  esc back\n"
     "enter type value  d default  D all\n"
-    "^z undo  ^y redo  ^p palette\n"
+    "^z undo  ^y redo  ^p palette  ? keys\n"
     f"1-{len(SCENES)} scenes  e export  drag pulls\n"
     "right-click pins"
 )

@@ -16,6 +16,8 @@ from physics import ParamSpec
 from .slider import Slider
 from .value_input import ValueInput
 
+FOCUS_MARKER = "▸"
+
 
 class ParamRow(Horizontal):
     """Generated from one `ParamSpec`; posts `ParamRow.Changed` when the user moves
@@ -47,6 +49,8 @@ class ParamRow(Horizontal):
 
     def compose(self) -> ComposeResult:
         spec = self.spec
+        # Shown on the focused row (app.tcss): a marker that is not colour alone.
+        yield Label(FOCUS_MARKER, classes="param-marker")
         yield Label(spec.name.replace("_", " "), classes="param-name")
         slider = Slider(spec.minimum, spec.maximum, spec.step, self._value, default=spec.default,
                         decimals=spec.decimals, scale=spec.scale, id=f"slider-{spec.name}")

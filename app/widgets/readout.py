@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections import deque
 
 from textual.app import ComposeResult
-from textual.containers import Vertical
+from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
 from textual.widgets import Sparkline, Static
 
@@ -33,7 +33,10 @@ class Readout(Vertical):
 
     def compose(self) -> ComposeResult:
         yield Static(id="readout-speed")
-        yield Sparkline([], id="energy")
+        with Horizontal(id="energy-row"):
+            yield Sparkline([], id="energy")
+            # The sparkline stretches its data to full height: its top is this.
+            yield Static(id="energy-max")
         yield Static(id="readout-counts")
 
     def watch_metrics(self, metrics: Metrics | None) -> None:
@@ -43,9 +46,11 @@ class Readout(Vertical):
         # height, and a body at rest must not show its rounding noise as waves.
         self._energy.append(float(f"{metrics.energy:.3g}"))
         self.query_one(Sparkline).data = list(self._energy)
+        self.query_one("#energy-max", Static).update(f"max {_compact(max(self._energy))}")
 
     def clear_history(self) -> None:
         self._energy.clear()
+        self.query_one("#energy-max", Static).update("")
 
     def _speed_text(self) -> str:
         if self.paused:

@@ -129,14 +129,24 @@ class Slider(Widget, can_focus=True):
     _ADJUST = Binding.Group("adjust", compact=True)
 
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("left", "step(-1)", "less", group=_ADJUST),
-        Binding("right", "step(1)", "more", group=_ADJUST),
-        Binding("shift+left,pagedown", "step(-10)", "-10 steps", show=False),
-        Binding("shift+right,pageup", "step(10)", "+10 steps", show=False),
-        Binding("home", "to_min", "minimum", show=False),
-        Binding("end", "to_max", "maximum", show=False),
-        Binding("d", "reset", "default"),
+        Binding("left", "step(-1)", "less", group=_ADJUST, tooltip="one step less / more"),
+        Binding("right", "step(1)", "more", group=_ADJUST, tooltip="one step less / more"),
+        Binding("shift+left,pagedown", "step(-10)", "-10 steps", show=False, tooltip="ten steps less"),
+        Binding("shift+right,pageup", "step(10)", "+10 steps", show=False, tooltip="ten steps more"),
+        Binding("home", "to_min", "minimum", show=False, tooltip="the minimum / the maximum"),
+        Binding("end", "to_max", "maximum", show=False, tooltip="the minimum / the maximum"),
+        Binding("d", "reset", "default", tooltip="hand the value back to the default"),
+        # In a column of sliders, the arrows across adjust and the arrows up
+        # and down move between them, as tab and shift+tab do.
+        Binding("up", "app.focus_previous", "previous", show=False, tooltip="previous / next slider"),
+        Binding("down", "app.focus_next", "next", show=False, tooltip="previous / next slider"),
     ]
+
+    HELP_TITLE = "On a slider (tab to reach one)"
+    MOUSE_ACTIONS: ClassVar[tuple[tuple[str, str], ...]] = (
+        ("click, drag", "set the value"),
+        ("wheel", "one step up or down"),
+    )
 
     COMPONENT_CLASSES: ClassVar[set[str]] = {
         "slider--filled",
@@ -296,6 +306,14 @@ class Slider(Widget, can_focus=True):
             self._dragging = False
             self._gesture = None
             self.release_mouse()
+
+    def on_mouse_scroll_up(self, event: events.MouseScrollUp) -> None:
+        event.stop()
+        self.action_step(1)
+
+    def on_mouse_scroll_down(self, event: events.MouseScrollDown) -> None:
+        event.stop()
+        self.action_step(-1)
 
     def on_mouse_release(self, event: events.MouseRelease) -> None:
         # Capture was taken away (or released): stop dragging.

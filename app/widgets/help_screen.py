@@ -1,0 +1,79 @@
+"""The `?` help screen: every key and mouse action, read from the bindings.
+
+Nothing here is written by hand: the keys come from the `BINDINGS` of the app
+and of each of its widget classes (anything bound later shows up by itself),
+the mouse actions from the widgets' `MOUSE_ACTIONS`. `help_sections` is pure,
+so `--help` prints the same list.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import ClassVar
+
+from textual.app import ComposeResult
+from textual.binding import Binding, BindingType
+from textual.containers import VerticalScroll
+from textual.screen import ModalScreen
+from textual.widgets import Static
+
+# Textual's names for keys that are not their own character.
+_KEY_NAMES = {
+    "left": "←", "right": "→", "up": "↑", "down": "↓", "space": "space",
+    "full_stop": ".", "question_mark": "?", "escape": "esc", "pageup": "pgup", "pagedown": "pgdn",
+}
+
+
+def key_label(key: str) -> str:
+    """'shift+left' -> 'shift+←', 'full_stop' -> '.', 'ctrl+c' -> 'ctrl+c'."""
+    *modifiers, name = key.split("+")
+    return "+".join([*modifiers, _KEY_NAMES.get(name, name)])
+
+
+def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tuple[str, str]]]]:
+    """(section title, [(keys, what they do)]) for each (title, class) given:
+    its bindings (keys with the same description share a line; the binding's
+    tooltip, when it has one, says more than its footer description), then
+    its `MOUSE_ACTIONS`."""
+    sections = []
+    for title, owner in owners:
+        lines: dict[str, list[str]] = {}
+        for binding in owner.BINDINGS:
+            binding = binding if isinstance(binding, Binding) else Binding(*binding)
+            what = binding.tooltip or binding.description or binding.action
+            keys = lines.setdefault(what, [])
+            keys += [key_label(key.strip()) for key in binding.key.split(",") if key_label(key.strip()) not in keys]
+        entries = [(" ".join(keys), what) for what, keys in lines.items()]
+        entries += list(getattr(owner, "MOUSE_ACTIONS", ()))
+        if entries:
+            sections.append((title, entries))
+    return sections
+
+
+def help_text(owners: Iterable[tuple[str, type]]) -> str:
+    """The sections as plain lines: the title, then keys padded to a column."""
+    out = []
+    for title, entries in help_sections(owners):
+        width = max(len(keys) for keys, _ in entries)
+        out.append(title)
+        out += [f"  {keys:<{width}}  {what}" for keys, what in entries]
+        out.append("")
+    return "\n".join(out).rstrip() + "\n"
+
+
+class HelpScreen(ModalScreen[None]):
+    """Every key and mouse action; `esc` (or `?`, or `q`) closes it."""
+
+    BINDINGS: ClassVar[list[BindingType]] = [
+        Binding("escape,question_mark,q", "dismiss(None)", "close"),
+    ]
+
+    def __init__(self, owners: Iterable[tuple[str, type]]) -> None:
+        super().__init__()
+        self.owners = list(owners)
+
+    def compose(self) -> ComposeResult:
+        with VerticalScroll(id="help") as scroll:
+            scroll.border_title = "Keys and mouse"
+            scroll.border_subtitle = "esc closes"
+            yield Static(help_text(self.owners), markup=False)
