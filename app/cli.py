@@ -19,7 +19,7 @@ from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec
 
 from . import presets
 from .export import FORMATS, ExportError, export
-from .launch import FRAME_RATE, Launch, UsageError
+from .launch import FRAME_RATE, ZOOMS, Launch, UsageError
 from .progress import INTERRUPTED_STATUS, LongRun
 from .render import STYLES
 from .session import Session
@@ -158,6 +158,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="also write one animated SVG of all the frames, at real-time speed")
     record.add_argument("--size", type=_terminal_size, default=None, metavar="COLSxROWS",
                         help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
+    record.add_argument("--zoom", choices=ZOOMS, default="1:1",
+                        help="on a --size larger than needed: the picture scaled to fit the canvas, "
+                             "or the world's own size, centred (default 1:1; the app starts at fit)")
     sweep = commands.add_parser("sweep", help="run every combination of a few parameter values headless "
                                               "and draw them on one SVG sheet")
     _add_common(sweep, defaults=False)
@@ -214,7 +217,8 @@ def resolve(args: argparse.Namespace) -> Launch:
         overrides.update(preset.params)
     overrides.update({spec.name: getattr(args, spec.name) for spec in PARAM_SPECS
                       if getattr(args, spec.name) is not None})
-    return Launch(args.scene or scene, overrides, args.style or style, args.world)
+    return Launch(args.scene or scene, overrides, args.style or style, args.world,
+                  getattr(args, "zoom", ZOOMS[0]))
 
 
 def launch_flags(launch: Launch, screenshot_dir: Path) -> list[str]:

@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 FRAME_RATE = 60  # physics frames a second, each painted
+# How the picture uses the canvas: scaled to fit it, or the world's own size.
+ZOOMS = ("fit", "1:1")
 
 
 class UsageError(Exception):
@@ -22,3 +24,4 @@ class Launch:
     overrides: dict[str, float | int]
     style: str
     world_size: tuple[int, int]
+    zoom: str = ZOOMS[0]

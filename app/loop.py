@@ -32,7 +32,7 @@ from physics.metrics import Metrics
 from physics.world import PHASES as WORLD_PHASES
 
 from .inputs import Input, LoopInput, Pause, Stamped, Step
-from .render import STYLES, Row, render_rows
+from .render import STYLES, Row, View, render_rows
 from .session import Session
 
 # The phases a tick is timed in; the app adds the paint.
@@ -60,6 +60,7 @@ class Frame:
     errors: list[str] = field(default_factory=list)  # inputs a session refused, and why
     metrics: list[Metrics] | None = None  # when asked for (`Loop.tick(measure=True)`)
     realtime_factor: float | None = None  # simulated / wall time, set by `Loop.run`
+    views: list[View] = field(default_factory=list)  # where each picture sits on its canvas
     taken: int = 0                  # inputs taken from the queue so far, this frame's included
     changes: list[ParamChange] = field(default_factory=list)  # of the inputs applied
 
@@ -68,6 +69,10 @@ class Loop:
     def __init__(self, sessions: list[Session], style: str = STYLES[0], *, record: bool = False) -> None:
         self.sessions = sessions
         self.style = style  # read at each render; set from any thread
+        # The canvas the rows are for (None: the world's own size) and whether
+        # the picture is scaled to fit it; read at each render, like the style.
+        self.canvas_size: tuple[int, int] | None = None
+        self.fit = True
         self.frame = 0
         self.paused = False
         self.lock = threading.Lock()
@@ -145,20 +150,29 @@ class Loop:
             if step and not self.paused:
                 self._step(frame)
             started = time.perf_counter()
-            frame.rows = self._render()
+            frame.views = self.views()
+            frame.rows = self._render(frame.views)
             phases["render"] = (time.perf_counter() - started) * 1000.0
             if measure:
                 frame.metrics = [session.metrics() for session in self.sessions]
         frame.frame, frame.taken = self.frame, self._taken
         return frame
 
-    def render(self) -> list[list[Row]]:
-        """The sessions' rows now, in the current style (a style change while paused)."""
+    def render(self) -> tuple[list[list[Row]], list[View]]:
+        """The sessions' rows now and their views, in the current style and
+        canvas (a style, zoom or size change while paused)."""
         with self.lock:
-            return self._render()
+            views = self.views()
+            return self._render(views), views
 
-    def _render(self) -> list[list[Row]]:
-        return [render_rows(session.world, self.style) for session in self.sessions]
+    def _render(self, views: list[View]) -> list[list[Row]]:
+        return [render_rows(session.world, self.style, view) for session, view in zip(self.sessions, views)]
+
+    def views(self) -> list[View]:
+        """Where each session's picture sits on the canvas (by default the
+        world's own size), in the current style and zoom."""
+        return [View.of(session.world_size, self.canvas_size or session.world_size, self.style, self.fit)
+                for session in self.sessions]
 
     def _step(self, frame: Frame) -> None:
         for index, session in enumerate(self.sessions):

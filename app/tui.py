@@ -23,9 +23,11 @@ from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.geometry import Size
+from textual.notifications import Notification, Notify
 from textual.message import Message
 from textual.reactive import reactive
 from textual.screen import Screen
+from textual.widget import Widget
 from textual.widgets import Footer, Static
 from textual.worker import get_current_worker
 
@@ -80,6 +82,7 @@ class VerletApp(App):
 
     paused: reactive[bool] = reactive(False, init=False)
     style_name: reactive[str] = reactive(STYLES[0], init=False)
+    zoom_fit: reactive[bool] = reactive(True, init=False)
 
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("space", "toggle_pause", "pause", tooltip="pause / run (paused, nothing ticks)"),
@@ -87,6 +90,8 @@ class VerletApp(App):
         Binding("r", "restart", "reset", tooltip="restart the scene with the parameters in force"),
         Binding("v", "cycle_style", "style", tooltip="next style: " + " → ".join(STYLES)),
         Binding("s", "screenshot", "svg", tooltip="save an SVG screenshot in the screenshot folder"),
+        Binding("z", "toggle_zoom", "zoom", show=False,
+                tooltip="the picture: scaled to fit the canvas / the world's own size (1:1)"),
         Binding("e", "export", "export", show=False, tooltip="export the parameters: a preset or a program"),
         Binding("D", "reset_all", "defaults", show=False,
                 tooltip="hand every parameter back to the scene's default"),
@@ -115,6 +120,8 @@ class VerletApp(App):
         self.history = History()
         self._merge_keys: dict[int, object] = {}  # id(input) -> its slider gesture
         self.set_reactive(VerletApp.style_name, launch.style)
+        self.set_reactive(VerletApp.zoom_fit, launch.zoom == "fit")
+        self.loop.fit = self.zoom_fit
         self.screenshot_dir = screenshot_dir
         # Recording and snapshot tests step frames themselves (`advance`), so
         # that what they capture does not depend on the wall clock; inputs are
@@ -127,6 +134,8 @@ class VerletApp(App):
         # fps and CPU are over a second, steady enough at a few frames a second.
         self._samples: deque[tuple[float, int, float]] = deque(maxlen=READOUT_RATE + 1)
         self._painted = 0.0  # the canvas's paint time already given to the profile
+        self._scene_toast: Notification | None = None
+        self._focus_before_small: Widget | None = None
 
     @property
     def session(self) -> Session:
@@ -173,7 +182,14 @@ class VerletApp(App):
     def _check_size(self, size: Size) -> None:
         need_w, need_h = self.needed_size
         small = size.width < need_w or size.height < need_h
+        was_small = self.screen.has_class("-too-small")
+        if small and not was_small:
+            # Hiding the panel and canvas takes the focus away: keep it for later.
+            self._focus_before_small = self.focused
         self.screen.set_class(small, "-too-small")
+        if was_small and not small:
+            before = self._focus_before_small
+            (before if before is not None and before.is_attached else self.canvas).focus()
         if small:
             self.query_one("#too-small", Static).update(
                 f"verlet-tui needs a terminal of at least {need_w}×{need_h}; "
@@ -247,7 +263,7 @@ class VerletApp(App):
             # several values must not be pulled back to one the world has
             # only just reached.
             self._sync_panel()
-        self.canvas.show(self._latest.rows[0])
+        self.canvas.show(self._latest.rows[0], self._latest.views[0])
         if self.realtime and self.paused:
             self._update_readout()  # its timer stands still while paused
         elif not self.realtime and (any(frame.stepped for frame in frames) or _applied(frames, NEW_START)):
@@ -259,7 +275,7 @@ class VerletApp(App):
         """What the UI says or resets after the worker applied an input."""
         if isinstance(item, SwitchScene):
             self.readout.clear_history()
-            self.notify(SCENES[item.name].description, title=f"Scene: {item.name}", timeout=3)
+            self._notify_scene(item.name)
         elif isinstance(item, Restart):
             self.readout.clear_history()
         elif isinstance(item, ResetAll):
@@ -274,6 +290,15 @@ class VerletApp(App):
             phases["paint"] = (painted - self._painted) * 1000.0
             self._painted = painted
         self.query_one(Profile).add(phases)
+
+    def _notify_scene(self, name: str) -> None:
+        """One scene toast at a time: pressing 1-6 quickly must not stack a
+        toast a press over the panel (and slow every frame's paint)."""
+        if self._scene_toast is not None:
+            # Textual has no public way to take one toast back.
+            self._unnotify(self._scene_toast)
+        self._scene_toast = Notification(SCENES[name].description, f"Scene: {name}", "information", 3)
+        self.post_message(Notify(self._scene_toast))
 
     def _update_readout(self) -> None:
         if not self.is_running:  # a last tick of its timer while shutting down
@@ -377,13 +402,32 @@ class VerletApp(App):
 
     def watch_style_name(self, style: str) -> None:
         self.loop.style = style
-        self.canvas.show(self.loop.render()[0])
+        self._redraw()
         self._update_readout()
 
     def action_toggle_profile(self) -> None:
         """The profile panel in place of the parameters, or back."""
         self.screen.toggle_class("-profile")
         self._update_readout()
+
+    def action_toggle_zoom(self) -> None:
+        self.zoom_fit = not self.zoom_fit
+
+    def watch_zoom_fit(self, fit: bool) -> None:
+        self.loop.fit = fit
+        self._redraw()
+
+    @on(Canvas.Resized)
+    def _canvas_resized(self, event: Canvas.Resized) -> None:
+        self.loop.canvas_size = (event.cols, event.rows)
+        if self.is_running and self.screen.query(Canvas):  # not while shutting down
+            self._redraw()
+
+    def _redraw(self) -> None:
+        """The picture again now, for a new style, zoom or canvas size (the
+        worker's next frame would show it too, but not while paused)."""
+        rows, views = self.loop.render()
+        self.canvas.show(rows[0], views[0])
 
     def action_focus_canvas(self) -> None:
         self.canvas.focus()

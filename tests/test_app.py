@@ -18,7 +18,7 @@ from textual.widgets import Label, Sparkline, Static
 from app import presets
 from app.launch import Launch
 from app.commands import VerletCommands
-from app.render import STYLES, classic_frame
+from app.render import STYLES, classic_frame, row_text
 from app.tui import VerletApp
 from app.widgets.canvas import Canvas
 from app.widgets.param_panel import ParamPanel
@@ -1056,3 +1056,90 @@ async def test_the_palettes_keys_entry_is_the_help_screen_and_esc_closes_it():
         app.action_show_help_panel()                 # Textual's own way in: the same screen
         await pilot.pause()
         assert isinstance(app.screen, HelpScreen)
+
+
+# -- focus after the too-small message, one scene toast, zoom (issue 8) -------------------
+
+
+async def test_focus_comes_back_after_the_too_small_message():
+    # It used to be lost: the arrows no longer kicked until esc.
+    app = make_app("wheel")
+    async with app.run_test(size=(100, 30)) as pilot:
+        await pilot.resize_terminal(30, 10)
+        await pilot.pause()
+        assert app.screen.has_class("-too-small")
+        await pilot.resize_terminal(100, 30)
+        await pilot.pause()
+        assert isinstance(app.focused, Canvas)
+        # The footer's "←→ kick" is back: the canvas's bindings are active.
+        assert any(active.binding.action == "app.kick(1)" for active in app.active_bindings.values())
+        before = velocities(app.session.world)[0]
+        await pilot.press("right")
+        assert velocities(app.session.world)[0] != before
+
+
+async def test_a_focused_slider_keeps_focus_through_the_too_small_message():
+    app = make_app()
+    async with app.run_test(size=(100, 30)) as pilot:
+        gravity = await focus_slider(app, pilot, "gravity")
+        await pilot.resize_terminal(60, 20)
+        await pilot.pause()
+        await pilot.resize_terminal(100, 30)
+        await pilot.pause()
+        assert app.focused is gravity
+
+
+async def test_scene_keys_pressed_quickly_show_one_toast_replaced_by_the_next():
+    app = make_app()
+    async with app.run_test(size=SIZE, notifications=True) as pilot:
+        await pilot.press("1", "2", "3", "4", "5", "6", "2")
+        await pilot.pause()
+        scene_toasts = [n for n in app._notifications if n.title.startswith("Scene:")]
+        assert [n.title for n in scene_toasts] == ["Scene: rope"]
+        await pilot.pause(0.2)
+        from textual.widgets._toast import Toast
+        assert len(app.query(Toast)) == 1
+
+
+def canvas_rows(app: VerletApp) -> list[str]:
+    return [row_text(row) for row in app.canvas._rows]
+
+
+async def test_the_picture_fits_the_canvas_and_z_toggles_one_to_one():
+    app = make_app("square")
+    async with app.run_test(size=(100, 30)) as pilot:
+        await pilot.pause()
+        assert app.canvas.size == (60, 26)
+        assert app.canvas.view.scale == pytest.approx(1.3)
+        rows = canvas_rows(app)
+        assert len(rows) == 26 and {len(row) for row in rows} == {60}
+        await pilot.press("z")
+        assert (app.canvas.view.scale, app.canvas.view.left, app.canvas.view.top) == (1.0, 10.0, 3.0)
+        await pilot.press("z")
+        assert app.canvas.view.scale == pytest.approx(1.3)
+        await pilot.press("v")                       # classic: the original's picture, 1:1, centred
+        assert app.style_name == "classic"
+        assert app.canvas.view.scale == 1.0
+        assert [row[10:50] for row in canvas_rows(app)[3:23]] == classic_frame(app.session.world)
+
+
+async def test_a_click_on_the_zoomed_picture_grabs_the_point_under_it():
+    app = make_app("square")
+    async with app.run_test(size=(160, 50)) as pilot:
+        await pilot.pause()
+        view = app.canvas.view
+        assert view.scale > 2
+        world = app.session.world
+        x, y = world.xs[2], world.ys[2]
+        col, row = int(view.left + x * view.scale), int(view.top + y * view.scale)
+        await pilot.mouse_down(Canvas, offset=(col, row))
+        await pilot.pause()
+        assert world.held == 2
+        await pilot.mouse_up(Canvas, offset=(col, row))
+
+
+async def test_stepped_by_hand_at_one_to_one_the_picture_is_centred():
+    app = VerletApp(Launch("square", {}, "braille", (40, 20), "1:1"), realtime=False)
+    async with app.run_test(size=(100, 30)) as pilot:
+        await pilot.pause()
+        assert (app.canvas.view.scale, app.canvas.view.left) == (1.0, 10.0)

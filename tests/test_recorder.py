@@ -264,3 +264,12 @@ def test_a_long_record_shows_progress_on_a_terminal(tmp_path):
     process.communicate(timeout=60)
     os.close(leader)
     assert b"recording square" in seen
+
+
+def test_record_is_one_to_one_unless_asked_for_fit(capsys, tmp_path):
+    base = ["record", "--scene", "square", "--frames", "2", "--size", "100x30"]
+    default = record(capsys, tmp_path / "default", base)
+    one = record(capsys, tmp_path / "one", [*base, "--zoom", "1:1"])
+    fit = record(capsys, tmp_path / "fit", [*base, "--zoom", "fit"])
+    assert default[0].read_text() == one[0].read_text()
+    assert fit[0].read_text() != one[0].read_text()

@@ -12,7 +12,7 @@ from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
 
-from ..render import Row, row_segments
+from ..render import Row, View, row_segments
 
 
 class Canvas(Widget, can_focus=True):
@@ -22,8 +22,9 @@ class Canvas(Widget, can_focus=True):
     row's Strip is built once, when first painted: a settled or paused picture
     costs nothing, and a swinging cloth only the rows it crosses.
 
-    Mouse positions are posted in world units (a cell is one unit; its centre
-    is at +0.5), so the app never needs to know how the view is laid out.
+    Mouse positions are posted in world units, mapped back through the view
+    the frame was drawn for, so the app never needs to know how the picture
+    is laid out.
     """
 
     BINDINGS: ClassVar[list[BindingType]] = [
@@ -57,23 +58,29 @@ class Canvas(Widget, can_focus=True):
     class Released(Message):
         """The button went up."""
 
+    class Resized(Message):
+        """The layout gave the canvas a new size, in cells: time for a new view."""
+
+        def __init__(self, cols: int, rows: int) -> None:
+            super().__init__()
+            self.cols, self.rows = cols, rows
+
     def __init__(self, world_size: tuple[int, int], *, id: str | None = None) -> None:
         super().__init__(id=id)
         self.world_size = world_size
+        self.view = View(*world_size)
         self._rows: list[Row] = []
         self._strips: list[Strip | None] = []
         self.frames_painted = 0  # frames shown, changed or not: the fps
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._dragging = False
 
-    def get_content_width(self, container: Size, viewport: Size) -> int:
-        return self.world_size[0]
+    def on_resize(self, event: events.Resize) -> None:
+        self.post_message(self.Resized(event.size.width, event.size.height))
 
-    def get_content_height(self, container: Size, viewport: Size, width: int) -> int:
-        return self.world_size[1]
-
-    def show(self, rows: list[Row]) -> None:
-        """Display a new frame; Strips are built lazily on the next paint.
+    def show(self, rows: list[Row], view: View | None = None) -> None:
+        """Display a new frame, drawn for `view` (which maps the mouse back to
+        the world); Strips are built lazily on the next paint.
 
         Only rows unlike the ones on screen are repainted, so a scene at rest
         writes nothing, which matters most in a browser tab, where every
@@ -81,11 +88,14 @@ class Canvas(Widget, can_focus=True):
         the screen shows it."""
         old, self._rows = self._rows, rows
         self.frames_painted += 1
+        if view is not None and view != self.view:
+            self.view = view
+            old = []        # a new layout: every row again
         if len(old) != len(rows):
             self._strips = [None] * len(rows)
             self.refresh()
             return
-        width, strips = self.world_size[0], self._strips
+        width, strips = self.view.cols, self._strips
         for y, (before, now) in enumerate(zip(old, rows)):
             if before != now:
                 strips[y] = None
@@ -102,7 +112,7 @@ class Canvas(Widget, can_focus=True):
         strip = self._strips[y]
         if strip is None:
             started = perf_counter()
-            strip = Strip(row_segments(self._rows[y]), self.world_size[0]).apply_style(self.rich_style)
+            strip = Strip(row_segments(self._rows[y]), self.view.cols).apply_style(self.rich_style)
             self._strips[y] = strip
             self.paint_seconds += perf_counter() - started
         return strip
@@ -111,7 +121,7 @@ class Canvas(Widget, can_focus=True):
 
     def _world_position(self, event: events.MouseEvent) -> tuple[float, float]:
         offset = event.get_content_offset_capture(self)
-        return offset.x + 0.5, offset.y + 0.5
+        return self.view.world_position(offset.x, offset.y)
 
     def on_mouse_down(self, event: events.MouseDown) -> None:
         self.focus()
