@@ -91,7 +91,7 @@ class VerletApp(App):
         Binding("v", "cycle_style", "style", tooltip="next style: " + " → ".join(STYLES)),
         Binding("s", "screenshot", "svg", tooltip="save an SVG screenshot in the screenshot folder"),
         Binding("z", "toggle_zoom", "zoom", show=False,
-                tooltip="the picture: scaled to fit the canvas / the world's own size (1:1)"),
+                tooltip="fit the picture to the canvas / show it 1:1"),
         Binding("e", "export", "export", show=False, tooltip="export the parameters: a preset or a program"),
         Binding("D", "reset_all", "defaults", show=False,
                 tooltip="hand every parameter back to the scene's default"),
