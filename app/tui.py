@@ -69,10 +69,19 @@ def help_owners() -> list[tuple[str, type]]:
     return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider))]
 
 
+# Columns and rows of the layout that are not the canvas (app.tcss): the
+# panel beside it; the readout (3) and the footer (1) under it.
+CHROME = (PANEL_WIDTH, 4)
+
+
 def needed_size(world_size: tuple[int, int]) -> tuple[int, int]:
     """The smallest terminal that shows a world of this size, panel and all."""
-    width, height = world_size
-    return width + PANEL_WIDTH, height + 4  # readout (3) and footer (1)
+    return world_size[0] + CHROME[0], world_size[1] + CHROME[1]
+
+
+def canvas_size(terminal_size: tuple[int, int]) -> tuple[int, int]:
+    """The canvas the layout gives a terminal of this size."""
+    return terminal_size[0] - CHROME[0], terminal_size[1] - CHROME[1]
 
 
 class VerletApp(App):
@@ -168,18 +177,28 @@ class VerletApp(App):
     def on_mount(self) -> None:
         self.canvas.focus()
         self._sync_panel()
+        if self._check_size(self.size):
+            self.loop.canvas_size = canvas_size((self.size.width, self.size.height))
         self._show([self.loop.tick(step=False, measure=True)])
         if self.realtime:
             self.run_worker(self._run_loop, name="frame loop", thread=True, exclusive=True)
             self._readout_timer = self.set_interval(1 / READOUT_RATE, self._update_readout)
         self._update_readout()
-        self._check_size(self.size)
 
     def on_resize(self, event: events.Resize) -> None:
         # The event carries the new size; self.size is still the old one here.
-        self._check_size(event.size)
+        if self._check_size(event.size):
+            self._fit_canvas(event.size)
 
-    def _check_size(self, size: Size) -> None:
+    def _fit_canvas(self, size: Size) -> None:
+        # Known from the terminal's size, not from the canvas's own resize:
+        # handling that in the middle of the layout pass could leave the
+        # too-small message laid out for the old size.
+        self.loop.canvas_size = canvas_size((size.width, size.height))
+        self._redraw()
+
+    def _check_size(self, size: Size) -> bool:
+        """Show the too-small message or the app; True when the app fits."""
         need_w, need_h = self.needed_size
         small = size.width < need_w or size.height < need_h
         was_small = self.screen.has_class("-too-small")
@@ -187,6 +206,10 @@ class VerletApp(App):
             # Hiding the panel and canvas takes the focus away: keep it for later.
             self._focus_before_small = self.focused
         self.screen.set_class(small, "-too-small")
+        if small != was_small:
+            # Once more after this resize is laid out: a frame painted meanwhile
+            # could leave the screen laid out for the old size.
+            self.call_after_refresh(self.screen.refresh, layout=True)
         if was_small and not small:
             before = self._focus_before_small
             (before if before is not None and before.is_attached else self.canvas).focus()
@@ -196,6 +219,7 @@ class VerletApp(App):
                 f"this one is {size.width}×{size.height}.\n"
                 "Make it larger to carry on (q quits)."
             )
+        return not small
 
     # -- the loop ---------------------------------------------------------------
 
@@ -416,12 +440,6 @@ class VerletApp(App):
     def watch_zoom_fit(self, fit: bool) -> None:
         self.loop.fit = fit
         self._redraw()
-
-    @on(Canvas.Resized)
-    def _canvas_resized(self, event: Canvas.Resized) -> None:
-        self.loop.canvas_size = (event.cols, event.rows)
-        if self.is_running and self.screen.query(Canvas):  # not while shutting down
-            self._redraw()
 
     def _redraw(self) -> None:
         """The picture again now, for a new style, zoom or canvas size (the

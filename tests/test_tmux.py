@@ -45,11 +45,18 @@ def wait_for(session: str, predicate, timeout: float = 15.0) -> str:
 
 
 def canvas_rows(screen: str) -> list[str]:
+    """The 40x20 view at the top left: an exported program's whole picture."""
     return [line[:40] for line in screen.splitlines()[:20]]
 
 
+def app_canvas_rows(screen: str) -> list[str]:
+    """The app's canvas at 100x30: all but the panel's 40 columns, the readout's
+    3 rows and the footer's one (the classic picture is centred in it)."""
+    return [line[:60] for line in screen.splitlines()[:26]]
+
+
 def x_positions(screen: str) -> list[int]:
-    return [col for row in canvas_rows(screen) for col, ch in enumerate(row) if ch == "X"]
+    return [col for row in app_canvas_rows(screen) for col, ch in enumerate(row) if ch == "X"]
 
 
 @pytest.fixture

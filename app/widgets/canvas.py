@@ -58,13 +58,6 @@ class Canvas(Widget, can_focus=True):
     class Released(Message):
         """The button went up."""
 
-    class Resized(Message):
-        """The layout gave the canvas a new size, in cells: time for a new view."""
-
-        def __init__(self, cols: int, rows: int) -> None:
-            super().__init__()
-            self.cols, self.rows = cols, rows
-
     def __init__(self, world_size: tuple[int, int], *, id: str | None = None) -> None:
         super().__init__(id=id)
         self.world_size = world_size
@@ -74,9 +67,6 @@ class Canvas(Widget, can_focus=True):
         self.frames_painted = 0  # frames shown, changed or not: the fps
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._dragging = False
-
-    def on_resize(self, event: events.Resize) -> None:
-        self.post_message(self.Resized(event.size.width, event.size.height))
 
     def show(self, rows: list[Row], view: View | None = None) -> None:
         """Display a new frame, drawn for `view` (which maps the mouse back to
