@@ -66,7 +66,8 @@ def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
 
 def help_owners() -> list[tuple[str, type]]:
     """Whose bindings the help screen and `--help` list, under what title."""
-    return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider))]
+    return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider)),
+            (Slider.HELP_TITLE, ParamRow)]  # a slider's row: typing a value
 
 
 # Columns and rows of the layout that are not the canvas (app.tcss): the

@@ -31,23 +31,22 @@ def key_label(key: str) -> str:
 
 
 def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tuple[str, str]]]]:
-    """(section title, [(keys, what they do)]) for each (title, class) given:
-    its bindings (keys with the same description share a line; the binding's
+    """(section title, [(keys, what they do)]) for each title given (classes
+    under one title share its section): their bindings (keys with the same description share a line; the binding's
     tooltip, when it has one, says more than its footer description), then
     its `MOUSE_ACTIONS`."""
-    sections = []
+    sections: dict[str, dict[str, list[str]]] = {}
+    mouse: dict[str, list[tuple[str, str]]] = {}
     for title, owner in owners:
-        lines: dict[str, list[str]] = {}
+        lines = sections.setdefault(title, {})
         for binding in owner.BINDINGS:
             binding = binding if isinstance(binding, Binding) else Binding(*binding)
             what = binding.tooltip or binding.description or binding.action
             keys = lines.setdefault(what, [])
             keys += [key_label(key.strip()) for key in binding.key.split(",") if key_label(key.strip()) not in keys]
-        entries = [(" ".join(keys), what) for what, keys in lines.items()]
-        entries += list(getattr(owner, "MOUSE_ACTIONS", ()))
-        if entries:
-            sections.append((title, entries))
-    return sections
+        mouse.setdefault(title, []).extend(getattr(owner, "MOUSE_ACTIONS", ()))
+    return [(title, [(" ".join(keys), what) for what, keys in lines.items()] + mouse[title])
+            for title, lines in sections.items() if lines or mouse[title]]
 
 
 def help_text(owners: Iterable[tuple[str, type]]) -> str:
