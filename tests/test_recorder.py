@@ -271,5 +271,10 @@ def test_record_is_one_to_one_unless_asked_for_fit(capsys, tmp_path):
     default = record(capsys, tmp_path / "default", base)
     one = record(capsys, tmp_path / "one", [*base, "--zoom", "1:1"])
     fit = record(capsys, tmp_path / "fit", [*base, "--zoom", "fit"])
-    assert default[0].read_text() == one[0].read_text()
-    assert fit[0].read_text() != one[0].read_text()
+    import re
+
+    def picture(path: Path) -> str:  # without the SVG's own per-export class names
+        return re.sub(r"terminal-\d+", "terminal", path.read_text())
+
+    assert picture(default[0]) == picture(one[0])
+    assert picture(fit[0]) != picture(one[0])
