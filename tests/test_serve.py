@@ -170,10 +170,14 @@ class Tab:
         self.page.focus(".xterm-helper-textarea")
         self.page.keyboard.press(key)
 
+    def size(self) -> tuple[int, int]:
+        """The tab's terminal, in cells."""
+        query = parse_qs(urlparse(self.socket_url).query)
+        return int(query["width"][0]), int(query["height"][0])
+
     def canvas_png(self) -> bytes:
         """A screenshot of the simulation's 40×20 cells, top left of the app."""
-        query = parse_qs(urlparse(self.socket_url).query)
-        cols, rows = int(query["width"][0]), int(query["height"][0])
+        cols, rows = self.size()
         box = self.page.locator(".xterm-screen").bounding_box()
         cell_w, cell_h = box["width"] / cols, box["height"] / rows
         clip = {"x": box["x"], "y": box["y"], "width": 40 * cell_w, "height": 20 * cell_h}
@@ -288,10 +292,11 @@ def test_a_still_picture_is_not_sent_again(browser, serve):
     moving = tab.packets_during(2)
     print(f"\nbrowser tab, square: at rest {sum(map(len, at_rest)) / 2000:.1f} kB/s, "
           f"moving {sum(map(len, moving)) / 2000:.1f} kB/s, paused {len(paused)} packets")
-    # At rest only the readout (rows 21 to 23, under the 20 rows of the
-    # world) is written; paused, nothing at all.
-    assert rows_written(at_rest) <= {21, 22, 23}
-    assert rows_written(moving) & set(range(1, 21))
+    # At rest only the readout (the three rows above the footer, under the
+    # canvas, which takes the rest of the height) is written; paused, nothing.
+    rows = tab.size()[1]
+    assert rows_written(at_rest) <= {rows - 3, rows - 2, rows - 1}
+    assert rows_written(moving) & set(range(1, rows - 3))
     assert paused == []
 
 
