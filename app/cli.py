@@ -236,17 +236,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     try:
         args = parser.parse_args(argv)
         launch = resolve(args)
-        if args.command == "record":
-            _record(args, launch)
-            return
-        if args.command == "sweep":
-            _sweep(args, launch)
-            return
-        if args.command == "export":
-            _export(args, launch)
-            return
-        if args.command == "serve":
-            _serve(args, launch)
+        if args.command is not None:
+            SUBCOMMANDS[args.command](args, launch)
             return
     except UsageError as error:
         _fail(parser, str(error))
@@ -338,6 +329,9 @@ def _import_serve():
         raise UsageError("serve needs textual-serve, from the 'web' extra: "
                          "pip install -e '.[web]' (or 'verlet-tui[web]')") from None
     return serve
+
+
+SUBCOMMANDS = {"record": _record, "sweep": _sweep, "export": _export, "serve": _serve}
 
 
 def _serve_command(launch: Launch, screenshot_dir: Path) -> list[str]:

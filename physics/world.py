@@ -412,10 +412,7 @@ class World:
         areas: the profile's "contacts") and in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
-        right, floor, ceiling = self.right, self.floor, self.ceiling
-        bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
-        cap = self.MAX_SPEED / self.params.substeps
-        friction = self.params.friction
+        bounds = self._bounds_arguments()
         in_extras = in_bounds = 0.0
         for _ in range(iterations):
             for a, b, rest, moving in sticks:
@@ -446,15 +443,9 @@ class World:
                 else:
                     xs[a] = xa - off_x - off_x
                     ys[a] = ya - off_y - off_y
-            started = perf_counter()
-            for solve in extras:
-                solve()
-            solved = perf_counter()
-            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
-            in_extras += solved - started
-            in_bounds += perf_counter() - solved
-            if on_pass is not None:
-                on_pass()
+            spent_extras, spent_bounds = self._end_pass(extras, bounds, on_pass)
+            in_extras += spent_extras
+            in_bounds += spent_bounds
         return in_extras, in_bounds
 
     def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
@@ -464,10 +455,7 @@ class World:
         substep. Returns the seconds spent in `extras` and in bounds."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
-        right, floor, ceiling = self.right, self.floor, self.ceiling
-        bounce, wall_bounce = self.params.bounce, self.params.wall_bounce
-        cap = self.MAX_SPEED / self.params.substeps
-        friction = self.params.friction
+        bounds = self._bounds_arguments()
         lambdas = [0.0] * len(sticks)
         in_extras = in_bounds = 0.0
         for _ in range(iterations):
@@ -488,16 +476,31 @@ class World:
                 ys[a] -= ny * wa
                 xs[b] += nx * wb
                 ys[b] += ny * wb
-            started = perf_counter()
-            for solve in extras:
-                solve()
-            solved = perf_counter()
-            self._bounds(w, right, floor, ceiling, bounce, wall_bounce, cap, friction)
-            in_extras += solved - started
-            in_bounds += perf_counter() - solved
-            if on_pass is not None:
-                on_pass()
+            spent_extras, spent_bounds = self._end_pass(extras, bounds, on_pass)
+            in_extras += spent_extras
+            in_bounds += spent_bounds
         return in_extras, in_bounds
+
+    def _bounds_arguments(self) -> tuple:
+        """`_bounds`'s arguments, read once a (sub)step rather than every pass."""
+        params = self.params
+        return (self.inv_mass, self.right, self.floor, self.ceiling, params.bounce, params.wall_bounce,
+                self.MAX_SPEED / params.substeps, params.friction)
+
+    def _end_pass(self, extras: list[Callable[[], None]], bounds: tuple,
+                  on_pass: Callable[[], None] | None) -> tuple[float, float]:
+        """What follows the sticks in every relaxation pass, PBD or XPBD: the
+        extra solves, then the bounds, then the watcher. Returns the seconds
+        spent in the extras and in the bounds."""
+        started = perf_counter()
+        for solve in extras:
+            solve()
+        solved = perf_counter()
+        self._bounds(*bounds)
+        ended = perf_counter()
+        if on_pass is not None:
+            on_pass()
+        return solved - started, ended - solved
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
                 bounce: float, wall_bounce: float, cap: float, friction: float) -> None:
