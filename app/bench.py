@@ -44,7 +44,7 @@ def _memory() -> tuple[int, int]:
 async def _run(scene: str, style: str, frames: int,
                compare: bool = False) -> tuple[float, float, float, tuple[int, int], tuple[int, int]]:
     """Per-frame cost of one world, or of A and B in compare mode (B with 3 iterations)."""
-    launch = Launch(scene, {}, style, (40, 20), {"iterations": 3} if compare else None)
+    launch = Launch(scene, {}, style, (40, 20), compare={"iterations": 3} if compare else None)
     app = VerletApp(launch, realtime=False)
     async with app.run_test(headless=True, size=compare_sizes(launch.world_size)[0] if compare else (80, 24)) as pilot:
         world_time = render_time = paint_time = 0.0

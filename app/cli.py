@@ -11,7 +11,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -20,15 +20,22 @@ from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec
 from . import presets, replay
 from .export import FORMATS, ExportError, export
 from .inputs import InputError, Stamped
-from .launch import FRAME_RATE, Launch, UsageError
+from .launch import FRAME_RATE, ZOOMS, Launch, UsageError
 from .progress import INTERRUPTED_STATUS, LongRun
 from .render import STYLES
 from .session import Session
 
 
 class _Parser(argparse.ArgumentParser):
+    # Text printed after the help, made only when help is asked for.
+    more_help: Callable[[], str] | None = None
+
     def error(self, message: str) -> NoReturn:
         raise UsageError(message)
+
+    def format_help(self) -> str:
+        text = super().format_help()
+        return text + "\n" + self.more_help() if self.more_help else text
 
     def parse_known_args(self, args=None, namespace=None):
         args = sys.argv[1:] if args is None else list(args)
@@ -163,6 +170,7 @@ def _add_inputs(parser: argparse.ArgumentParser, defaults: bool = True) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="verlet-tui", description="A Verlet / position-based-dynamics sandbox in the terminal.")
+    parser.more_help = _keys_help
     _add_common(parser)
     _add_compare(parser)
     _add_inputs(parser)
@@ -185,6 +193,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="also write one animated SVG of all the frames, at real-time speed")
     record.add_argument("--size", type=_terminal_size, default=None, metavar="COLSxROWS",
                         help="terminal size of the screenshots (default: what the world needs, 80x24 for 40x20)")
+    record.add_argument("--zoom", choices=ZOOMS, default="1:1",
+                        help="on a --size larger than needed: the picture scaled to fit the canvas, "
+                             "or the world's own size, centred (default 1:1; the app starts at fit)")
     sweep = commands.add_parser("sweep", help="run every combination of a few parameter values headless "
                                               "and draw them on one SVG sheet")
     _add_common(sweep, defaults=False)
@@ -225,6 +236,14 @@ def _add_screenshot_dir(parser: argparse.ArgumentParser, default: Any) -> None:
                         help="where 's' saves SVG screenshots (default ./screenshots)")
 
 
+def _keys_help() -> str:
+    """The app's keys and mouse actions, from its bindings (as its `?` screen)."""
+    from .tui import help_owners
+    from .widgets.help_screen import help_text
+
+    return "keys and mouse in the app (? shows them there too):\n\n" + help_text(help_owners())
+
+
 def resolve(args: argparse.Namespace) -> Launch:
     """Layer the preset file under the flags; raise UsageError on a bad preset."""
     scene, overrides, style = "square", {}, STYLES[0]
@@ -239,7 +258,8 @@ def resolve(args: argparse.Namespace) -> Launch:
     overrides.update({spec.name: getattr(args, spec.name) for spec in PARAM_SPECS
                       if getattr(args, spec.name) is not None})
     scene = args.scene or scene
-    return Launch(scene, overrides, args.style or style, args.world, _compare(args, scene))
+    return Launch(scene, overrides, args.style or style, args.world,
+                  zoom=getattr(args, "zoom", ZOOMS[0]), compare=_compare(args, scene))
 
 
 def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | None:
@@ -289,17 +309,8 @@ def main(argv: Sequence[str] | None = None) -> None:
     try:
         args = parser.parse_args(argv)
         launch = resolve(args)
-        if args.command == "record":
-            _record(args, launch)
-            return
-        if args.command == "sweep":
-            _sweep(args, launch)
-            return
-        if args.command == "export":
-            _export(args, launch)
-            return
-        if args.command == "serve":
-            _serve(args, launch)
+        if args.command is not None:
+            SUBCOMMANDS[args.command](args, launch)
             return
         inputs = _replayed(args)
         _check_writable(args.record_inputs, "--record-inputs")
@@ -401,6 +412,9 @@ def _import_serve():
         raise UsageError("serve needs textual-serve, from the 'web' extra: "
                          "pip install -e '.[web]' (or 'verlet-tui[web]')") from None
     return serve
+
+
+SUBCOMMANDS = {"record": _record, "sweep": _sweep, "export": _export, "serve": _serve}
 
 
 def _serve_command(launch: Launch, screenshot_dir: Path) -> list[str]:

@@ -1,4 +1,4 @@
-"""Command palette entries: scenes, styles, presets, screenshots."""
+"""Command palette entries: scenes, styles, presets, exports (the app adds Keys and Screenshot)."""
 
 from __future__ import annotations
 
@@ -42,7 +42,6 @@ class VerletCommands(Provider):
             yield "Compare: edit the other world", app.action_edit_other, "The panel edits A or B"
         else:
             yield "Compare mode: enter", app.action_toggle_compare, "World B beside A, in lockstep, to tune against"
-        yield "Save SVG screenshot", app.action_screenshot, "Into the screenshot folder"
         yield "Save inputs", app.save_inputs, "Every input so far, to replay: verlet-tui --inputs FILE"
         yield "Profile", app.action_toggle_profile, "Milliseconds of each phase of a frame, the real-time factor and CPU (p)"
 

@@ -55,7 +55,7 @@ def shoot(scene: str, style: str, frames: int, keys: str, every: int,
           compare: dict[str, float | int] | None = None) -> str:
     """The SVG text of one shot."""
     with tempfile.TemporaryDirectory() as scratch:
-        written = record(Launch(scene, {}, style, (40, 20), compare), frames, every or frames,
+        written = record(Launch(scene, {}, style, (40, 20), compare=compare), frames, every or frames,
                          Path(scratch), parse_keys(keys, frames))
         pictures = [path.read_text(encoding="utf-8") for path in written]
     return flipbook(pictures, every / FRAME_RATE) if every else pictures[-1]

@@ -2,33 +2,34 @@
 apply to, and the text format that stores them (recordings, replays, tests).
 
 The text format is one input a line, `FRAME INPUT ARGUMENTS`, in frame order;
-blank lines and `#` comments are ignored:
+blank lines and `#` comments (whole lines, or after an input) are ignored.
+This example is a valid file as it stands:
 
     # verlet-tui inputs
-    120 kick right          kick left | right | up
-    121 grab 12.5 8.0       press at world (x, y): hold the nearest point
-    122 drag 14 7.5         pull the held point towards (x, y)
-    123 release             let go of it (it keeps its speed)
-    124 pin 3.5 2.5         pin or unpin the point nearest (x, y)
-    130 param damping 0.95  set a parameter (checked against physics.params)
-    130 params gravity=5.0 tear=0.5   set several at once, all or none (a preset)
-    131 choose gravity=5.0  make these the user's only choices (undo, redo)
-    131 reset damping       back to the scene's value
-    132 reset all           every parameter back to the scene's values
-    140 restart             the scene from its start
-    150 scene cloth         switch scene (the user's parameters follow)
-    160 pause               time stands still (drags then place the point)
-    160 step                one frame while paused
+    120 kick right          # kick left | right | up
+    121 grab 12.5 8.0       # press at world (x, y): hold the nearest point
+    122 drag 14 7.5         # pull the held point towards (x, y)
+    123 release             # let go of it (it keeps its speed)
+    124 pin 3.5 2.5         # pin or unpin the point nearest (x, y)
+    130 param damping 0.95  # set a parameter (checked against physics.params)
+    130 params gravity=5.0 tear=0.5   # several at once, all or none (a preset)
+    131 choose gravity=5.0  # make these the user's only choices (undo, redo)
+    131 reset damping       # back to the scene's value
+    132 reset all           # every parameter back to the scene's values
+    140 restart             # the scene from its start
+    150 scene cloth         # switch scene (the user's parameters follow)
+    160 pause               # time stands still (drags then place the point)
+    160 step                # one frame while paused
     170 resume
-    200 compare on          compare mode: world B joins, a copy of A's parameters
-    200 restart             (entering compare mode restarts both: lockstep)
-    210 B param damping 0.9 A or B first: the input came from that world's panel
-    211 B grab 12.5 8.0     or canvas: a parameter changes that world only; a
-                            grab or pin picks the point nearest in that world
-                            and holds or pins the same point in both
-    220 copy A              the other world takes A's (or B's) parameters
-    230 swap                A and B change places, worlds and parameters
-    240 compare off B       back to one world, keeping B (or A)
+    200 compare on          # compare mode: world B joins, a copy of A's parameters
+    200 restart             # (entering compare mode restarts both: lockstep)
+    210 B param damping 0.9 # A or B first: the input came from that world's panel
+    211 B grab 12.5 8.0     # or canvas: a parameter changes that world only; a
+                            # grab or pin picks the point nearest in that world
+                            # and holds or pins the same point in both
+    220 copy A              # the other world takes A's (or B's) parameters
+    230 swap                # A and B change places, worlds and parameters
+    240 compare off B       # back to one world, keeping B (or A)
 
 Frames count from 1: `F kick right` is applied at the start of frame F,
 before frame F is stepped, exactly the original's input → update → render

@@ -12,18 +12,21 @@ from __future__ import annotations
 import sys
 import time
 from collections import deque
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from datetime import datetime
 from pathlib import Path
 from typing import ClassVar
 
 from textual import events, on
-from textual.app import App, ComposeResult
+from textual.app import App, ComposeResult, SystemCommand
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical
 from textual.geometry import Size
+from textual.notifications import Notification, Notify
 from textual.message import Message
 from textual.reactive import reactive
+from textual.screen import Screen
+from textual.widget import Widget
 from textual.widgets import Footer, Static
 from textual.worker import get_current_worker
 
@@ -40,11 +43,13 @@ from .render import STYLES
 from .session import Session
 from .widgets.canvas import Canvas
 from .widgets.convergence import ConvergenceView
+from .widgets.help_screen import HelpScreen
 from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
 from .widgets.profile import Profile
 from .widgets.readout import Readout
+from .widgets.slider import Slider
 
 READOUT_RATE = 4
 GIL_SWITCH_INTERVAL = 0.001  # seconds
@@ -60,20 +65,50 @@ def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
     return any(isinstance(stamped.input, kinds) for frame in frames for stamped in frame.applied)
 
 
+def help_owners() -> list[tuple[str, type]]:
+    """Whose bindings the help screen and `--help` list, under what title."""
+    return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider)),
+            (Slider.HELP_TITLE, ParamRow)]  # a slider's row: typing a value
+
+
+# Columns and rows of the layout that are not the canvas (app.tcss): the
+# panel beside it; the readout and the footer (1) under it.
+CHROME = (PANEL_WIDTH, READOUT_HEIGHT + 1)
+
+
 def needed_size(world_size: tuple[int, int]) -> tuple[int, int]:
     """The smallest terminal that shows a world of this size, panel and all."""
-    width, height = world_size
-    return width + PANEL_WIDTH, height + READOUT_HEIGHT + 1  # and the footer
+    return world_size[0] + CHROME[0], world_size[1] + CHROME[1]
+
+
+def canvas_size(terminal_size: tuple[int, int]) -> tuple[int, int]:
+    """The canvas the layout gives a terminal of this size."""
+    return terminal_size[0] - CHROME[0], terminal_size[1] - CHROME[1]
+
+
+# Compare mode (app.tcss): A and B side by side are each boxed with a border
+# round canvas and readout; one above the other, each is under a rule that
+# bears its name. The divergence line and the footer are under them both.
+SIDE_BOX = (2, READOUT_HEIGHT + 2)
+STACKED_BOX = (0, READOUT_HEIGHT + 1)
+COMPARE_BELOW = 2
 
 
 def compare_sizes(world_size: tuple[int, int]) -> tuple[tuple[int, int], tuple[int, int]]:
-    """The smallest terminals for compare mode: (A and B side by side, one above the other).
-
-    Each world is boxed with its readout; the divergence line and the footer
-    are under them."""
+    """The smallest terminals for compare mode: (A and B side by side, one
+    above the other), each world's canvas at least the world's own size."""
     width, height = world_size
-    box_width, box_height = width + 2, height + READOUT_HEIGHT + 2
-    return (2 * box_width + PANEL_WIDTH, box_height + 2), (box_width + PANEL_WIDTH, 2 * box_height + 2)
+    return ((2 * (width + SIDE_BOX[0]) + PANEL_WIDTH, height + SIDE_BOX[1] + COMPARE_BELOW),
+            (width + STACKED_BOX[0] + PANEL_WIDTH, 2 * (height + STACKED_BOX[1]) + COMPARE_BELOW))
+
+
+def compare_canvas_size(terminal_size: tuple[int, int], stacked: bool) -> tuple[int, int]:
+    """The canvas each of A and B gets in a terminal of this size (when the
+    space does not halve evenly, the smaller half, so both pictures match)."""
+    cols, rows = terminal_size[0] - PANEL_WIDTH, terminal_size[1] - COMPARE_BELOW
+    if stacked:
+        return cols - STACKED_BOX[0], rows // 2 - STACKED_BOX[1]
+    return cols // 2 - SIDE_BOX[0], rows - SIDE_BOX[1]
 
 
 class VerletApp(App):
@@ -83,27 +118,37 @@ class VerletApp(App):
 
     paused: reactive[bool] = reactive(False, init=False)
     style_name: reactive[str] = reactive(STYLES[0], init=False)
+    zoom_fit: reactive[bool] = reactive(True, init=False)
     # Compare mode: two sessions in the loop (the loop says so: see _show).
     comparing: reactive[bool] = reactive(False, init=False)
     editing: reactive[int] = reactive(0, init=False)  # the world the panel edits: 0 A, 1 B
 
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("space", "toggle_pause", "pause"),
-        Binding("full_stop", "step_once", "step"),
-        Binding("r", "restart", "reset"),
-        Binding("c", "toggle_compare", "compare"),
-        Binding("b", "edit_other", "edit A/B"),
-        Binding("v", "cycle_style", "style"),
-        Binding("s", "screenshot", "svg"),
-        Binding("e", "export", "export", show=False),
-        Binding("D", "reset_all", "defaults", show=False),
-        Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True)),
-        Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True)),
-        Binding("p", "toggle_profile", "profile", show=False),
-        Binding("escape", "focus_canvas", "canvas", show=False),
-        Binding("q", "quit", "quit"),
-        Binding("ctrl+c", "quit", "quit", show=False, priority=True),
-        *(Binding(str(n), f"scene({n})", f"scene {name}", show=False)
+        Binding("space", "toggle_pause", "pause", tooltip="pause / run (paused, nothing ticks)"),
+        Binding("full_stop", "step_once", "step", tooltip="step one frame while paused"),
+        Binding("r", "restart", "reset", tooltip="restart the scene with the parameters in force"),
+        Binding("c", "toggle_compare", "compare",
+                tooltip="compare mode: world B beside world A, in lockstep (again: back to one world)"),
+        Binding("b", "edit_other", "edit A/B",
+                tooltip="in compare mode: the panel edits the other world (or click its canvas)"),
+        Binding("v", "cycle_style", "style", tooltip="next style: " + " → ".join(STYLES)),
+        Binding("s", "screenshot", "svg", tooltip="save an SVG screenshot in the screenshot folder"),
+        Binding("z", "toggle_zoom", "zoom", show=False,
+                tooltip="fit the picture to the canvas / show it 1:1"),
+        Binding("e", "export", "export", show=False, tooltip="export the parameters: a preset or a program"),
+        Binding("D", "reset_all", "defaults", show=False,
+                tooltip="hand every parameter back to the scene's default"),
+        Binding("ctrl+z", "undo", "undo", group=Binding.Group("undo", compact=True),
+                tooltip="take back the last parameter change"),
+        Binding("ctrl+y", "redo", "redo", group=Binding.Group("undo", compact=True),
+                tooltip="make the undone change again"),
+        Binding("p", "toggle_profile", "profile", show=False,
+                tooltip="the profile: milliseconds of each phase of a frame, the real-time factor, CPU"),
+        Binding("escape", "focus_canvas", "canvas", show=False, tooltip="back to the canvas"),
+        Binding("question_mark", "help", "help", tooltip="this list of every key and mouse action"),
+        Binding("q", "quit", "quit", tooltip="quit"),
+        Binding("ctrl+c", "quit", "quit", show=False, priority=True, tooltip="quit"),
+        *(Binding(str(n), f"scene({n})", f"scene {name}", show=False, tooltip=f"scene: {name}")
           for n, name in enumerate(SCENES, start=1)),
     ]
 
@@ -132,6 +177,8 @@ class VerletApp(App):
         self.history = History()
         self._merge_keys: dict[int, object] = {}  # id(input) -> its slider gesture
         self.set_reactive(VerletApp.style_name, launch.style)
+        self.set_reactive(VerletApp.zoom_fit, launch.zoom == "fit")
+        self.loop.fit = self.zoom_fit
         self.screenshot_dir = screenshot_dir
         # Recording and snapshot tests step frames themselves (`advance`), so
         # that what they capture does not depend on the wall clock; inputs are
@@ -144,6 +191,8 @@ class VerletApp(App):
         # fps and CPU are over a second, steady enough at a few frames a second.
         self._samples: deque[tuple[float, int, float]] = deque(maxlen=READOUT_RATE + 1)
         self._painted = 0.0  # the canvas's paint time already given to the profile
+        self._scene_toast: Notification | None = None
+        self._focus_before_small: Widget | None = None
 
     @property
     def session(self) -> Session:
@@ -201,33 +250,69 @@ class VerletApp(App):
             self.run_worker(self._run_loop, name="frame loop", thread=True, exclusive=True)
             self._readout_timer = self.set_interval(1 / READOUT_RATE, self._update_readout)
         self._update_readout()
-        self._check_size(self.size)
 
     def on_resize(self, event: events.Resize) -> None:
         # The event carries the new size; self.size is still the old one here.
-        self._check_size(event.size)
+        self._relayout(event.size)
 
-    def _check_size(self, size: Size) -> None:
+    def _relayout(self, size: Size) -> None:
+        """The too-small message, or the canvases fitted to the terminal: known
+        from its size, not from the canvases' own resize, since handling that in
+        the middle of the layout pass could leave the too-small message laid
+        out for the old size."""
+        canvas = self._check_size(size)
+        if canvas is not None:
+            self.loop.canvas_size = canvas
+            self._redraw()
+
+    def _layout(self, size: Size) -> tuple[int, int] | None:
+        """The canvas (each world's, in compare mode) a terminal of this size
+        gives, or None when it is too small; A and B go one above the other
+        when they do not fit side by side."""
         def fits(need: tuple[int, int]) -> bool:
             return size.width >= need[0] and size.height >= need[1]
 
+        terminal = (size.width, size.height)
+        if not self.comparing:
+            return canvas_size(terminal) if fits(needed_size(self.session.world_size)) else None
+        side, stacked = compare_sizes(self.session.world_size)
+        self.query_one("#worlds").set_class(not fits(side), "-stacked")
+        if fits(side) or fits(stacked):
+            return compare_canvas_size(terminal, stacked=not fits(side))
+        return None
+
+    def _too_small_text(self, size: Size) -> str:
         world_size = self.session.world_size
         if self.comparing:
             side, stacked = compare_sizes(world_size)
-            small = not (fits(side) or fits(stacked))
-            self.query_one("#worlds").set_class(not fits(side), "-stacked")
             needs = (f"compare mode needs a terminal of at least {side[0]}×{side[1]} (A and B side by side) "
                      f"or {stacked[0]}×{stacked[1]} (one above the other)")
             way_out = "Make it larger, or press c to leave compare mode (q quits)."
         else:
             need = needed_size(world_size)
-            small = not fits(need)
             needs = f"verlet-tui needs a terminal of at least {need[0]}×{need[1]}"
             way_out = "Make it larger to carry on (q quits)."
+        return f"{needs}; this one is {size.width}×{size.height}.\n{way_out}"
+
+    def _check_size(self, size: Size) -> tuple[int, int] | None:
+        """Show the too-small message or the app; the canvas when the app fits."""
+        canvas = self._layout(size)
+        small = canvas is None
+        was_small = self.screen.has_class("-too-small")
+        if small and not was_small:
+            # Hiding the panel and canvas takes the focus away: keep it for later.
+            self._focus_before_small = self.focused
         self.screen.set_class(small, "-too-small")
+        if small != was_small:
+            # Once more after this resize is laid out: a frame painted meanwhile
+            # could leave the screen laid out for the old size.
+            self.call_after_refresh(self.screen.refresh, layout=True)
+        if was_small and not small:
+            before = self._focus_before_small
+            (before if before is not None and before.is_attached else self.canvas).focus()
         if small:
-            self.query_one("#too-small", Static).update(
-                f"{needs}; this one is {size.width}×{size.height}.\n{way_out}")
+            self.query_one("#too-small", Static).update(self._too_small_text(size))
+        return canvas
 
     # -- the loop ---------------------------------------------------------------
 
@@ -296,6 +381,9 @@ class VerletApp(App):
                 self._latest_metrics = frame.metrics
             self._profile_frame(frame, last=frame is frames[-1])
         self._latest = frames[-1]
+        # Entering or leaving compare mode lays the canvases out again and
+        # draws the frame again for the new layout.
+        relaid = self.comparing != (len(self._latest.rows) > 1)
         self.comparing = len(self._latest.rows) > 1
         if self.replaying and not self.loop.pending:
             self.replaying = False
@@ -306,8 +394,9 @@ class VerletApp(App):
             # only just reached. (A replay's inputs wait for their frames,
             # and the user is not moving sliders: their first input ends it.)
             self._sync_panel()
-        for canvas, rows in zip(self.canvases, self._latest.rows):
-            canvas.show(rows)
+        if not relaid:
+            for canvas, rows, view in zip(self.canvases, self._latest.rows, self._latest.views):
+                canvas.show(rows, view)
         if self.realtime and self.paused:
             self._update_readout()  # its timer stands still while paused
         elif not self.realtime and (any(frame.stepped for frame in frames) or _applied(frames, NEW_START)):
@@ -319,7 +408,7 @@ class VerletApp(App):
         """What the UI says or resets after the worker applied an input."""
         if isinstance(item, SwitchScene):
             self._clear_histories()
-            self.notify(SCENES[item.name].description, title=f"Scene: {item.name}", timeout=3)
+            self._notify_scene(item.name)
         elif isinstance(item, (Restart, Swap, CompareOff)):
             self._clear_histories()
         elif isinstance(item, ResetAll) and not self.replaying:
@@ -342,6 +431,15 @@ class VerletApp(App):
             phases["paint"] = (painted - self._painted) * 1000.0
             self._painted = painted
         self.query_one(Profile).add(phases)
+
+    def _notify_scene(self, name: str) -> None:
+        """One scene toast at a time: pressing 1-6 quickly must not stack a
+        toast a press over the panel (and slow every frame's paint)."""
+        if self._scene_toast is not None:
+            # Textual has no public way to take one toast back.
+            self._unnotify(self._scene_toast)
+        self._scene_toast = Notification(SCENES[name].description, f"Scene: {name}", "information", 3)
+        self.post_message(Notify(self._scene_toast))
 
     def _update_readout(self) -> None:
         if not self.is_running:  # a last tick of its timer while shutting down
@@ -433,7 +531,7 @@ class VerletApp(App):
         self.screen.set_class(self.comparing, "-compare")
         for index, box in enumerate(self.query(".world")):
             box.set_class(self.comparing and index == self.editing, "-editing")
-        self._check_size(self.size)
+        self._relayout(self.size)
 
     def action_toggle_compare(self) -> None:
         """Into compare mode (B a copy of A, both restarted: in lockstep), or
@@ -534,8 +632,7 @@ class VerletApp(App):
 
     def watch_style_name(self, style: str) -> None:
         self.loop.style = style
-        for canvas, rows in zip(self.canvases, self.loop.render()):
-            canvas.show(rows)
+        self._redraw()
         self._update_readout()
 
     def action_toggle_profile(self) -> None:
@@ -543,8 +640,41 @@ class VerletApp(App):
         self.screen.toggle_class("-profile")
         self._update_readout()
 
+    def action_toggle_zoom(self) -> None:
+        self.zoom_fit = not self.zoom_fit
+
+    def watch_zoom_fit(self, fit: bool) -> None:
+        self.loop.fit = fit
+        self._redraw()
+
+    def _redraw(self) -> None:
+        """The picture again now, for a new style, zoom or canvas size (the
+        worker's next frame would show it too, but not while paused)."""
+        rows, views = self.loop.render()
+        for canvas, picture, view in zip(self.canvases, rows, views):
+            canvas.show(picture, view)
+
     def action_focus_canvas(self) -> None:
         self.canvas.focus()
+
+    def action_help(self) -> None:
+        if not isinstance(self.screen, HelpScreen):
+            self.push_screen(HelpScreen(help_owners()))
+
+    # Textual's own "Keys" panel squashes the sliders and esc does not close it.
+    action_show_help_panel = action_help
+
+    def get_system_commands(self, screen: Screen) -> Iterable[SystemCommand]:
+        """Textual's, but "Keys" is the help screen and "Screenshot" is ours
+        (Textual's saves to a Downloads folder that may not exist)."""
+        for command in super().get_system_commands(screen):
+            if command.title == "Keys":
+                yield SystemCommand("Keys", "Every key and mouse action (?)", self.action_help)
+            elif command.title == "Screenshot":
+                yield SystemCommand("Screenshot", f"Save an SVG screenshot in {self.screenshot_dir} (s)",
+                                    self.action_screenshot)
+            else:
+                yield command
 
     def action_reset_all(self) -> None:
         self.submit(self._from_panel(ResetAll()))

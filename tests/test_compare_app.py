@@ -13,7 +13,7 @@ from textual.widgets import Label, Static
 from app.commands import VerletCommands
 from app.compare import divergence
 from app.launch import Launch
-from app.tui import VerletApp, compare_sizes
+from app.tui import VerletApp, canvas_size, compare_canvas_size, compare_sizes
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
 from physics import SCENES
@@ -22,7 +22,7 @@ WIDE = (130, 30)
 
 
 def make_app(scene: str = "cloth", overrides: dict | None = None, compare: dict | None = None) -> VerletApp:
-    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20), compare), realtime=False)
+    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20), compare=compare), realtime=False)
 
 
 def positions(app: VerletApp) -> list[list[tuple[float, float]]]:
@@ -208,17 +208,40 @@ async def test_launch_in_compare_mode_b_is_a_plus_the_changes():
 
 async def test_side_by_side_when_wide_one_above_the_other_when_tall():
     side, stacked = compare_sizes((40, 20))
-    assert side == (124, 27) and stacked == (82, 52)
+    assert side == (124, 27) and stacked == (80, 50)
     app = make_app("square", compare={})
     async with app.run_test(size=side) as pilot:
         a, b = app.canvases
         assert not app.screen.has_class("-too-small")
         assert b.region.x >= a.region.right and b.region.y == a.region.y
+        assert a.size == b.size == (40, 20)  # at the smallest, each canvas is the world's size
         await pilot.resize_terminal(*stacked)
         await pilot.pause()
         assert app.query_one("#worlds").has_class("-stacked")
         assert not app.screen.has_class("-too-small")
         assert b.region.y >= a.region.bottom and b.region.x == a.region.x
+        assert a.size == b.size == (40, 20)
+
+
+@pytest.mark.parametrize(("terminal", "canvas"), [((130, 30), (43, 23)), ((100, 50), (60, 20)),
+                                                  ((100, 51), (60, 20)), ((160, 60), (58, 53))])
+async def test_each_world_gets_its_own_canvas_and_its_picture_fits_it(terminal, canvas):
+    app = make_app("cloth", compare={})
+    async with app.run_test(size=terminal) as pilot:
+        await pilot.pause()
+        a, b = app.canvases
+        # Both pictures are drawn for the smaller canvas when the space does not halve evenly.
+        assert min(a.size.width, b.size.width) == canvas[0] and min(a.size.height, b.size.height) == canvas[1]
+        assert abs(a.size.width - b.size.width) + abs(a.size.height - b.size.height) <= 1
+        assert compare_canvas_size(terminal, stacked=app.query_one("#worlds").has_class("-stacked")) == canvas
+        app.advance()
+        await pilot.pause()
+        scale = min(canvas[0] / 40, canvas[1] / 20)
+        assert [canvas.view.scale for canvas in app.canvases] == [scale, scale]
+        assert [len(canvas._rows) for canvas in app.canvases] == [canvas[1]] * 2
+        await pilot.press("c")  # back to one world: it takes the whole canvas again
+        await pilot.pause()
+        assert a.size == canvas_size(terminal)
 
 
 async def test_too_small_for_compare_mode_names_both_sizes_and_c_leaves():
@@ -228,7 +251,7 @@ async def test_too_small_for_compare_mode_names_both_sizes_and_c_leaves():
         assert app.screen.has_class("-too-small")
         message = text_of(app, "#too-small")
         assert "124×27 (A and B side by side)" in message
-        assert "82×52 (one above the other)" in message
+        assert "80×50 (one above the other)" in message
         assert "this one is 100×30" in message
         await pilot.press("c")
         assert not app.screen.has_class("-too-small")
@@ -258,7 +281,7 @@ def test_snapshot_side_by_side(snap_compare):
 
 def test_snapshot_one_above_the_other(snap_compare):
     app = make_app("square", compare={"gravity": 50.0, "bounce": 0.5})
-    assert snap_compare(app, terminal_size=(84, 52), run_before=advancing(12))
+    assert snap_compare(app, terminal_size=(100, 50), run_before=advancing(12))
 
 
 def test_snapshot_too_small_for_compare_mode(snap_compare):

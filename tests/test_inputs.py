@@ -64,10 +64,9 @@ def test_every_kind_reads_back_as_written():
 def test_the_documented_example_reads():
     from app import inputs
 
-    example = inputs.__doc__.split("one input a line")[1].split("Frames count from 1")[0]
-    lines = [line.strip() for line in example.splitlines() if line.startswith("    ")]
-    # The documentation's comments after two spaces are not part of the format.
-    stamped = read("\n".join(line.split("  ")[0] for line in lines))
+    example = inputs.__doc__.split("valid file as it stands:")[1].split("Frames count from 1")[0]
+    stamped = read(example)  # as it stands: its comments are the format's own
+    assert len(stamped) == 22
     assert {type(s.input) for s in stamped} == {type(s.input) for s in EVERY_KIND + COMPARE_KINDS}
 
 

@@ -12,7 +12,7 @@ from textual.message import Message
 from textual.strip import Strip
 from textual.widget import Widget
 
-from ..render import Row, row_segments
+from ..render import Row, View, row_segments
 
 
 class Canvas(Widget, can_focus=True):
@@ -22,15 +22,24 @@ class Canvas(Widget, can_focus=True):
     row's Strip is built once, when first painted: a settled or paused picture
     costs nothing, and a swinging cloth only the rows it crosses.
 
-    Mouse positions are posted in world units (a cell is one unit; its centre
-    is at +0.5), so the app never needs to know how the view is laid out.
+    Mouse positions are posted in world units, mapped back through the view
+    the frame was drawn for, so the app never needs to know how the picture
+    is laid out.
     """
 
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("left", "app.kick(-1)", "kick", group=Binding.Group("kick", compact=True)),
-        Binding("right", "app.kick(1)", "kick", group=Binding.Group("kick", compact=True)),
-        Binding("up", "app.kick_up", "kick up", show=False),
+        Binding("left", "app.kick(-1)", "kick", group=Binding.Group("kick", compact=True),
+                tooltip="kick every free point left / right (the original's kick)"),
+        Binding("right", "app.kick(1)", "kick", group=Binding.Group("kick", compact=True),
+                tooltip="kick every free point left / right (the original's kick)"),
+        Binding("up", "app.kick_up", "kick up", show=False, tooltip="kick every free point up"),
     ]
+
+    HELP_TITLE = "On the canvas"
+    MOUSE_ACTIONS: ClassVar[tuple[tuple[str, str], ...]] = (
+        ("drag", "pull the nearest point; let go to throw it"),
+        ("right click", "pin or unpin the nearest point"),
+    )
 
     class Pressed(Message):
         """A mouse button went down at world position (x, y) of `canvas`."""
@@ -52,20 +61,16 @@ class Canvas(Widget, can_focus=True):
     def __init__(self, world_size: tuple[int, int], *, id: str | None = None) -> None:
         super().__init__(id=id)
         self.world_size = world_size
+        self.view = View(*world_size)
         self._rows: list[Row] = []
         self._strips: list[Strip | None] = []
         self.frames_painted = 0  # frames shown, changed or not: the fps
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._dragging = False
 
-    def get_content_width(self, container: Size, viewport: Size) -> int:
-        return self.world_size[0]
-
-    def get_content_height(self, container: Size, viewport: Size, width: int) -> int:
-        return self.world_size[1]
-
-    def show(self, rows: list[Row]) -> None:
-        """Display a new frame; Strips are built lazily on the next paint.
+    def show(self, rows: list[Row], view: View | None = None) -> None:
+        """Display a new frame, drawn for `view` (which maps the mouse back to
+        the world); Strips are built lazily on the next paint.
 
         Only rows unlike the ones on screen are repainted, so a scene at rest
         writes nothing, which matters most in a browser tab, where every
@@ -73,11 +78,14 @@ class Canvas(Widget, can_focus=True):
         the screen shows it."""
         old, self._rows = self._rows, rows
         self.frames_painted += 1
+        if view is not None and view != self.view:
+            self.view = view
+            old = []        # a new layout: every row again
         if len(old) != len(rows):
             self._strips = [None] * len(rows)
             self.refresh()
             return
-        width, strips = self.world_size[0], self._strips
+        width, strips = self.view.cols, self._strips
         for y, (before, now) in enumerate(zip(old, rows)):
             if before != now:
                 strips[y] = None
@@ -94,7 +102,7 @@ class Canvas(Widget, can_focus=True):
         strip = self._strips[y]
         if strip is None:
             started = perf_counter()
-            strip = Strip(row_segments(self._rows[y]), self.world_size[0]).apply_style(self.rich_style)
+            strip = Strip(row_segments(self._rows[y]), self.view.cols).apply_style(self.rich_style)
             self._strips[y] = strip
             self.paint_seconds += perf_counter() - started
         return strip
@@ -103,7 +111,7 @@ class Canvas(Widget, can_focus=True):
 
     def _world_position(self, event: events.MouseEvent) -> tuple[float, float]:
         offset = event.get_content_offset_capture(self)
-        return offset.x + 0.5, offset.y + 0.5
+        return self.view.world_position(offset.x, offset.y)
 
     def on_mouse_down(self, event: events.MouseDown) -> None:
         self.focus()
