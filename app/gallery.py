@@ -29,6 +29,10 @@ SHOTS = (
     ("bridge-strain", "bridge", "strain", 120, "", 0),
     ("wheel-braille", "wheel", "braille", 28, "", 0),
     ("ragdoll-braille", "ragdoll", "braille", 40, "10:right", 0),
+    ("stack-braille", "stack", "braille", 90, "", 0),
+    ("drape-braille", "drape", "braille", 90, "", 0),
+    ("ramp-classic", "ramp", "classic", 60, "", 0),
+    ("pile-strain", "pile", "strain", 120, "", 0),
     # The panel mid-tuning: wall bounce focused and turned down, then gravity focused.
     ("panel-tuning", "square", "braille", 30, "2:tab,2:tab,2:tab,3:home,4:right,4:right,5:tab", 0),
 )

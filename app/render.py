@@ -34,8 +34,10 @@ from functools import lru_cache
 from rich.segment import Segment
 from rich.style import Style
 
+from physics.constraints import ROPE, STRUT
+
 __all__ = [
-    "STYLES", "Run", "Row", "View", "BOX_COLOUR", "ARROW",
+    "STYLES", "Run", "Row", "View", "BOX_COLOUR", "ARROW", "OBSTACLE_COLOUR", "OBSTACLE_CHAR",
     "CLASSIC_DOT_COLOUR", "CLASSIC_POINT_COLOUR", "STICK_COLOUR", "POINT_COLOUR",
     "PINNED_COLOUR", "HELD_COLOUR", "STRAIN_LEVELS", "STRAIN_PALETTE", "RELAXED_STRAIN_SCALE",
     "classic_frame", "classic_rows", "braille_rows", "strain_rows", "render_rows",
@@ -53,6 +55,10 @@ POINT_COLOUR = "#f4f4f4"      # free points
 PINNED_COLOUR = "#c792ff"     # lavender: outside the strain palette
 HELD_COLOUR = "#ff5fd7"       # hot pink: the point under the mouse
 BOX_COLOUR = "#3a4252"        # the floor and walls: faint against the canvas
+OBSTACLE_COLOUR = "#d9a55b"   # circles and segments: sand, apart from bodies
+OBSTACLE_CHAR = "#"           # obstacles in the classic style
+CIRCLE_SIDES = 48             # a circle is drawn as this many segments
+DASH = 2                      # a strut is dashed: so many samples on, so many off
 ARROW = "↑"                   # on the top row, under a point above the view
 
 # Strain 0.10 (10 % stretch or squash) is full red when sticks never tear.
@@ -168,7 +174,12 @@ def _classic_grid(world) -> list[str]:
     grid = [" "] * (W * H)
     xs, ys = world.xs, world.ys
     sqrt, isfinite, floor, ceil = math.sqrt, math.isfinite, math.floor, math.ceil
-    for a, b in zip(world.stick_a, world.stick_b):
+    for x1, y1, x2, y2, _dashed in _obstacle_lines(world):
+        _classic_line(grid, W, H, x1, y1, x2, y2, OBSTACLE_CHAR, False)
+    kinds = world.stick_kind if any(world.stick_kind) else None
+    for k, (a, b) in enumerate(zip(world.stick_a, world.stick_b)):
+        if kinds is not None and kinds[k]:
+            continue        # ropes and struts: drawn below
         x1 = xs[a]
         y1 = ys[a]
         dx = xs[b] - x1
@@ -195,6 +206,8 @@ def _classic_grid(world) -> list[str]:
             y = round(y1 + dy * t)
             if 0 <= x < W and 0 <= y < H:
                 grid[y * W + x] = "."
+    for x1, y1, x2, y2, dashed in _one_sided_lines(world):
+        _classic_line(grid, W, H, x1, y1, x2, y2, ".", dashed)
     wmax, hmax = W - 1, H - 1
     for x, y in zip(xs, ys):
         if x != x or y != y:    # NaN: nowhere to draw it
@@ -203,6 +216,50 @@ def _classic_grid(world) -> list[str]:
         cy = int(min(max(y, 0), hmax))
         grid[cy * W + cx] = "X"
     return grid
+
+
+def _classic_line(grid: list[str], W: int, H: int, x1: float, y1: float, x2: float, y2: float,
+                  char: str, dashed: bool) -> None:
+    """`char` along a line, sampled as the original samples a stick (end
+    points included); every other pair of samples when dashed."""
+    dx, dy = x2 - x1, y2 - y1
+    d = math.hypot(dx, dy)
+    if not math.isfinite(d):
+        return
+    segments = max(1, int(d))
+    for i in range(segments + 1):
+        if dashed and (i // DASH) % 2:
+            continue
+        x = round(x1 + dx * i / segments)
+        y = round(y1 + dy * i / segments)
+        if 0 <= x < W and 0 <= y < H:
+            grid[y * W + x] = char
+
+
+def _obstacle_lines(world) -> list[tuple[float, float, float, float, bool]]:
+    """The world's circles (as polygons) and segments, as lines in world units."""
+    lines = [(x1, y1, x2, y2, False) for x1, y1, x2, y2 in world.segments]
+    for cx, cy, r in world.circles:
+        ring = [(cx + r * math.cos(2 * math.pi * k / CIRCLE_SIDES), cy + r * math.sin(2 * math.pi * k / CIRCLE_SIDES))
+                for k in range(CIRCLE_SIDES + 1)]
+        lines += [(x1, y1, x2, y2, False) for (x1, y1), (x2, y2) in zip(ring, ring[1:])]
+    return lines
+
+
+def _one_sided_lines(world) -> list[tuple[float, float, float, float, bool]]:
+    """Ropes and struts as lines: a strut dashed; a slack rope sagging, down
+    from its middle by as much as its spare length allows."""
+    lines = []
+    xs, ys = world.xs, world.ys
+    for a, b, rest, kind in zip(world.stick_a, world.stick_b, world.rest, world.stick_kind):
+        if kind == STRUT:
+            lines.append((xs[a], ys[a], xs[b], ys[b], True))
+        elif kind == ROPE:
+            d = math.hypot(xs[b] - xs[a], ys[b] - ys[a])
+            sag = math.sqrt(rest * rest - d * d) / 2 if d < rest else 0.0
+            mx, my = (xs[a] + xs[b]) / 2, min((ys[a] + ys[b]) / 2 + sag, max(world.floor, ys[a], ys[b]))
+            lines += [(xs[a], ys[a], mx, my, False), (mx, my, xs[b], ys[b], False)]
+    return lines
 
 
 def classic_frame(world) -> list[str]:
@@ -222,7 +279,8 @@ def classic_rows(world, view: View | None = None) -> list[Row]:
     pink); on a larger canvas, the same picture at 1:1, centred."""
     W, H = world.width, world.height
     grid = _classic_grid(world)
-    colours = [CLASSIC_DOT_COLOUR if ch == "." else None for ch in grid]
+    colours = [CLASSIC_DOT_COLOUR if ch == "." else OBSTACLE_COLOUR if ch == OBSTACLE_CHAR else None
+               for ch in grid]
     point_colours = (CLASSIC_POINT_COLOUR, PINNED_COLOUR, HELD_COLOUR)
     for kind, x, y in _point_cells(world):
         colours[int(min(max(y, 0), H - 1)) * W + int(min(max(x, 0), W - 1))] = point_colours[kind]
@@ -322,7 +380,10 @@ def _braille_grid(world, strain: bool, view: View) -> tuple[list[str], list[str 
         to_level = (STRAIN_LEVELS - 1) / strain_scale(world)
         top = STRAIN_LEVELS - 1
     lv = 0
+    kinds = world.stick_kind if any(world.stick_kind) else None
     for k, (a, b) in enumerate(zip(world.stick_a, world.stick_b)):
+        if kinds is not None and kinds[k]:
+            continue        # ropes and struts: drawn below
         x0 = xs[a] * kx + ox
         y0 = ys[a] * ky + oy
         x1 = xs[b] * kx + ox
@@ -383,6 +444,10 @@ def _braille_grid(world, strain: bool, view: View) -> tuple[list[str], list[str 
         colours = [STICK_COLOUR if v else None for v in bits]
     if view.box:
         _draw_box(world, view, bits, colours)
+    for lines, colour in ((_obstacle_lines(world), OBSTACLE_COLOUR), (_one_sided_lines(world), STICK_COLOUR)):
+        for x1, y1, x2, y2, dashed in lines:
+            _dot_line(bits, colours, colour, G, x1 * kx + ox, y1 * ky + oy, x2 * kx + ox, y2 * ky + oy,
+                      dashed, (x_lo, x_hi, y_lo, y_hi))
     dmax_x, dmax_y = x_hi - 1, y_hi - 1
     # A blob wider than the gaps between points would smother the sticks
     # (rope, cloth): there a free point is its own dot in a brighter cell.
@@ -412,6 +477,30 @@ def _braille_grid(world, strain: bool, view: View) -> tuple[list[str], list[str 
     if above:
         _draw_arrows(above, (y_lo >> 2) * G, G, chars, colours)
     return chars, colours
+
+
+def _dot_line(bits: list[int], colours: list[str | None], colour: str, G: int,
+              x0: float, y0: float, x1: float, y1: float, dashed: bool,
+              limits: tuple[int, int, int, int]) -> None:
+    """A line between two dot positions, one dot a step, within the picture's
+    dots; cells no stick has tinted take `colour`. Few lines take this path
+    (obstacles, ropes, struts), so it is plain rather than fast."""
+    x_lo, x_hi, y_lo, y_hi = limits
+    if not all(math.isfinite(v) for v in (x0, y0, x1, y1)):
+        return
+    steps = max(1, math.ceil(max(abs(x1 - x0), abs(y1 - y0))))
+    if steps > 4 * (x_hi - x_lo + y_hi - y_lo):
+        return      # flung far off the picture
+    for i in range(steps + 1):
+        if dashed and (i // DASH) % 2:
+            continue
+        ix = int(x0 + (x1 - x0) * i / steps)
+        iy = int(y0 + (y1 - y0) * i / steps)
+        if x_lo <= ix < x_hi and y_lo <= iy < y_hi:
+            c = (iy >> 2) * G + (ix >> 1)
+            bits[c] |= _DOT_BIT[((iy & 3) << 1) | (ix & 1)]
+            if colours[c] is None:
+                colours[c] = colour
 
 
 def _draw_box(world, view: View, bits: list[int], colours: list[str | None]) -> None:

@@ -115,8 +115,9 @@ class VerletApp(App):
         Binding("question_mark", "help", "help", tooltip="this list of every key and mouse action"),
         Binding("q", "quit", "quit", tooltip="quit"),
         Binding("ctrl+c", "quit", "quit", show=False, priority=True, tooltip="quit"),
-        *(Binding(str(n), f"scene({n})", f"scene {name}", show=False, tooltip=f"scene: {name}")
-          for n, name in enumerate(SCENES, start=1)),
+        # Digits 1-9, then 0 for the tenth scene.
+        *(Binding(str(n % 10), f"scene({n})", f"scene {name}", show=False, tooltip=f"scene: {name}")
+          for n, name in enumerate(SCENES, start=1) if n <= 10),
     ]
 
     class FrameReady(Message):

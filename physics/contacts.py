@@ -118,13 +118,12 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
     floor = math.floor
     grid: dict[int, list[int]] = {}
     boxes = []
-    # Boxes around each motion this substep, widened by the motion itself:
-    # the relaxation can move a point about as far again (a fast body the
-    # swept test stops can turn about the point that hit).
+    # Boxes around each motion this substep, widened by a radius more than
+    # contact needs: the relaxation moves points a little further.
+    margin = 2.0 * radius
     for k, (a, b) in enumerate(zip(stick_a, stick_b)):
         xa, xb, oxa, oxb = xs[a], xs[b], oxs[a], oxs[b]
         ya, yb, oya, oyb = ys[a], ys[b], oys[a], oys[b]
-        margin = radius + max(abs(xa - oxa), abs(xb - oxb), abs(ya - oya), abs(yb - oyb))
         x0 = min(xa, xb, oxa, oxb) - margin
         x1 = max(xa, xb, oxa, oxb) + margin
         y0 = min(ya, yb, oya, oyb) - margin
@@ -143,9 +142,6 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
     get = grid.get
     for p in range(len(xs)):
         x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
-        dx = x - ox if x > ox else ox - x
-        dy = y - oy if y > oy else oy - y
-        margin = radius + (dx if dx > dy else dy)
         px0 = (x if x < ox else ox) - margin
         px1 = (ox if x < ox else x) + margin
         py0 = (y if y < oy else oy) - margin

@@ -37,10 +37,22 @@ class Scene:
 
 def layout_square(world: World) -> None:
     """The original: four corners, the shell, then the two diagonal braces."""
-    for x, y in ((10, 5), (20, 5), (20, 15), (10, 15)):
-        world.add_point(x, y)
+    add_box(world, ((10, 5), (20, 5), (20, 15), (10, 15)))
+
+
+def add_box(world: World, corners) -> list[int]:
+    """Four corners in order round the box, its shell and its two braces."""
+    points = [world.add_point(x, y) for x, y in corners]
     for a, b in ((0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)):
-        world.add_stick(a, b)
+        world.add_stick(points[a], points[b])
+    return points
+
+
+def add_square(world: World, x: float, y: float, side: float, angle: float = 0.0) -> list[int]:
+    """A braced square with its first corner at (x, y), turned by `angle`."""
+    c, s = math.cos(angle), math.sin(angle)
+    return add_box(world, [(x + dx * c - dy * s, y + dx * s + dy * c)
+                           for dx, dy in ((0, 0), (side, 0), (side, side), (0, side))])
 
 
 def layout_rope(world: World) -> None:
@@ -57,11 +69,12 @@ def layout_rope(world: World) -> None:
 
 def add_cloth(world: World, cols: int, rows: int, spacing: float, left: float, top: float,
               pin_every: int = 2) -> None:
-    """A cols×rows grid of points and sticks, every `pin_every`-th top point pinned."""
+    """A cols×rows grid of points and sticks, every `pin_every`-th top point
+    pinned (and the last); none when `pin_every` is 0."""
     first = world.point_count
     for r in range(rows):
         for c in range(cols):
-            pinned = r == 0 and (c % pin_every == 0 or c == cols - 1)
+            pinned = pin_every > 0 and r == 0 and (c % pin_every == 0 or c == cols - 1)
             world.add_point(left + c * spacing, top + r * spacing, pinned=pinned)
     for r in range(rows):
         for c in range(cols):
@@ -122,10 +135,14 @@ def layout_wheel(world: World) -> None:
         world.add_stick(rim[k], rim[(k + 1) % spokes])
         world.add_stick(hub, rim[k])
         world.add_stick(rim[k], rim[(k + 2) % spokes])
+    # The air inside: kicked flat or inside out, the tyre is pushed back round.
+    world.add_area(rim)
 
 
 def layout_ragdoll(world: World) -> None:
-    """A stick figure with free joints: no braces, so it flops."""
+    """A stick figure whose joints bend within limits: struts (they only
+    resist squashing) keep each joint from folding shut, and a rope with a
+    strut keeps the knees within a range."""
     x, y = world.right * 0.5, 2.0
     joints = {
         "head": (x, y), "neck": (x, y + 2), "hip": (x, y + 7),
@@ -141,11 +158,82 @@ def layout_ragdoll(world: World) -> None:
         ("neck", "right_elbow"), ("right_elbow", "right_hand"),
         ("hip", "left_knee"), ("left_knee", "left_foot"),
         ("hip", "right_knee"), ("right_knee", "right_foot"),
-        # Soft limits keep the head on the shoulders and the legs apart.
-        ("head", "left_elbow"), ("head", "right_elbow"), ("left_knee", "right_knee"),
+        # The shoulders: the head stays on them.
+        ("head", "left_elbow"), ("head", "right_elbow"),
     )
     for a, b in bones:
         world.add_stick(index[a], index[b])
+    # Joint limits: the shortest each joint lets its two ends come.
+    limits = (
+        ("left_hand", "neck", 2.5), ("right_hand", "neck", 2.5),       # elbows
+        ("left_elbow", "hip", 3.5), ("right_elbow", "hip", 3.5),       # shoulders
+        ("left_foot", "hip", 4.0), ("right_foot", "hip", 4.0),         # knees
+        ("left_knee", "neck", 6.0), ("right_knee", "neck", 6.0),       # hips
+        ("head", "hip", 6.5),                                          # neck
+        ("left_knee", "right_knee", 1.5),
+    )
+    for a, b, length in limits:
+        world.add_stick(index[a], index[b], "strut", length)
+    world.add_stick(index["left_knee"], index["right_knee"], "rope", 6.0)
+
+
+def layout_stack(world: World) -> None:
+    """Three squares dropped one above the other, a little off line, to settle
+    into a stack that stands."""
+    side = min(5.0, world.floor / 4)
+    x = world.right * 0.4
+    for k in range(3):
+        add_square(world, x + (0.6 if k % 2 else -0.3), world.floor - (k + 1) * (side + 1.5), side)
+
+
+def layout_drape(world: World) -> None:
+    """A cloth, free, falling flat onto a ball."""
+    r = min(4.0, world.floor / 4)
+    cx, cy = world.right / 2, world.floor - r - 1
+    world.add_circle(cx, cy, r)
+    spacing = 1.5
+    cols = max(2, int(min(world.right - 4, 7 * r) / spacing) + 1)
+    add_cloth(world, cols, 4, spacing, cx - (cols - 1) * spacing / 2, 1.0, pin_every=0)
+
+
+def layout_ramp(world: World) -> None:
+    """A square resting on a ramp of slope 0.2: friction decides whether it
+    slides."""
+    x1, y1 = 1.0, world.floor * 0.4
+    x2 = world.right - 1
+    world.add_segment(x1, y1, x2, y1 + RAMP_SLOPE * (x2 - x1))
+    angle = math.atan(RAMP_SLOPE)
+    side = min(4.0, world.floor / 5)
+    reach = side + world.params.radius
+    foot_x = x1 + 7
+    foot_y = y1 + RAMP_SLOPE * (foot_x - x1)
+    add_square(world, foot_x + math.sin(angle) * reach, foot_y - math.cos(angle) * reach, side, angle)
+
+
+RAMP_SLOPE = 0.2
+
+
+def layout_pile(world: World, count: int | None = None) -> None:
+    """Small squares and triangles in loose rows above the floor, falling into
+    a heap: `count` bodies, by default as many as fill the top half."""
+    size = 2.0
+    gap = 3.0
+    cols = max(1, int((world.right - 2) / gap))
+    rows = max(1, int(world.floor * 0.35 / gap)) if count is None else -(-count // cols)
+    count = cols * rows if count is None else count
+    for k in range(count):
+        row, col = divmod(k, cols)
+        x = 1 + col * gap + (gap / 2 if row % 2 else 0.3)
+        y = world.floor - 1.5 - size - (rows - 1 - row) * gap - world.floor * 0.3
+        if k % 3 == 2:
+            a = world.add_point(x, y + size)
+            b = world.add_point(x + size, y + size)
+            c = world.add_point(x + size / 2, y)
+            world.add_stick(a, b)
+            world.add_stick(b, c)
+            world.add_stick(c, a)
+        else:
+            add_square(world, x, y, size)
 
 
 SCENES: dict[str, Scene] = {
@@ -158,9 +246,17 @@ SCENES: dict[str, Scene] = {
               {"classic_bounce": 0, "bounce": 0.5, "tear": 0.9, "iterations": 10}),
         Scene("bridge", "A truss bridge carrying a crate; strain shows the load path", layout_bridge,
               {"classic_bounce": 0, "bounce": 0.5, "iterations": 5, "substeps": 10}),
-        Scene("wheel", "A soft tyre: XPBD compliance makes it squash and bounce", layout_wheel,
+        Scene("wheel", "A soft tyre: XPBD compliance squashes it, its air (an area constraint) springs it back", layout_wheel,
               {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.0005, "iterations": 5, "substeps": 4}),
-        Scene("ragdoll", "A stick figure with free joints", layout_ragdoll,
+        Scene("ragdoll", "A stick figure whose joints bend within limits", layout_ragdoll,
               {"classic_bounce": 0, "bounce": 0.6}),
+        Scene("stack", "Three squares dropped on each other settle into a stack", layout_stack,
+              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.6, "iterations": 10}),
+        Scene("drape", "A cloth falls over a ball and drapes", layout_drape,
+              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.3, "iterations": 10}),
+        Scene("ramp", "A square on a slope of 0.2: friction decides whether it slides", layout_ramp,
+              {"classic_bounce": 0, "bounce": 0.0, "friction": 0.5}),
+        Scene("pile", "Small bodies falling into a heap", layout_pile,
+              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.4, "iterations": 20, "radius": 0.3}),
     )
 }

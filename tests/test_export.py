@@ -33,20 +33,25 @@ needs_node = pytest.mark.skipif(NODE is None, reason="node is not on PATH")
 needs_mono = pytest.mark.skipif(not MONO, reason="mcs and mono are not installed (apt-get install mono-mcs mono-runtime)")
 LANGUAGE_MARKS = {"python": [], "javascript": [needs_node], "csharp": [needs_mono]}
 
+# The scenes the programs can express, and what the wheel needs for it: no
+# air (its area constraint). The rest use ropes, struts, obstacles or
+# colliding bodies, and are refused (test_scenes_with_what_export_lacks_are_refused).
+EXPORTABLE = {"square": {}, "rope": {}, "cloth": {}, "bridge": {}, "wheel": {"pressure": 0.0}}
+
 # (scene, parameters on top of the scene's own, the features the run must reach)
 CASES = {
-    **{f"{name}-defaults": (name, {}, set()) for name in SCENES},
+    **{f"{name}-defaults": (name, overrides, set()) for name, overrides in EXPORTABLE.items()},
     "square-substeps": ("square", {"substeps": 3, "iterations": 12, "damping": 0.93}, set()),
     "square-pops-to-the-cap": ("square", {"bounce": 2.0, "wall_bounce": 2.0, "iterations": 50,
                                           "timestep": 0.5, "gravity": 100.0}, {"cap"}),
     "square-falls-up": ("square", {"gravity": -50.0, "timestep": 0.5, "wall_bounce": 1.5,
                                    "classic_bounce": 0}, {"ceiling", "cap"}),
-    "ragdoll-classic-bounce": ("ragdoll", {"classic_bounce": 1, "bounce": 1.5, "damping": 1.0}, set()),
+    "rope-classic-bounce": ("rope", {"classic_bounce": 1, "bounce": 1.5, "damping": 1.0}, set()),
     # Torn-off pieces collide in World (collisions = 1); the programs have no contacts.
     "cloth-tears": ("cloth", {"tear": 0.05, "gravity": 100.0, "iterations": 2, "collisions": 0}, {"tear"}),
     "rope-xpbd-tears": ("rope", {"compliance": 0.1, "tear": 0.3, "substeps": 2, "gravity": 60.0},
                         {"tear"}),
-    "wheel-soft-substeps": ("wheel", {"compliance": 0.01, "substeps": 7, "damping": 0.97}, set()),
+    "wheel-soft-substeps": ("wheel", {"compliance": 0.01, "substeps": 7, "damping": 0.97, "pressure": 0.0}, set()),
     "bridge-tears-in-substeps": ("bridge", {"substeps": 20, "tear": 0.02, "damping": 1.0, "gravity": 100.0,
                                             "collisions": 0},
                                  {"tear"}),
@@ -124,7 +129,7 @@ def test_every_case_reaches_the_features_it_is_meant_to(case, monkeypatch):
 
 def test_the_cases_cover_every_scene_and_feature():
     cases = CASES.values()
-    assert {scene for scene, _, _ in cases} == set(SCENES)
+    assert {scene for scene, _, _ in cases} == set(EXPORTABLE)
     assert set().union(*(features for _, _, features in cases)) == {"cap", "ceiling", "tear"}
     used = [params_of(scene, overrides) for scene, overrides, _ in cases]
     assert any(p.substeps > 1 and p.compliance > 0 for p in used)
@@ -306,6 +311,17 @@ def test_bad_export_command_exits_2_naming_the_problem(capsys, argv, named):
     assert err.startswith("verlet-tui: error: ") and named in err and "Traceback" not in err
 
 
+@pytest.mark.parametrize("scene, named", [
+    ("wheel", "areas"), ("ragdoll", "stick_kind"), ("stack", "bodies that collide"),
+    ("pile", "bodies that collide"), ("drape", "circles"), ("ramp", "segments"),
+])
+def test_scenes_with_what_export_lacks_are_refused(scene, named):
+    assert set(SCENES) == set(EXPORTABLE) | {"ragdoll", "stack", "drape", "ramp", "pile"}
+    with pytest.raises(ExportError, match=named):
+        # (Friction and radius, which they also tune, would be named first.)
+        export(scene, SCENES[scene].params().replace(friction=0.0, radius=0.5), "python")
+
+
 def test_refused_export_exits_2_naming_the_parameter(capsys, monkeypatch):
     monkeypatch.setattr(exporter, "SUPPORTED_PARAMS", exporter.SUPPORTED_PARAMS - {"compliance"})
     code, out, err = run_cli(capsys, ["export", "--format", "javascript", "--scene", "wheel"])
@@ -366,7 +382,7 @@ def world_frames_kicked(scene: str, params: Params) -> list[list[float]]:
 
 # The kicks tear the cloth; its torn-off pieces would collide (collisions = 1).
 KICK_CASES = {"square": ("square", {}), "cloth": ("cloth", {"collisions": 0}),
-              "wheel-7-substeps": ("wheel", {"substeps": 7, "kick": 7.5})}
+              "wheel-7-substeps": ("wheel", {"substeps": 7, "kick": 7.5, "pressure": 0.0})}
 
 
 def kicked_output(fmt: str, text: str, folder: Path) -> list[str]:

@@ -61,7 +61,7 @@ async def test_escape_leaves_the_chooser_writing_nothing(tmp_path, monkeypatch):
 
 async def test_palette_exports_each_language(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    app = make_app("wheel")
+    app = make_app("rope")
     async with app.run_test(size=SIZE) as pilot:
         provider = VerletCommands(app.screen)
         for fmt, label in (("python", "Python"), ("javascript", "JavaScript"), ("csharp", "C#")):
@@ -71,9 +71,9 @@ async def test_palette_exports_each_language(tmp_path, monkeypatch):
             best.command()
             await pilot.pause()
             suffix = exporter.FORMATS[fmt].SUFFIX
-            files = list(tmp_path.glob(f"verlet-wheel-*.{suffix}"))
+            files = list(tmp_path.glob(f"verlet-rope-*.{suffix}"))
             assert len(files) == 1, fmt
-            assert files[0].read_text() == exporter.export("wheel", app.session.params, fmt)
+            assert files[0].read_text() == exporter.export("rope", app.session.params, fmt)
 
 
 async def test_a_refused_export_notifies_and_writes_nothing(tmp_path, monkeypatch):

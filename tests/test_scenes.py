@@ -34,10 +34,11 @@ def test_every_scene_builds_sanely(name: str, size: tuple[int, int]):
         assert 0.0 <= x <= world.right
         assert 0.0 <= y <= world.floor
     seen = set()
-    for (a, b), rest in zip(world.sticks(), world.rest):
+    for (a, b), rest, kind in zip(world.sticks(), world.rest, world.stick_kind):
         assert 0 <= a < world.point_count and 0 <= b < world.point_count and a != b
-        assert frozenset((a, b)) not in seen, "duplicate stick"
-        seen.add(frozenset((a, b)))
+        # (A rope and a strut may share two points: a joint's range.)
+        assert (frozenset((a, b)), kind) not in seen, "duplicate stick"
+        seen.add((frozenset((a, b)), kind))
         assert rest > 0
     assert max(world.strains()) == pytest.approx(0.0, abs=1e-12)
     assert world.broken == 0

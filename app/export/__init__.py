@@ -11,7 +11,8 @@ away from its neutral default that is not in `SUPPORTED_PARAMS`, or any world
 state the exporter does not know (a feature added to `World` later, such as
 obstacles), names itself in an `ExportError`. The programs have no contacts:
 that is exact for a world of one body, or with `collisions` 0; a scene of
-several bodies with collisions on is refused. (Pieces that tearing splits off
+several bodies with collisions on is refused, as is an area constraint
+(the wheel's air) unless `pressure` is 0. (Pieces that tearing splits off
 later collide in `World` but not in the programs.)
 """
 
@@ -38,8 +39,9 @@ SUPPORTED_PARAMS = frozenset({
     "damping", "bounce", "wall_bounce", "gravity", "iterations", "timestep", "kick",
     "compliance", "substeps", "classic_bounce", "tear",
 })
-# Parameters the programs honour by having no contacts at all (see _check_world).
-CONTACT_FREE_PARAMS = frozenset({"collisions"})
+# Parameters the programs honour by lacking the feature: contacts, areas
+# (see _check_world, which refuses a world that would need it).
+FEATURE_FREE_PARAMS = frozenset({"collisions", "pressure"})
 
 # Every attribute a freshly built World has that the templates express (or that
 # holds nothing before the first step). Anything else a scene fills in is a
@@ -123,7 +125,7 @@ def blueprint(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)
 def unsupported_params(params: Params) -> list[ParamSpec]:
     """Parameters away from their neutral default that no template expresses."""
     return [spec for spec in PARAM_SPECS
-            if spec.name not in SUPPORTED_PARAMS | CONTACT_FREE_PARAMS
+            if spec.name not in SUPPORTED_PARAMS | FEATURE_FREE_PARAMS
             and getattr(params, spec.name) != spec.default]
 
 
@@ -139,6 +141,8 @@ def _check_world(world: World, scene: str) -> None:
     state = dict(vars(world))
     # Two-way sticks are what the templates draw; ropes and struts are not.
     state["stick_kind"] = [kind for kind in world.stick_kind if kind != STICK]
+    if world.params.pressure == 0.0:
+        state.pop("areas")      # held at no area: no constraint at all
     unknown = sorted(name for name, value in state.items()
                      if name not in _KNOWN_WORLD_STATE and value)
     if unknown:

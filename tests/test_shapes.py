@@ -1,0 +1,244 @@
+"""Constraints that keep shapes (ropes, struts, areas) and the scenes that use
+them and the contacts: wheel, ragdoll, stack, drape, ramp, pile."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from physics import SCENES, Params, World
+from physics.constraints import ROPE, STRUT, signed_area
+from physics.scenes import RAMP_SLOPE
+
+NEW_SCENES = ["stack", "drape", "ramp", "pile"]
+
+
+def length(world: World, a: int, b: int) -> float:
+    return math.hypot(world.xs[b] - world.xs[a], world.ys[b] - world.ys[a])
+
+
+# -- ropes, struts, areas -------------------------------------------------------------
+
+
+def test_a_rope_resists_stretching_only_and_a_strut_squashing_only():
+    world = World(40, 20, Params(gravity=0.0, iterations=20))
+    a, b = world.add_point(10, 10), world.add_point(14, 10)
+    c, d = world.add_point(10, 15), world.add_point(14, 15)
+    world.add_stick(a, b, "rope")
+    world.add_stick(c, d, "strut")
+    def place(right_x: float) -> None:
+        """Both pairs at rest, from x = 10 to right_x."""
+        for left, right in ((a, b), (c, d)):
+            world.xs[left] = world.old_xs[left] = 10.0
+            world.xs[right] = world.old_xs[right] = right_x
+
+    place(12.0)     # both squashed to 2
+    world.step()
+    assert length(world, a, b) == pytest.approx(2.0)      # the rope is slack
+    assert length(world, c, d) == pytest.approx(4.0)      # the strut pushed back
+    place(20.0)     # both stretched to 10
+    world.step()
+    assert length(world, a, b) == pytest.approx(4.0)
+    assert length(world, c, d) == pytest.approx(10.0)
+    assert world.stick_kind == [ROPE, STRUT]
+    assert world.strains() == [0.0, 0.0]    # a slack rope, a stretched strut: no strain
+
+
+def test_stick_kind_and_length_are_checked():
+    world = World(40, 20)
+    world.add_point(1, 1)
+    world.add_point(2, 2)
+    with pytest.raises(ValueError, match="kind"):
+        world.add_stick(0, 1, "spring")
+    with pytest.raises(ValueError, match="length"):
+        world.add_stick(0, 1, "rope", 0.0)
+    with pytest.raises(ValueError, match="area"):
+        world.add_area([0, 1])
+
+
+def test_an_area_constraint_holds_a_squashed_loop_at_pressure_times_its_area():
+    for pressure in (1.0, 1.5):
+        world = World(40, 20, Params(gravity=0.0, iterations=10, pressure=pressure))
+        loop = [world.add_point(10 + 4 * math.cos(k * math.pi / 4), 10 + 4 * math.sin(k * math.pi / 4))
+                for k in range(8)]
+        for k in range(8):
+            world.add_stick(loop[k], loop[(k + 1) % 8], "rope")
+        world.add_area(loop)
+        rest = signed_area(world.xs, world.ys, loop)
+        assert world.areas == [(loop, rest)]
+        for i in loop:      # squash it flat
+            world.ys[i] = world.old_ys[i] = 10 + (world.ys[i] - 10) * 0.1
+        for _ in range(20):
+            world.step()
+        assert signed_area(world.xs, world.ys, loop) == pytest.approx(pressure * rest, rel=0.02)
+
+
+def test_pressure_zero_turns_the_area_off():
+    world = SCENES["wheel"](SCENES["wheel"].params().replace(pressure=0.0))
+    assert world.areas
+    assert len(world._extra_solvers()) == 0
+
+
+def kicked_wheel(**changes) -> tuple[World, list[int]]:
+    """The wheel after 200 kicks to the right, one a frame, and 600 frames of rest."""
+    world = SCENES["wheel"](SCENES["wheel"].params().replace(**changes))
+    for _ in range(200):
+        world.kick(1)
+        world.step()
+    for _ in range(600):
+        world.step()
+    return world, world.areas[0][0]
+
+
+@pytest.mark.parametrize("kick", [5.0, 20.0])
+def test_the_wheel_springs_back_after_200_hard_kicks(kick: float):
+    world, rim = kicked_wheel(kick=kick)
+    assert max(world.strains()) < 0.15
+    assert signed_area(world.xs, world.ys, rim) == pytest.approx(world.areas[0][1], rel=0.05)
+
+
+def test_without_its_air_the_kicked_wheel_stays_flat():
+    # What the area constraint is for (the tyre turned into a line).
+    world, rim = kicked_wheel(kick=20.0, pressure=0.0)
+    assert abs(signed_area(world.xs, world.ys, rim)) < 0.2 * world.areas[0][1]
+
+
+def _crosses(p1, p2, q1, q2) -> bool:
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    return (cross(p1, p2, q1) * cross(p1, p2, q2) < 0) and (cross(q1, q2, p1) * cross(q1, q2, p2) < 0)
+
+
+@pytest.mark.parametrize("kicks", [0, 40])
+def test_the_ragdoll_falls_and_lies_like_a_figure(kicks: int):
+    world = SCENES["ragdoll"]()
+    head, neck, hip = 0, 1, 2
+    limbs = [(3, 4), (5, 6), (7, 8), (9, 10)]  # hands-elbows, knees-feet
+    for frame in range(600):
+        if frame < kicks:
+            world.kick(1 if frame % 10 < 5 else -1, vertical=frame % 3 == 0)
+        world.step()
+    p = world.positions()
+    # Every joint within its limits (struts: no shorter, the rope: no longer).
+    for a, b, rest, kind in world._one_sided_sticks():
+        d = length(world, a, b)
+        assert d >= 0.9 * rest if kind == STRUT else d <= 1.1 * rest, (a, b, d, rest)
+    # No forearm or shin through the torso, the head off the hips.
+    for a, b in limbs:
+        assert not _crosses(p[a], p[b], p[neck], p[hip])
+    assert length(world, head, hip) >= 6.0
+
+
+# -- the new scenes -----------------------------------------------------------------------
+
+
+def inside_convex(point, corners) -> bool:
+    signs = set()
+    for (x1, y1), (x2, y2) in zip(corners, corners[1:] + corners[:1]):
+        c = (x2 - x1) * (point[1] - y1) - (y2 - y1) * (point[0] - x1)
+        signs.add(c > 0)
+    return len(signs) == 1
+
+
+def shells(world: World) -> dict[int, list[int]]:
+    """The points of each body, in order round it (its boxes and triangles)."""
+    bodies: dict[int, list[int]] = {}
+    for i, body in enumerate(world.bodies()):
+        bodies.setdefault(body, []).append(i)
+    return bodies
+
+
+@pytest.mark.parametrize("name", NEW_SCENES)
+def test_no_point_ends_inside_a_circle_or_another_body(name: str):
+    world = SCENES[name]()
+    for _ in range(300):
+        world.step()
+    r = world.params.radius
+    for x, y in world.positions():
+        for cx, cy, cr in world.circles:
+            assert math.dist((x, y), (cx, cy)) >= cr + r - 0.05
+    bodies = shells(world)
+    for i, (x, y) in enumerate(world.positions()):
+        for body, points in bodies.items():
+            if body != world.bodies()[i] and len(points) >= 3:
+                assert not inside_convex((x, y), [world.positions()[k] for k in points]), (name, i, body)
+    assert world.is_finite()
+    assert max(world.strains()) < 0.2
+
+
+def test_the_stack_stands():
+    world = SCENES["stack"]()
+    boxes = list(shells(world).values())
+    for _ in range(600):
+        world.step()
+    tops = sorted(boxes, key=lambda box: min(world.ys[i] for i in box), reverse=True)
+    for lower, upper in zip(tops, tops[1:]):
+        assert max(world.ys[i] for i in upper) < min(world.ys[i] for i in lower)
+    assert max(world.ys[i] for i in tops[0]) == world.floor
+
+
+@pytest.mark.parametrize("friction, moves", [(1.0, False), (0.5, False), (0.0, True)])
+def test_the_ramp_holds_its_square_with_friction_and_lets_it_slide_without(friction: float, moves: bool):
+    world = SCENES["ramp"](SCENES["ramp"].params().replace(friction=friction))
+    x0 = sum(world.xs) / 4
+    for _ in range(150):
+        world.step()
+    travelled = sum(world.xs) / 4 - x0
+    assert (travelled > 10) if moves else abs(travelled) < 0.2
+    assert RAMP_SLOPE == 0.2
+
+
+def test_the_drape_hangs_over_its_ball():
+    world = SCENES["drape"]()
+    (cx, cy, r), = world.circles
+    for _ in range(300):
+        world.step()
+    over = [i for i, (x, y) in enumerate(world.positions()) if abs(x - cx) < r / 2]
+    assert over and all(world.ys[i] < cy for i in over)      # resting on top
+    assert max(world.ys) > cy                                  # its sides hang down
+
+
+def test_the_pile_comes_to_rest_in_a_heap():
+    world = SCENES["pile"]()
+    assert world.body_count > 10
+    for _ in range(300):
+        world.step()
+    assert max(abs(x - ox) + abs(y - oy) for x, y, ox, oy
+               in zip(world.xs, world.ys, world.old_xs, world.old_ys)) < 0.1
+    assert min(world.ys) < world.floor - 3       # heaped, not all on the floor
+
+
+# -- drawing them ---------------------------------------------------------------------------
+
+
+def test_every_style_draws_obstacles_in_their_own_colour():
+    from app.render import OBSTACLE_COLOUR, classic_frame, render_rows
+    world = World(40, 20)
+    world.add_segment(2, 15, 30, 15)
+    world.add_circle(30, 6, 3)
+    rows = classic_frame(world)
+    assert rows[15][2:31] == "#" * 29
+    assert rows[3][30] == "#" and rows[9][30] == "#" and rows[6][30] == " "   # a ring, hollow
+    for style in ("braille", "classic", "strain"):
+        colours = {colour for row in render_rows(world, style) for _, colour in row}
+        assert OBSTACLE_COLOUR in colours, style
+
+
+def test_a_strut_is_dashed_and_a_slack_rope_sags():
+    from app.render import classic_frame
+    world = World(40, 20, Params(gravity=0.0))
+    a, b = world.add_point(2, 5), world.add_point(30, 5)
+    world.add_stick(a, b, "strut")
+    c, d = world.add_point(2, 10), world.add_point(30, 10)
+    world.add_stick(c, d, "rope", 40.0)
+    rows = classic_frame(world)
+    dots = [x for x, ch in enumerate(rows[5]) if ch == "."]
+    assert 8 <= len(dots) <= 20 and any(x + 1 not in dots for x in dots[:-1])     # gaps
+    assert rows[10].count(".") < 5                                   # not straight across...
+    assert any("." in row for row in rows[11:19])                    # ...it hangs below
+    taut = World(40, 20, Params(gravity=0.0))
+    taut.add_point(2, 10)
+    taut.add_point(30, 10)
+    taut.add_stick(0, 1, "rope")
+    assert classic_frame(taut)[10].count(".") >= 27                  # taut: straight
