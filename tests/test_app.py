@@ -175,7 +175,7 @@ async def test_r_keeps_the_users_parameters():
         assert app.session.world.params.gravity == 3.0
 
 
-@pytest.mark.parametrize(("key", "scene"), [(str(n), name) for n, name in enumerate(SCENES, start=1)])
+@pytest.mark.parametrize(("key", "scene"), [(str(n % 10), name) for n, name in enumerate(SCENES, start=1)])
 async def test_number_keys_switch_scene(key, scene):
     app = make_app("square" if scene != "square" else "rope")
     async with app.run_test(size=SIZE) as pilot:
