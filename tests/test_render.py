@@ -132,7 +132,12 @@ def test_a_stick_crossing_the_view_from_far_away():
     assert frame[9] == " " * 39 + "X"           # (300, 9.8) clamps to column 39, row 9
 
 
-@pytest.mark.parametrize("name", sorted(SCENES))
+# The original's picture has only sticks and points: not obstacles (drawn #)
+# nor ropes and struts (sagging, dashed), which tests/test_shapes.py checks.
+ORIGINAL_KINDS = sorted(name for name in SCENES if name not in ("drape", "ramp", "ragdoll"))
+
+
+@pytest.mark.parametrize("name", ORIGINAL_KINDS)
 @pytest.mark.parametrize("size", [(40, 20), (60, 30)])
 def test_classic_frame_matches_the_original_over_many_kicked_frames(name, size):
     width, height = size
