@@ -11,6 +11,7 @@ from app.inputs import Drag, Grab, Kick, Pause, Release, SetParam, Stamped, Step
 from app.loop import PHASES, Loop
 from app.render import render_rows
 from app.session import Session
+from physics import SCENES
 
 
 def velocities(world) -> list[float]:
@@ -179,7 +180,7 @@ def test_an_input_the_session_refuses_is_reported_and_the_rest_applied():
     loop.push(SwitchScene("nope"))
     loop.push(Kick("right"))
     frame = loop.tick()
-    assert frame.errors == ["unknown scene 'nope'; choose from square, rope, cloth, bridge, wheel, ragdoll"]
+    assert frame.errors == [f"unknown scene 'nope'; choose from {', '.join(SCENES)}"]
     assert loop.sessions[0].scene == "square"
     assert [s.input for s in loop.log] == [Kick("right")]
 
