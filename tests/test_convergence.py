@@ -10,6 +10,7 @@ import pytest
 
 from app.session import Session
 from physics import SCENES, Params, World
+from physics.constraints import ROPE, STRUT
 from physics.metrics import stick_errors, watched_step
 
 
@@ -24,8 +25,11 @@ def scene_world(name: str, frames: int, **changes) -> World:
 
 
 def direct_errors(world: World) -> tuple[float, float]:
-    errors = [abs(math.hypot(world.xs[b] - world.xs[a], world.ys[b] - world.ys[a]) - rest) / rest
-              for a, b, rest in zip(world.stick_a, world.stick_b, world.rest)]
+    # A rope only errs stretched, a strut only squashed (the ragdoll's limits).
+    errors = []
+    for a, b, rest, kind in zip(world.stick_a, world.stick_b, world.rest, world.stick_kind):
+        error = (math.hypot(world.xs[b] - world.xs[a], world.ys[b] - world.ys[a]) - rest) / rest
+        errors.append(max(error, 0.0) if kind == ROPE else max(-error, 0.0) if kind == STRUT else abs(error))
     return math.fsum(errors) / len(errors), max(errors)
 
 
