@@ -471,8 +471,10 @@ class VerletApp(App):
                 apart = compare.divergence(sessions[0].world, sessions[1].world)
             self.query_one("#divergence", Static).update(
                 f"divergence A↔B: mean {apart.mean:.3f} · max {apart.max:.3f} cells")
-        self.query_one(ConvergenceView).convergence = self.session.convergence
-        self.session.watch_next_frame()
+        # The panel's convergence readout is of the world the panel edits.
+        edited = self.edited
+        self.query_one(ConvergenceView).convergence = edited.convergence
+        edited.watch_next_frame()
         subtitle, panel = f"{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
         if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel
             panel.border_subtitle = subtitle

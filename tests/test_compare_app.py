@@ -14,6 +14,7 @@ from app.commands import VerletCommands
 from app.compare import divergence
 from app.launch import Launch
 from app.tui import VerletApp, canvas_size, compare_canvas_size, compare_sizes
+from app.widgets.convergence import ConvergenceView
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
 from physics import SCENES
@@ -296,3 +297,18 @@ async def test_tab_goes_from_the_canvas_into_the_panel_in_compare_mode():
         app.query_one("#slider-gravity").focus()
         await pilot.click("#canvas-b", offset=(2, 2))
         assert app.focused is app.canvas and app.editing == 1
+
+
+async def test_the_panels_convergence_readout_is_of_the_world_it_edits():
+    app = make_app("cloth", compare={"iterations": 3})
+    async with app.run_test(size=WIDE) as pilot:
+        view = app.query_one(ConvergenceView)
+        for _ in range(3):
+            app.advance()
+        assert len(view.convergence.passes) == 10  # A's: 10 iterations
+        await pilot.press("b")
+        for _ in range(3):
+            app.advance()
+        await pilot.pause()
+        assert view.convergence is app.loop.sessions[1].convergence
+        assert len(view.convergence.passes) == 3
