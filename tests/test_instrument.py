@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 
 import pytest
+from textual import events
 from textual.widgets import Input, Label, Sparkline
 
 from app.commands import VerletCommands
@@ -226,6 +227,22 @@ async def test_enter_opens_a_field_and_a_value_between_steps_is_kept_as_typed():
         assert app.session.params.damping == 0.94
         await undo(pilot, 2)
         assert app.session.params.damping == 0.99
+
+
+async def test_keys_typed_in_the_same_instant_as_enter_reach_the_field():
+    """A fast typist (or a paste, or tmux send-keys) sends enter and the value
+    at once: every key is queued before the field exists. They must land in
+    the field, not on the slider, where the digit 3 would switch to the cloth."""
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "damping")
+        for key in ("enter", *"0.935", "enter"):
+            app.post_message(events.Key(key, key if len(key) == 1 else None))
+        await pilot.pause(0.2)
+        assert app.session.scene == "square"
+        assert app.session.params.damping == 0.935
+        assert value_label(app, "damping") == "0.935"
+        assert app.focused is slider(app, "damping")
 
 
 async def test_typed_whole_numbers_and_log_values():

@@ -24,7 +24,10 @@ class ParamRow(Horizontal):
     it or types a value (`enter` on the slider opens the field)."""
 
     BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("enter", "edit", "type value"),
+        # A priority binding runs as the app takes the key, before it hands on the
+        # next: keys typed in the same instant as enter then reach the field,
+        # focused by then, rather than the slider (where digits switch scenes).
+        Binding("enter", "edit", "type value", priority=True),
     ]
 
     class Changed(Message):
@@ -91,14 +94,15 @@ class ParamRow(Horizontal):
 
     # -- typing a value -----------------------------------------------------------
 
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        # With the field open, enter is the field's own: it submits.
+        return not (action == "edit" and self._field is not None)
+
     async def action_edit(self) -> None:
-        if self._field is None:
-            self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
-                                     compact=True)
-            self.add_class("-editing")
-            await self.mount(self._field, after=self.slider)
-        # Again on a second enter, should keys typed in the same instant have
-        # reached the slider before the field could take them.
+        self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
+                                 compact=True)
+        self.add_class("-editing")
+        await self.mount(self._field, after=self.slider)
         self.screen.set_focus(self._field)
 
     def typed_value(self, text: str) -> float | int:
