@@ -59,6 +59,16 @@ def x_positions(screen: str) -> list[int]:
     return [col for row in app_canvas_rows(screen) for col, ch in enumerate(row) if ch == "X"]
 
 
+@pytest.fixture(scope="module", autouse=True)
+def server():
+    """One server for the module, kept up between tests: when a test kills the
+    last session, a server exits, and the next test's new-session can reach it
+    while it is going and fail."""
+    tmux("new-session", "-d", "-s", "keep", "sleep 3600")
+    yield
+    subprocess.run(["tmux", "-L", SOCKET, "kill-server"], capture_output=True, env=ENV)
+
+
 @pytest.fixture
 def session(tmp_path):
     name = f"verlet-{uuid.uuid4().hex[:8]}"
