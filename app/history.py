@@ -1,10 +1,11 @@
 """Undo and redo of parameter changes, without Textual.
 
-An entry is the user's parameter choices (a session's overrides) before and
-after one change, and the target they belong to, so that one history can serve
-several sessions (compare mode's A and B). Undo hands back the entry whose
-`before` to restore, redo the one whose `after` to apply; the app applies them
-as ordinary parameter changes.
+An entry is the user's parameter choices (each session's overrides) before
+and after one change, one set of choices a world: one world, or A and B in
+compare mode. Undo hands back the entry whose `before` to restore, redo the
+one whose `after` to apply; the app applies them to the worlds the entry
+changed, as ordinary parameter changes. An entry of one world undone while
+comparing is world A's (the world that was there before B).
 """
 
 from __future__ import annotations
@@ -20,11 +21,18 @@ Choices = Mapping[str, float | int]
 
 @dataclass(frozen=True)
 class Change:
-    before: Choices
-    after: Choices
-    target: str = ""  # which session: "" for the only one, "A" or "B" when comparing
-    what: str = ""  # how the user made it, for messages: "gravity", "reset all", "preset x.toml"
+    before: tuple[Choices, ...]  # a world's choices each, A first
+    after: tuple[Choices, ...]
+    what: str = ""  # how the user made it, for messages: "param gravity 3.0", "B reset all", "swap"
     merge_key: object = field(default=None, compare=False)
+    # A and B changed places, worlds and parameters: undone and redone by
+    # swapping them again, so the worlds go back too.
+    swap: bool = False
+
+    def worlds(self) -> list[int]:
+        """The worlds whose choices the change changed (none: it changed nothing)."""
+        return [index for index, (before, after) in enumerate(zip(self.before, self.after))
+                if dict(before) != dict(after)]
 
 
 class History:
@@ -42,19 +50,34 @@ class History:
         of one slider) extends it rather than adding an entry. A change that
         changes nothing is not recorded.
         """
-        if dict(change.before) == dict(change.after):
+        if not change.worlds():
             return
         while len(self._changes) > self._done:
             self._changes.pop()
         last = self._changes[-1] if self._changes else None
         if last is not None and change.merge_key is not None and change.merge_key == last.merge_key:
-            self._changes[-1] = Change(last.before, change.after, last.target, last.what, last.merge_key)
-            if dict(last.before) == dict(change.after):  # dragged back to where it started
+            merged = Change(last.before, change.after, last.what, last.merge_key, last.swap)
+            self._changes[-1] = merged
+            if not merged.worlds():  # dragged back to where it started
                 self._changes.pop()
                 self._done -= 1
             return
         self._changes.append(change)
         self._done = len(self._changes)
+
+    def keep_world(self, index: int) -> None:
+        """Compare mode left with world `index` alone: every entry of several
+        worlds becomes that world's, and one that did not change it is
+        forgotten (the cursor stays between the same changes)."""
+        kept: deque[Change] = deque(maxlen=self._changes.maxlen)
+        done = 0
+        for position, change in enumerate(self._changes):
+            if len(change.before) > 1:
+                change = Change((change.before[index],), (change.after[index],), change.what)
+            if change.worlds():
+                kept.append(change)
+                done += position < self._done
+        self._changes, self._done = kept, done
 
     def undo(self) -> Change | None:
         """The change to take back (restore its `before`), or None at the start."""

@@ -177,6 +177,7 @@ class VerletApp(App):
             self.loop.push(stamped)
         self.history = History()
         self._merge_keys: dict[int, object] = {}  # id(input) -> its slider gesture
+        self._travelling: set[int] = set()  # id(input) of undo's and redo's own inputs
         self.set_reactive(VerletApp.style_name, launch.style)
         self.set_reactive(VerletApp.zoom_fit, launch.zoom == "fit")
         self.loop.fit = self.zoom_fit
@@ -375,6 +376,7 @@ class VerletApp(App):
                 self._record(change)
             for stamped in frame.applied:
                 self._merge_keys.pop(id(stamped.input), None)
+                self._travelling.discard(id(stamped.input))
                 self._follow_up(stamped.input)
             for error in frame.errors:
                 self.notify(error, title="Input refused", severity="error")
@@ -410,7 +412,11 @@ class VerletApp(App):
         if isinstance(item, SwitchScene):
             self._clear_histories()
             self._notify_scene(item.name)
-        elif isinstance(item, (Restart, Swap, CompareOff)):
+        elif isinstance(item, CompareOff):
+            self._clear_histories()
+            self.history.keep_world(item.keep)
+            self.query_one(ParamPanel).show_history(self.history.describe())
+        elif isinstance(item, (Restart, Swap)):
             self._clear_histories()
         elif isinstance(item, ResetAll) and not self.replaying:
             self.notify("Every parameter is back to the scene's default.", timeout=3)
@@ -494,11 +500,13 @@ class VerletApp(App):
 
     def _record(self, change: ParamChange) -> None:
         """A parameter change the loop applied becomes one step of the history
-        (one slider drag, one step); undo and redo's own are not steps."""
-        if isinstance(change.input, Choose):
+        (one slider drag, one step); undo's and redo's own are not steps, nor
+        is world B coming or going."""
+        if id(change.input) in self._travelling or isinstance(change.input, (CompareOn, CompareOff)):
             return
-        self.history.record(Change(change.before[0], change.after[0], what=change.input.text(),
-                                   merge_key=self._merge_keys.get(id(change.input))))
+        self.history.record(Change(change.before, change.after, what=change.input.text(),
+                                   merge_key=self._merge_keys.get(id(change.input)),
+                                   swap=isinstance(change.input, Swap)))
         self.query_one(ParamPanel).show_history(self.history.describe())
 
     def action_undo(self) -> None:
@@ -507,13 +515,23 @@ class VerletApp(App):
     def action_redo(self) -> None:
         self._travel(self.history.redo(), lambda change: change.after, "redo", "Redid")
 
-    def _travel(self, change: Change | None, choices: Callable[[Change], Mapping[str, float | int]],
+    def _travel(self, change: Change | None, choices: Callable[[Change], tuple[Mapping[str, float | int], ...]],
                 verb: str, done: str) -> None:
         if change is None:
             self.notify(f"Nothing to {verb}.", timeout=2)
             return
-        # A parameter change like any other: applied at the next frame's start.
-        self.submit(Choose(tuple(choices(change).items())))
+        # Parameter changes like any other, applied at the next frame's start:
+        # each world the change changed takes its choices back (in compare
+        # mode, from its own panel), or A and B swap back.
+        if change.swap:
+            items: list[Input] = [Swap()]
+        else:
+            items = [Choose(tuple(choices(change)[world].items())) for world in change.worlds()]
+            if len(self.loop.sessions) > 1:
+                items = [FromWorld(world, item) for world, item in zip(change.worlds(), items)]
+        for item in items:
+            self._travelling.add(id(item))
+            self.submit(item)
         self.query_one(ParamPanel).show_history(self.history.describe())
         self.notify(f"{done}: {change.what}", timeout=2)
 
@@ -610,10 +628,6 @@ class VerletApp(App):
             return self.paused
         if action == "edit_other":
             return self.comparing
-        if action in ("undo", "redo"):
-            # The history holds world A's choices alone: not offered while
-            # comparing (left for later), so an undo never rewrites B.
-            return not self.comparing
         return True
 
     def action_step_once(self) -> None:

@@ -6,7 +6,8 @@ from app.history import CAPACITY, Change, History
 
 
 def change(before: dict, after: dict, **kwargs) -> Change:
-    return Change(before, after, **kwargs)
+    """A change of one world's choices."""
+    return Change((before,), (after,), **kwargs)
 
 
 def test_undo_and_redo_walk_the_list_both_ways():
@@ -37,7 +38,7 @@ def test_a_new_change_after_undo_forgets_the_undone_ones():
     history.record(change({"a": 1}, {"a": 5}))
     assert len(history) == 2
     assert history.redo() is None
-    assert history.undo().after == {"a": 5}
+    assert history.undo().after == ({"a": 5},)
 
 
 def test_a_change_that_changes_nothing_is_not_recorded():
@@ -54,8 +55,8 @@ def test_keeps_at_least_a_hundred_steps_and_forgets_the_oldest_first():
     assert len(history) == CAPACITY
     undone = [history.undo() for _ in range(CAPACITY)]
     assert history.undo() is None
-    assert undone[0].after == {"a": CAPACITY + 30}
-    assert undone[-1].before == {"a": 30}
+    assert undone[0].after == ({"a": CAPACITY + 30},)
+    assert undone[-1].before == ({"a": 30},)
 
 
 def test_changes_with_the_same_merge_key_are_one_step():
@@ -79,9 +80,26 @@ def test_a_drag_back_to_where_it_started_leaves_no_step():
     assert history.describe() == "undo 1/1"
 
 
-def test_entries_name_their_target():
+def test_an_entry_knows_the_worlds_it_changed():
+    assert Change(({}, {}), ({"a": 1}, {})).worlds() == [0]
+    assert Change(({}, {"a": 1}), ({}, {"a": 2})).worlds() == [1]
+    assert Change(({"a": 1}, {}), ({}, {"a": 1}), swap=True).worlds() == [0, 1]
     history = History()
-    history.record(change({}, {"a": 1}, target="A"))
-    history.record(change({}, {"a": 2}, target="B"))
-    assert history.undo().target == "B"
-    assert history.undo().target == "A"
+    history.record(Change(({"a": 1}, {"a": 1}), ({"a": 1}, {"a": 1})))
+    assert len(history) == 0
+
+
+def test_leaving_compare_mode_keeps_the_kept_worlds_part_of_every_entry():
+    history = History()
+    history.record(change({}, {"g": 1}))                             # before compare mode: one world
+    history.record(Change(({"g": 1}, {"g": 1}), ({"g": 1}, {"g": 2})))   # B only
+    history.record(Change(({"g": 1}, {"g": 2}), ({"g": 3}, {"g": 2})))   # A only
+    history.record(Change(({"g": 3}, {"g": 2}), ({"g": 2}, {"g": 3}), swap=True))
+    history.undo()
+    history.keep_world(1)  # keep B: A's own change is forgotten
+    assert history.describe() == "undo 2/3"
+    assert history.redo() == Change(({"g": 2},), ({"g": 3},))  # the swap, as B saw it
+    assert history.undo().after == ({"g": 3},)
+    assert history.undo() == Change(({"g": 1},), ({"g": 2},))
+    assert history.undo() == change({}, {"g": 1})
+    assert history.undo() is None

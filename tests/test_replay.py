@@ -281,3 +281,35 @@ def test_the_readmes_example_inputs_file_reads_and_replays():
     assert len(inputs) == 12
     loop = replayed(inputs, 80)
     assert len(loop.sessions) == 2 and loop.sessions[1].params.damping == 0.9
+
+
+async def test_a_compare_session_with_an_undo_replays_both_worlds_bit_for_bit(tmp_path):
+    app = VerletApp(Launch("cloth", {}, "braille", (40, 20), compare={"iterations": 4}), realtime=False)
+    path = tmp_path / "compare.inputs"
+    async with app.run_test(size=(130, 30)) as pilot:
+        for frame in range(1, 61):
+            if frame in (5, 33):
+                await pilot.press("right")
+            if frame == 10:  # a drag on B's canvas: the same point in both
+                await pilot.mouse_down("#canvas-b", offset=(20, 4))
+            if frame == 14:
+                await pilot.hover("#canvas-b", offset=(30, 12))
+            if frame == 17:
+                await pilot.mouse_up("#canvas-b", offset=(30, 12))
+            if frame == 20:  # B's panel: two slider steps, and the second undone
+                app.query_one("#slider-gravity").focus()
+                await pilot.press("left", "left", "ctrl+z", "escape")
+            if frame == 40:
+                hits = [hit async for hit in VerletCommands(app.screen).search("Compare: copy B → A")]
+                max(hits, key=lambda hit: hit.score).command()
+            app.advance()
+        live = [session.world.positions() for session in app.loop.sessions]
+        params = [session.params for session in app.loop.sessions]
+        assert [(p.gravity, p.iterations) for p in params] == [(19.0, 4), (19.0, 4)]
+        app.save_inputs(path)
+    words = [stamped.input.text() for stamped in read_file(path)]
+    assert "B choose gravity=19.0 iterations=4" in words and "copy B" in words  # the undo, from B's panel
+    loop = replayed(read_file(path), 60)
+    assert [session.params for session in loop.sessions] == params
+    assert [session.world.positions() for session in loop.sessions] == live
+    assert live[0] != live[1]
