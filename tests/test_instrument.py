@@ -238,7 +238,10 @@ async def test_keys_typed_in_the_same_instant_as_enter_reach_the_field():
         await focus_slider(app, pilot, "damping")
         for key in ("enter", *"0.935", "enter"):
             app.post_message(events.Key(key, key if len(key) == 1 else None))
-        await pilot.pause(0.2)
+        for _ in range(50):  # a loaded machine takes its time over the keys and the field
+            await pilot.pause(0.05)
+            if app.focused is slider(app, "damping") and app.session.params.damping != 0.99:
+                break
         assert app.session.scene == "square"
         assert app.session.params.damping == 0.935
         assert value_label(app, "damping") == "0.935"
