@@ -14,12 +14,19 @@ import time
 from collections.abc import Callable
 
 from . import literal
-from .scenes import SCENES, add_cloth
+from .scenes import SCENES, add_cloth, layout_pile
 from .world import World
 
 CLOTH_SIZES = ((20, 10), (40, 20), (80, 40))
 # The cloth of the speed target, one of CLOTH_SIZES: about 800 points.
 FLOOR_CLOTH = (40, 20)
+# Piles of about these many points, in worlds of the pile scene's own
+# height: only the width grows, so the bodies fall as far and heap as deep,
+# and only their number changes. They are timed once landed, in the heap.
+PILE_POINTS = (200, 800, 3200)
+PILE_HEIGHT = 20
+PILE_LANDING_FRAMES = 60
+PILE_ROUNDS = 5
 
 
 def cloth_world(cols: int, rows: int) -> World:
@@ -36,6 +43,36 @@ def literal_copy(world: World) -> literal.Simulation:
     ]
     sticks = [literal.Stick(points[a], points[b]) for a, b in world.sticks()]
     return literal.Simulation(points, sticks, world.right, world.floor)
+
+
+def pile_world(points: int) -> World:
+    """The pile scene, as many columns wide as hold about `points` points."""
+    def pile(columns: int) -> World:
+        # layout_pile fits int((right - 2) / 3) columns, right = width - 2.
+        return SCENES["pile"](width=3 * columns + 4, height=PILE_HEIGHT)
+
+    per_column = pile(3).point_count / 3
+    return pile(max(1, round(points / per_column)))
+
+
+def piles_us_per_point(frames: int) -> list[tuple[World, float]]:
+    """Each landed pile of PILE_POINTS and its µs per point per frame.
+
+    In this process's CPU time, the best of PILE_ROUNDS rounds that take
+    the piles in turn, so that another process's burst of work weighs on
+    every size alike rather than on whichever was running."""
+    worlds = [pile_world(points) for points in PILE_POINTS]
+    for world in worlds:
+        for _ in range(PILE_LANDING_FRAMES):
+            world.step()
+    best = [float("inf")] * len(worlds)
+    for _ in range(PILE_ROUNDS):
+        for k, world in enumerate(worlds):
+            start = time.process_time()
+            for _ in range(frames):
+                world.step()
+            best[k] = min(best[k], (time.process_time() - start) / frames)
+    return [(world, seconds * 1e6 / world.point_count) for world, seconds in zip(worlds, best)]
 
 
 Lists = list[float]
@@ -156,6 +193,15 @@ def main(argv: list[str] | None = None) -> None:
     print(f"original's arithmetic and nothing else: {floor:.3f} ms/frame. The literal port takes")
     print(f"{theirs / floor:.2f}x as long: the most that the fastest form we know of the")
     print("original's arithmetic in Python can gain over it.")
+
+    print()
+    print(f"{'pile':<10}{'points':>8}{'bodies':>8}{'world':>10}{'us/point':>10}   (CPU time, landed)")
+    piles = piles_us_per_point(max(frames // 15, 2))
+    for world, cost in piles:
+        print(f"{'':<10}{world.point_count:>8}{world.body_count:>8}{f'{world.width}x{world.height}':>10}{cost:>10.1f}")
+    (small, small_cost), (big, big_cost) = piles[0], piles[-1]
+    print(f"Per point, the pile of {big.point_count} costs {big_cost / small_cost:.2f}x what the pile of "
+          f"{small.point_count} does: contact cost grows with the points, not their square.")
 
     cols, rows, ms = largest_cloth_at(60, max(frames // 6, 5))
     print()

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from physics import SCENES, Params, World
-from physics.bench import cloth_world, literal_copy, straight_line_frame
+from physics.bench import PILE_POINTS, cloth_world, literal_copy, pile_world, straight_line_frame
 
 
 def lists(world: World) -> list[list[float]]:
@@ -75,3 +75,12 @@ def test_literal_copy_has_the_worlds_points_pins_sticks_and_bounds():
     assert [p.is_pinned for p in port.points] == world.pinned_flags()
     assert [(index[id(s.p1)], index[id(s.p2)]) for s in port.sticks] == world.sticks()
     assert (port.width, port.height) == (world.right, world.floor)
+
+
+def test_the_bench_piles_are_the_pile_scene_widened_to_the_points_asked_for():
+    piles = [pile_world(points) for points in PILE_POINTS]
+    for points, world in zip(PILE_POINTS, piles):
+        assert abs(world.point_count - points) <= 0.05 * points
+        assert world.height == SCENES["pile"]().height      # as deep a fall and heap
+        assert world.body_count > points / 4 - 1            # squares and triangles
+    assert [w.width for w in piles] == sorted(w.width for w in piles)
