@@ -33,10 +33,11 @@ needs_node = pytest.mark.skipif(NODE is None, reason="node is not on PATH")
 needs_mono = pytest.mark.skipif(not MONO, reason="mcs and mono are not installed (apt-get install mono-mcs mono-runtime)")
 LANGUAGE_MARKS = {"python": [], "javascript": [needs_node], "csharp": [needs_mono]}
 
-# The scenes the programs can express, and what the wheel needs for it: no
-# air (its area constraint). The rest use ropes, struts, obstacles or
-# colliding bodies, and are refused (test_scenes_with_what_export_lacks_are_refused).
-EXPORTABLE = {"square": {}, "rope": {}, "cloth": {}, "bridge": {}, "wheel": {"pressure": 0.0}}
+# The scenes the programs can express, and what two of them need for it: the
+# wheel no air (its area constraint), the cloth, which tears, no collisions
+# (its torn-off pieces would collide). The rest use ropes, struts, obstacles
+# or colliding bodies, and are refused (test_scenes_with_what_export_lacks_are_refused).
+EXPORTABLE = {"square": {}, "rope": {}, "cloth": {"collisions": 0}, "bridge": {}, "wheel": {"pressure": 0.0}}
 
 # (scene, parameters on top of the scene's own, the features the run must reach)
 CASES = {
@@ -47,9 +48,11 @@ CASES = {
     "square-falls-up": ("square", {"gravity": -50.0, "timestep": 0.5, "wall_bounce": 1.5,
                                    "classic_bounce": 0}, {"ceiling", "cap"}),
     "rope-classic-bounce": ("rope", {"classic_bounce": 1, "bounce": 1.5, "damping": 1.0}, set()),
-    # Torn-off pieces collide in World (collisions = 1); the programs have no contacts.
+    # Tearing needs collisions 0: torn-off pieces would collide in World, and
+    # the programs have no contacts (test_tearing_with_collisions_is_refused).
     "cloth-tears": ("cloth", {"tear": 0.05, "gravity": 100.0, "iterations": 2, "collisions": 0}, {"tear"}),
-    "rope-xpbd-tears": ("rope", {"compliance": 0.1, "tear": 0.3, "substeps": 2, "gravity": 60.0},
+    "rope-xpbd-tears": ("rope", {"compliance": 0.1, "tear": 0.3, "substeps": 2, "gravity": 60.0,
+                                 "collisions": 0},
                         {"tear"}),
     "wheel-soft-substeps": ("wheel", {"compliance": 0.01, "substeps": 7, "damping": 0.97, "pressure": 0.0}, set()),
     "bridge-tears-in-substeps": ("bridge", {"substeps": 20, "tear": 0.02, "damping": 1.0, "gravity": 100.0,
@@ -167,7 +170,7 @@ def test_print_zero_prints_nothing_and_bad_arguments_exit_2(fmt, tmp_path):
 
 
 def test_a_world_larger_than_the_view_exports_its_own_bounds(tmp_path):
-    params = SCENES["cloth"].params()
+    params = params_of("cloth", EXPORTABLE["cloth"])
     output = run_program("python", export("cloth", params, "python", (60, 30)), tmp_path, "--print", "50")
     world = SCENES["cloth"](params, 60, 30)
     for line in output.splitlines():
@@ -322,6 +325,38 @@ def test_scenes_with_what_export_lacks_are_refused(scene, named):
         export(scene, SCENES[scene].params().replace(friction=0.0, radius=0.5), "python")
 
 
+def torn_cloth_frames(collisions: int) -> list[list[float]]:
+    """The cloth, torn to pieces by a hard drag, then left to fall."""
+    world = SCENES["cloth"](params_of("cloth", {"tear": 0.3, "collisions": collisions}))
+    grabbed = world.nearest_point(world.right / 2, 4.0, 2.0)
+    world.grab(grabbed)
+    frames = []
+    for frame in range(FRAMES):
+        if frame < 20:
+            world.drag_to(world.right / 2, 4.0 + 2.0 * frame)
+        elif frame == 20:
+            world.release()
+        world.step()
+        frames.append(list(world.xs + world.ys))
+    assert world.body_count > 1
+    return frames
+
+
+def test_tearing_with_collisions_is_refused_as_its_pieces_would_collide(capsys):
+    # What is refused: with collisions on, the torn pieces collide in World,
+    # which the programs, with no contacts, would not do.
+    assert torn_cloth_frames(1) != torn_cloth_frames(0)
+    with pytest.raises(ExportError, match=r"tears \(tear = 0\.9\) with collisions = 1.*set collisions or tear to 0"):
+        export("cloth", SCENES["cloth"].params(), "python")
+    with pytest.raises(ExportError, match="tear = 0.3"):
+        export("rope", params_of("rope", {"tear": 0.3}), "javascript")
+    export("cloth", params_of("cloth", {"tear": 0.0}), "python")    # either one off will do
+    export("cloth", params_of("cloth", {"collisions": 0}), "python")
+    code, out, err = run_cli(capsys, ["export", "--format", "csharp", "--scene", "cloth"])
+    assert code == 2 and out == ""
+    assert "tear" in err and "collisions" in err and "Traceback" not in err
+
+
 def test_refused_export_exits_2_naming_the_parameter(capsys, monkeypatch):
     monkeypatch.setattr(exporter, "SUPPORTED_PARAMS", exporter.SUPPORTED_PARAMS - {"compliance"})
     code, out, err = run_cli(capsys, ["export", "--format", "javascript", "--scene", "wheel"])
@@ -343,9 +378,9 @@ def test_export_writes_to_stdout_with_flags_over_the_preset(capsys, tmp_path):
 
 def test_export_out_writes_the_file_and_names_it(capsys, tmp_path):
     out = tmp_path / "sim.cs"
-    main(["export", "--format", "csharp", "--scene", "cloth", "--out", str(out)])
+    main(["export", "--format", "csharp", "--scene", "cloth", "--collisions", "0", "--out", str(out)])
     assert capsys.readouterr().out.strip() == str(out)
-    assert out.read_text() == export("cloth", SCENES["cloth"].params(), "csharp")
+    assert out.read_text() == export("cloth", params_of("cloth", {"collisions": 0}), "csharp")
 
 
 def test_the_csharp_program_has_the_originals_shape():

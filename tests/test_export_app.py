@@ -78,10 +78,10 @@ async def test_palette_exports_each_language(tmp_path, monkeypatch):
 
 async def test_a_refused_export_notifies_and_writes_nothing(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(exporter, "SUPPORTED_PARAMS", exporter.SUPPORTED_PARAMS - {"tear"})
-    app = make_app("cloth")
+    app = make_app("cloth")     # it tears, with collisions on: its pieces would collide
     async with app.run_test(size=SIZE) as pilot:
         app.export_program("javascript")
         await pilot.pause()
-        assert any("tear" in text and "cannot express" in text for text in messages(app, "error"))
+        assert any("tear" in text and "collisions" in text and "cannot express" in text
+                   for text in messages(app, "error"))
         assert list(tmp_path.iterdir()) == []

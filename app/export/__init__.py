@@ -10,10 +10,11 @@ What the templates cannot express is refused, not approximated: a parameter
 away from its neutral default that is not in `SUPPORTED_PARAMS`, or any world
 state the exporter does not know (a feature added to `World` later, such as
 obstacles), names itself in an `ExportError`. The programs have no contacts:
-that is exact for a world of one body, or with `collisions` 0; a scene of
-several bodies with collisions on is refused, as is an area constraint
-(the wheel's air) unless `pressure` is 0. (Pieces that tearing splits off
-later collide in `World` but not in the programs.)
+that is exact for a world of one body that stays one, or with `collisions`
+0. With collisions on, a scene of several bodies is refused, and so is
+tearing (`tear` above 0): the pieces it splits off would collide in `World`
+but not in the programs. An area constraint (the wheel's air) is refused
+unless `pressure` is 0.
 """
 
 from __future__ import annotations
@@ -147,9 +148,14 @@ def _check_world(world: World, scene: str) -> None:
                      if name not in _KNOWN_WORLD_STATE and value)
     if unknown:
         raise ExportError(f"scene {scene!r} uses {', '.join(unknown)}, which export cannot express yet")
-    if world.params.collisions == 1 and world.body_count > 1:
-        raise ExportError(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
-                          "set collisions to 0 to export")
+    if world.params.collisions == 1:
+        if world.body_count > 1:
+            raise ExportError(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
+                              "set collisions to 0 to export")
+        if world.params.tear > 0.0:
+            raise ExportError(f"scene {scene!r} tears (tear = {world.params.tear!r}) with collisions = 1: "
+                              "the pieces torn off would collide, which export cannot express yet; "
+                              "set collisions or tear to 0 to export")
     if world.held is not None:
         raise ExportError("export cannot express a held point")
     if world.old_xs != world.xs or world.old_ys != world.ys:
