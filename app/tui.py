@@ -14,6 +14,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping
 from datetime import datetime
+from functools import cached_property
 from pathlib import Path
 from typing import ClassVar
 
@@ -218,21 +219,28 @@ class VerletApp(App):
         yield Static(id="too-small")
         yield Footer()
 
-    @property
-    def canvas(self) -> Canvas:
-        return self.query_one("#canvas", Canvas)
+    # The widgets every frame reaches, found once: they live as long as the
+    # app, and a query of the screen a frame, per canvas, adds up.
+
+    @cached_property
+    def canvases(self) -> tuple[Canvas, Canvas]:
+        return self.query_one("#canvas", Canvas), self.query_one("#canvas-b", Canvas)
 
     @property
-    def canvases(self) -> tuple[Canvas, Canvas]:
-        return self.canvas, self.query_one("#canvas-b", Canvas)
+    def canvas(self) -> Canvas:
+        return self.canvases[0]
+
+    @cached_property
+    def readouts(self) -> tuple[Readout, Readout]:
+        return self.query_one("#readout", Readout), self.query_one("#readout-b", Readout)
 
     @property
     def readout(self) -> Readout:
-        return self.query_one("#readout", Readout)
+        return self.readouts[0]
 
-    @property
-    def readouts(self) -> tuple[Readout, Readout]:
-        return self.readout, self.query_one("#readout-b", Readout)
+    @cached_property
+    def profile(self) -> Profile:
+        return self.query_one(Profile)
 
     @property
     def edited(self) -> Session:
@@ -437,7 +445,7 @@ class VerletApp(App):
             painted = self.canvas.paint_seconds
             phases["paint"] = (painted - self._painted) * 1000.0
             self._painted = painted
-        self.query_one(Profile).add(phases)
+        self.profile.add(phases)
 
     def _notify_scene(self, name: str) -> None:
         """One scene toast at a time: pressing 1-6 quickly must not stack a
@@ -461,7 +469,7 @@ class VerletApp(App):
                 cpu = (used - used_then) / (now - then) * 100.0
             self._samples.append((now, painted, used))
         if self.screen.has_class("-profile"):
-            self.query_one(Profile).show_totals(self._latest.realtime_factor if self._latest else None,
+            self.profile.show_totals(self._latest.realtime_factor if self._latest else None,
                                                 cpu, self.paused)
         for readout, session, metrics in zip(self.readouts, sessions, self._latest_metrics):
             if self.realtime:

@@ -313,3 +313,16 @@ async def test_a_compare_session_with_an_undo_replays_both_worlds_bit_for_bit(tm
     assert [session.params for session in loop.sessions] == params
     assert [session.world.positions() for session in loop.sessions] == live
     assert live[0] != live[1]
+
+
+def test_record_inputs_only_replays_the_hand_under_the_command_lines_constants(tmp_path, capsys):
+    path = tmp_path / "hand.inputs"
+    path.write_text("1 param gravity 5.0\n3 kick right\n8 kick up\n")
+    common = ["record", "--scene", "square", "--frames", "12", "--every", "12", "--gravity", "40"]
+    main([*common, "--out", str(tmp_path / "only"), "--inputs", str(path), "--inputs-only"])
+    main([*common, "--out", str(tmp_path / "keys"), "--keys", "3:right,8:up"])
+    main([*common, "--out", str(tmp_path / "all"), "--inputs", str(path)])
+    only, keys, everything = (braille(next((tmp_path / name).glob("*.svg"))) for name in ("only", "keys", "all"))
+    assert only == keys != ""           # the hand alone, at gravity 40
+    assert everything != only           # the recorded gravity 5 as well
+    capsys.readouterr()
