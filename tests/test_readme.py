@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from app.gallery import SHOTS
 from physics import PARAM_SPECS, SCENES
 
 README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
@@ -36,3 +37,15 @@ def test_readme_lists_every_scene():
     for name in SCENES:
         table_row(name)
     assert f"`1` … `{len(SCENES)}`" in README
+
+
+def test_every_scene_has_a_screenshot_made_by_the_recorder_in_the_readme():
+    shown = set(re.findall(r"\]\((screenshots/[\w.-]+\.svg)\)", README))
+    for name in SCENES:
+        made = [shot for shot, scene, *_ in SHOTS if scene == name]
+        assert made, f"app/gallery.py has no shot of {name}"
+        assert any(f"screenshots/{shot}.svg" in shown for shot in made), name
+    root = Path(__file__).parent.parent
+    for path in shown:
+        svg = (root / path).read_text(encoding="utf-8")
+        assert "<svg" in svg[:200], path

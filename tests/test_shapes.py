@@ -6,10 +6,12 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
 
 from physics import SCENES, Params, World
 from physics.constraints import ROPE, STRUT, signed_area
-from physics.scenes import RAMP_SLOPE
+from physics.scenes import RAMP_SLOPE, add_square
 
 NEW_SCENES = ["stack", "drape", "ramp", "pile"]
 
@@ -149,15 +151,29 @@ def shells(world: World) -> dict[int, list[int]]:
     return bodies
 
 
+def segment_side_and_distance(point, segment) -> tuple[bool, float]:
+    """Whether the point is left of the segment's line, and how far it is from the segment."""
+    (x, y), (x1, y1, x2, y2) = point, segment
+    ex, ey = x2 - x1, y2 - y1
+    t = min(max(((x - x1) * ex + (y - y1) * ey) / (ex * ex + ey * ey), 0.0), 1.0)
+    return ex * (y - y1) - ey * (x - x1) > 0, math.dist((x, y), (x1 + t * ex, y1 + t * ey))
+
+
 @pytest.mark.parametrize("name", NEW_SCENES)
 def test_no_point_ends_inside_a_circle_or_another_body(name: str):
     world = SCENES[name]()
+    start = world.positions()
     for _ in range(300):
         world.step()
     r = world.params.radius
     for x, y in world.positions():
         for cx, cy, cr in world.circles:
             assert math.dist((x, y), (cx, cy)) >= cr + r - 0.05
+    for segment in world.segments:     # the ramp: each point still on its side, not in it
+        for before, after in zip(start, world.positions()):
+            side_before, _ = segment_side_and_distance(before, segment)
+            side_after, distance = segment_side_and_distance(after, segment)
+            assert side_after == side_before and distance >= r - 0.05
     bodies = shells(world)
     for i, (x, y) in enumerate(world.positions()):
         for body, points in bodies.items():
@@ -165,6 +181,29 @@ def test_no_point_ends_inside_a_circle_or_another_body(name: str):
                 assert not inside_convex((x, y), [world.positions()[k] for k in points]), (name, i, body)
     assert world.is_finite()
     assert max(world.strains()) < 0.2
+
+
+# A square dropped on another, over the contact parameters: it never ends
+# inside. (With a radius under 0.2 or fewer than 10 iterations it can: a
+# contact left unresolved at a frame's end lets the side a point is kept on
+# flip; see the issue's note.)
+@settings(max_examples=15, deadline=None, derandomize=True, phases=[Phase.explicit, Phase.generate],
+          suppress_health_check=[HealthCheck.too_slow])
+@given(radius=st.floats(0.2, 3.0), friction=st.floats(0.0, 1.0), bounce=st.floats(0.0, 1.0),
+       iterations=st.integers(10, 50), substeps=st.integers(1, 6), self_collision=st.integers(0, 1),
+       offset=st.floats(-4.0, 4.0))
+def test_a_square_dropped_on_another_never_ends_inside_it(radius, friction, bounce, iterations, substeps,
+                                                           self_collision, offset):
+    world = World(40, 20, Params(radius=radius, friction=friction, bounce=bounce, iterations=iterations,
+                                 substeps=substeps, self_collision=self_collision, classic_bounce=0))
+    low = add_square(world, 15, 12, 6)
+    high = add_square(world, 16 + offset, 2, 5)
+    for _ in range(200):
+        world.step()
+    assert world.is_finite()
+    for points, other in ((high, low), (low, high)):
+        corners = [world.positions()[k] for k in other]
+        assert not any(inside_convex(world.positions()[i], corners) for i in points)
 
 
 def test_the_stack_stands():
