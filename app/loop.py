@@ -37,6 +37,8 @@ from .session import Session
 
 # The phases a tick is timed in; the app adds the paint.
 PHASES = ("inputs", *WORLD_PHASES, "render")
+# The longest the worker gives way to the UI for one input (`Loop.hold`).
+HOLD_LIMIT = 0.1  # seconds
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,10 @@ class Loop:
         self.pushed = 0
         self._taken = 0
         self._wake = threading.Event()
+        self._ui_idle = threading.Event()
+        self._ui_idle.set()
+        self._hold_until = 0.0
+        self._own_until = 0.0
 
     # -- inputs -------------------------------------------------------------------
 
@@ -144,6 +150,34 @@ class Loop:
         elif isinstance(item, Step) and self.paused:
             self._step(frame)
 
+    # -- the UI's turn ----------------------------------------------------------------
+
+    def hold(self) -> None:
+        """The UI is handling an input. Pure-Python physics holds the GIL, and
+        a thread that wants it back waits a switch interval each time, dozens
+        of times for one key, longer still when other processes have the
+        cores: so from its next relaxation pass (or phase) the worker waits,
+        the GIL free, until `release` (the input painted) or `HOLD_LIMIT`."""
+        self._hold_until = time.monotonic() + HOLD_LIMIT
+        self._ui_idle.clear()
+
+    def release(self) -> None:
+        self._ui_idle.set()
+
+    def _give_way(self) -> float:
+        """On the worker, between passes and phases. It gives way at most half
+        the time, so a stream of inputs (a drag) slows the physics but never
+        stops it. Returns the seconds it waited."""
+        if self._ui_idle.is_set():
+            return 0.0
+        now = time.monotonic()
+        if now < self._own_until:
+            return 0.0
+        self._ui_idle.wait(max(self._hold_until - now, 0.0))
+        waited = time.monotonic() - now
+        self._own_until = now + 2.0 * waited
+        return waited
+
     # -- frames -------------------------------------------------------------------
 
     def tick(self, *, step: bool = True, measure: bool = False, render: bool = True) -> Frame:
@@ -159,6 +193,7 @@ class Loop:
             phases["inputs"] = (time.perf_counter() - started) * 1000.0 - sum(phases.values())
             if step and not self.paused:
                 self._step(frame)
+            self._give_way()
             started = time.perf_counter()
             frame.views = self.views()
             frame.rows = self._render(frame.views) if render else []
@@ -186,9 +221,11 @@ class Loop:
 
     def _step(self, frame: Frame) -> None:
         for index, session in enumerate(self.sessions):
-            if not session.step():
+            if not session.step(self._give_way):
                 frame.reset.append(index)
             for name, seconds in zip(WORLD_PHASES, session.world.phase_seconds):
+                if name == "sticks":    # the passes include the time given way
+                    seconds = max(seconds - session.gave_way, 0.0)
                 frame.phases_ms[name] += seconds * 1000.0
         self.frame += 1
         frame.stepped += 1

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import copy
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, World, measure
@@ -35,6 +35,7 @@ class Session:
         self.params = self.defaults
         self.physics_ms = 0.0
         self._watch_next = False
+        self.gave_way = 0.0
         self.world = self._build()
         if overrides:
             self.update(overrides)
@@ -144,12 +145,23 @@ class Session:
         frames nobody looks at cost nothing extra."""
         self._watch_next = True
 
-    def step(self) -> bool:
-        """One frame. False when the world went non-finite and was restarted."""
+    def step(self, give_way: Callable[[], float] | None = None) -> bool:
+        """One frame. False when the world went non-finite and was restarted.
+
+        `give_way` is called between relaxation passes (see `World.step`) and
+        returns the seconds it waited for another thread, which are not the
+        physics' (`gave_way`: the last frame's, in the sticks phase)."""
         before = copy.deepcopy(self.world) if self._watch_next else None
+        waited = 0.0
+
+        def on_pass() -> None:
+            nonlocal waited
+            waited += give_way()
+
         start = time.perf_counter()
-        self.world.step()
-        elapsed_ms = (time.perf_counter() - start) * 1000.0
+        self.world.step(on_pass if give_way is not None else None)
+        self.gave_way = waited
+        elapsed_ms = (time.perf_counter() - start - waited) * 1000.0
         # A short moving average: steady enough to read, quick to follow a change.
         self.physics_ms += (elapsed_ms - self.physics_ms) * 0.1
         if not self.world.is_finite():
@@ -157,7 +169,7 @@ class Session:
             return False
         if before is not None:
             self._watch_next = False
-            self.convergence = watched_step(before)
+            self.convergence = watched_step(before, give_way)
         return True
 
     def metrics(self) -> Metrics:

@@ -65,6 +65,13 @@ def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
     return any(isinstance(stamped.input, kinds) for frame in frames for stamped in frame.applied)
 
 
+def _is_input(event: events.Event) -> bool:
+    """A key or a click, scroll or drag: not the pointer merely passing by."""
+    if isinstance(event, events.MouseMove):
+        return bool(event.button)
+    return isinstance(event, (events.Key, events.MouseEvent))
+
+
 def help_owners() -> list[tuple[str, type]]:
     """Whose bindings the help screen and `--help` list, under what title."""
     return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider)),
@@ -345,6 +352,14 @@ class VerletApp(App):
                           measure_every=FRAME_RATE // READOUT_RATE)
         finally:
             sys.setswitchinterval(interval)
+
+    async def on_event(self, event: events.Event) -> None:
+        if self.realtime and _is_input(event):
+            # The worker gives way until this input is painted: after the
+            # refresh that follows the widgets' handling of it (hence twice).
+            self.loop.hold()
+            self.call_after_refresh(self.call_after_refresh, self.loop.release)
+        await super().on_event(event)
 
     def _hand_over(self, frame: Frame) -> None:
         # On the worker's thread: one message for however many frames the UI

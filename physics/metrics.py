@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from .world import World
@@ -72,7 +73,7 @@ def stick_errors(world: World) -> Convergence:
     return Convergence(mean, max(errors, default=0.0), ())
 
 
-def watched_step(world: World) -> Convergence:
+def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> Convergence:
     """Step `world` one frame, measuring the worst error after every pass.
 
     Run on a copy of a world taken as a frame began, it replays that frame
@@ -80,6 +81,12 @@ def watched_step(world: World) -> Convergence:
     when someone looks, so `World.step` itself stays as fast as it was.
     """
     passes: list[float] = []
-    world.step(on_pass=lambda: passes.append(max(world.strains(), default=0.0)))
+
+    def watch() -> None:
+        passes.append(max(world.strains(), default=0.0))
+        if on_pass is not None:
+            on_pass()
+
+    world.step(on_pass=watch)
     after = stick_errors(world)
     return Convergence(after.mean, after.worst, tuple(passes))

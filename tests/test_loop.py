@@ -8,7 +8,7 @@ import threading
 import time
 
 from app.inputs import Drag, Grab, Kick, Pause, Release, SetParam, Stamped, Step, SwitchScene, read, write
-from app.loop import PHASES, Loop
+from app.loop import HOLD_LIMIT, PHASES, Loop
 from app.render import render_rows
 from app.session import Session
 from physics import SCENES
@@ -133,9 +133,9 @@ def test_run_slows_down_instead_of_stalling(monkeypatch):
     session = Session("square")
     real_step = session.step
 
-    def slow_step() -> bool:
+    def slow_step(give_way=None) -> bool:
         time.sleep(0.05)  # three frame times
-        return real_step()
+        return real_step(give_way)
 
     monkeypatch.setattr(session, "step", slow_step)
     loop = Loop([session])
@@ -206,3 +206,67 @@ def test_a_frame_lists_the_parameter_changes_it_applied_with_the_choices_around_
     frame = loop.tick()
     assert frame.changes == [ParamChange(Choose((("gravity", 5.0),)), (third, third), (second, second))]
     assert all(session.overrides == second for session in loop.sessions)
+
+
+def heavy_cloth() -> Session:
+    # 50 passes x 10 substeps: a frame of tens of milliseconds, 500 passes.
+    return Session("cloth", {"iterations": 50, "substeps": 10})
+
+
+def test_a_hold_stops_the_step_between_passes_until_released_and_is_not_physics_time():
+    loop = Loop([heavy_cloth()])
+    loop.tick()
+    reference = heavy_cloth()
+    reference.step()
+    loop.hold()
+    releaser = threading.Timer(0.06, loop.release)
+    started = time.perf_counter()
+    releaser.start()
+    frame = loop.tick()
+    elapsed = time.perf_counter() - started
+    releaser.join()
+    session = loop.sessions[0]
+    assert elapsed >= 0.06 and 0.05 <= session.gave_way <= elapsed
+    assert frame.phases_ms["sticks"] < (elapsed - 0.05) * 1000.0  # the time given way is not the sticks'
+
+    reference.step()
+    assert session.world.positions() == reference.world.positions()  # the same frame, only later
+
+
+def test_a_hold_nobody_releases_ends_by_itself():
+    loop = Loop([heavy_cloth()])
+    loop.hold()
+    started = time.perf_counter()
+    loop.tick()
+    assert loop.sessions[0].gave_way <= HOLD_LIMIT + 0.05
+    assert time.perf_counter() - started < HOLD_LIMIT + 2.0
+    loop.hold()
+    loop.release()
+    loop.tick()
+    assert loop.sessions[0].gave_way == 0.0
+
+
+def test_a_stream_of_holds_slows_the_step_but_never_stops_it():
+    """An input every few milliseconds (a drag): the worker gives way at most
+    half the time."""
+    loop = Loop([heavy_cloth()])
+    stop = threading.Event()
+
+    def drag() -> None:
+        while not stop.is_set():
+            loop.hold()
+            time.sleep(0.005)
+
+    dragger = threading.Thread(target=drag)
+    dragger.start()
+    waited = 0.0
+    try:
+        started = time.perf_counter()
+        while time.perf_counter() - started < 1.0:
+            loop.tick()
+            waited += loop.sessions[0].gave_way
+        elapsed = time.perf_counter() - started
+    finally:
+        stop.set()
+        dragger.join()
+    assert 0.0 < waited < 0.6 * elapsed

@@ -65,17 +65,19 @@ async def test_a_kick_and_a_parameter_change_in_one_frame_apply_at_the_next_fram
 
 
 async def test_a_slow_frame_leaves_key_presses_handled_and_painted_within_100_ms(monkeypatch):
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)))
-    step = Session.step
+    # A real heavy frame: the cloth in a 100x40 world at 50 passes and 20
+    # substeps, several hundred milliseconds of pure-Python physics holding
+    # the GIL (giving way between passes, as every frame does).
+    app = VerletApp(Launch("cloth", {"iterations": 50, "substeps": 20}, "braille", (100, 40)))
+    frame_ms: list[float] = []
+    hand_over = app._hand_over
 
-    def slow_step(session: Session) -> bool:
-        # Busy, as pure-Python physics is: it holds the GIL, not a sleep.
-        end = time.perf_counter() + 0.3
-        while time.perf_counter() < end:
-            pass
-        return step(session)
+    def timed_hand_over(frame) -> None:
+        if frame.stepped:
+            frame_ms.append(sum(frame.phases_ms.values()))
+        hand_over(frame)
 
-    monkeypatch.setattr(Session, "step", slow_step)
+    monkeypatch.setattr(app, "_hand_over", timed_hand_over)
     painted: list[tuple[float, str]] = []  # what each screen update wrote, and when
     display = app._display
 
@@ -85,12 +87,12 @@ async def test_a_slow_frame_leaves_key_presses_handled_and_painted_within_100_ms
         display(screen, renderable)
 
     monkeypatch.setattr(app, "_display", recording_display)
-    async with app.run_test(size=SIZE) as pilot:
+    async with app.run_test(size=(140, 44)) as pilot:
         await wait_until(pilot, lambda: app.loop.frame >= 2)
         app.query_one("#slider-damping", Slider).focus()
         await pilot.pause()
         latencies = []
-        for expected in ("0.98", "0.97", "0.96", "0.95", "0.94", "0.93", "0.92"):
+        for expected in ("0.98", "0.97", "0.96", "0.95", "0.94", "0.93", "0.92", "0.91", "0.90"):
             # The Pilot's press waits for the process to go idle, which a busy
             # worker never does: a key as the terminal sends it, then the clock.
             await asyncio.sleep(0.037)  # somewhere inside a slow frame
@@ -98,13 +100,15 @@ async def test_a_slow_frame_leaves_key_presses_handled_and_painted_within_100_ms
             app.simulate_key("left")
             await wait_until_painted(painted, started, expected)
             latencies.append(next(t for t, text in painted if t > started and expected in text) - started)
-        assert app.loop.frame >= 3  # the physics kept going meanwhile
-    # A physics frame takes 300 ms, and each key comes 37 ms after the last
-    # was painted: a UI that waits for frames would show every one of them
-    # about 260 ms late. Keys get on screen within 100 ms; other processes on
-    # a shared machine (7 here on 2 cores) can delay some, not most.
+        frames = app.loop.frame
+        await wait_until(pilot, lambda: app.loop.frame > frames)  # the physics kept going
+    assert frame_ms and min(frame_ms) > 100, frame_ms
+    # A UI that waited for frames would show each key a few hundred ms late.
+    # Other processes on a shared machine (7 here on 2 cores) can delay some
+    # keys, not most.
     latencies.sort()
-    assert latencies[0] < 0.1 and latencies[len(latencies) // 2] < 0.2, latencies
+
+    assert latencies[len(latencies) // 2] < 0.1, latencies
 
 
 async def wait_until_painted(painted: list[tuple[float, str]], since: float, text: str) -> None:
@@ -118,7 +122,7 @@ async def test_slow_motion_shows_the_realtime_factor(monkeypatch):
     app = VerletApp(Launch("square", {}, "braille", (40, 20)))
     step = Session.step
 
-    def slow_step(session: Session) -> bool:
+    def slow_step(session: Session, give_way=None) -> bool:
         time.sleep(0.04)
         return step(session)
 

@@ -6,7 +6,10 @@ from __future__ import annotations
 
 from collections.abc import Collection
 
+from typing import Self
+
 from textual.app import ComposeResult
+from textual.geometry import Region
 from textual.containers import VerticalScroll
 from textual.widgets import Label, Static
 
@@ -14,6 +17,7 @@ from physics import PARAM_SPECS, SCENES, Params
 from physics.params import DERIVED, Derived
 
 from .convergence import ConvergenceView
+from .line import Line
 from .param_row import ParamRow
 
 KEYS_HELP = (
@@ -30,6 +34,8 @@ TITLE = "parameters"
 class ParamPanel(VerticalScroll, can_focus=False):
     """Rows in table order; `show(params, defaults)` keeps them in step with the session."""
 
+    _title_only = False  # while setting the border title
+
     def __init__(self, params: Params, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self._params = params
@@ -42,7 +48,7 @@ class ParamPanel(VerticalScroll, can_focus=False):
             yield ParamRow(spec, getattr(self._params, spec.name))
             for derived in DERIVED:
                 if derived.beside == spec.name:
-                    yield Label(derived_text(derived, self._params), id=f"derived-{derived.name}",
+                    yield Line(derived_text(derived, self._params), id=f"derived-{derived.name}",
                                 classes="param-derived")
         yield ConvergenceView(id="convergence")
         yield Static(KEYS_HELP, id="keys-help")
@@ -57,7 +63,7 @@ class ParamPanel(VerticalScroll, can_focus=False):
             row.show_value(getattr(params, name), getattr(defaults, name), name in mine,
                            (other[0], getattr(other[1], name)) if other else None)
         for derived in DERIVED:
-            self.query_one(f"#derived-{derived.name}", Label).update(derived_text(derived, params))
+            self.query_one(f"#derived-{derived.name}", Line).show(derived_text(derived, params))  # one row
 
     def show_history(self, where: str) -> None:
         """Where the user is in the undo history ("undo 3/12"), in the title."""
@@ -72,8 +78,21 @@ class ParamPanel(VerticalScroll, can_focus=False):
     def _show_title(self) -> None:
         world = f"world {self._world}" if self._world else ""
         title = " · ".join(part for part in (TITLE, world, self._where) if part)
-        if str(self.border_title) != title:  # setting it repaints the whole panel
-            self.border_title = title
+        if str(self.border_title) != title:
+            self._title_only = True
+            try:
+                self.border_title = title
+            finally:
+                self._title_only = False
+
+    def refresh(self, *regions: Region, **kwargs) -> Self:
+        if self._title_only and not regions:
+            # A new border title repaints the whole panel, every row and slider
+            # under it (tens of milliseconds at every slider move): it is on
+            # the top row only. Regions are relative to the content.
+            x, y = self.content_offset
+            regions = (Region(-x, -y, self.outer_size.width, 1),)
+        return super().refresh(*regions, **kwargs)
 
 
 def derived_text(derived: Derived, params: Params) -> str:

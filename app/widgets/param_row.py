@@ -13,6 +13,7 @@ from textual.widgets import Input, Label
 
 from physics import ParamSpec
 
+from .line import Line
 from .slider import Slider
 from .value_input import ValueInput
 
@@ -49,6 +50,7 @@ class ParamRow(Horizontal):
         self.spec = spec
         self._value = value
         self._field: ValueInput | None = None
+        self._shown: tuple | None = None  # show_value's arguments, last time
 
     def compose(self) -> ComposeResult:
         spec = self.spec
@@ -58,8 +60,8 @@ class ParamRow(Horizontal):
         slider = Slider(spec.minimum, spec.maximum, spec.step, self._value, default=spec.default,
                         decimals=spec.decimals, scale=spec.scale, id=f"slider-{spec.name}")
         yield slider
-        yield Label(spec.format(self._value), classes="param-value")
-        yield Label("", classes="param-other")
+        yield Line(spec.format(self._value), classes="param-value")
+        yield Line("", classes="param-other")
 
     @property
     def slider(self) -> Slider:
@@ -71,6 +73,9 @@ class ParamRow(Horizontal):
         to (the scene's recommendation) and whether the value is the user's own
         choice, without echoing a Changed. `other` is the other world's name
         and value in compare mode: shown beside this one when they differ."""
+        if self._shown == (value, default, mine, other):
+            return  # the panel shows every row after any change: most stay as they are
+        self._shown = (value, default, mine, other)
         spec, slider = self.spec, self.slider
         slider.default = default
         log = " on a log scale" if spec.scale == "log" else ""
@@ -81,20 +86,22 @@ class ParamRow(Horizontal):
         self._show(value, mine)
         differs = other is not None and other[1] != value
         self.set_class(differs, "-differs")
-        self.query_one(".param-other", Label).update(f"{other[0]} {spec.format(other[1])}" if differs else "")
+        self.query_one(".param-other", Line).show(f"{other[0]} {spec.format(other[1])}" if differs else "")
 
     def _show(self, value: float | int, mine: bool) -> None:
-        self.query_one(".param-value", Label).update(self.spec.format(value))
+        self.query_one(".param-value", Line).show(self.spec.format(value))  # 8 cells (app.tcss)
         self.set_class(mine, "-modified")
 
     def on_slider_changed(self, event: Slider.Changed) -> None:
         event.stop()
         value = self.spec.kind(event.value)
+        self._shown = None  # the user's move: show_value checks again
         self._show(value, mine=True)
         self.post_message(self.Changed(self.spec.name, value, event.gesture))
 
     def on_slider_reset(self, event: Slider.Reset) -> None:
         event.stop()
+        self._shown = None
         self._show(event.slider.value, mine=False)
         self.post_message(self.Reset(self.spec.name))
 
@@ -131,6 +138,7 @@ class ParamRow(Horizontal):
         self._close_field()
         with slider.prevent(Slider.Changed):
             slider.value = value
+        self._shown = None
         self._show(value, mine=True)
         self.post_message(self.Changed(self.spec.name, value))
 

@@ -11,6 +11,8 @@ from textual.widgets import Sparkline, Static
 
 from physics import Metrics
 
+from .line import Line
+
 ENERGY_HISTORY = 48  # samples kept for the sparkline: bounded, so memory stays flat
 # Below this real-time factor the simulation is in slow motion, and says so;
 # above it, the difference is the clock's jitter.
@@ -32,12 +34,12 @@ class Readout(Vertical):
         self._energy: deque[float] = deque(maxlen=ENERGY_HISTORY)
 
     def compose(self) -> ComposeResult:
-        yield Static(id="readout-speed")
+        yield Line(id="readout-speed")
         with Horizontal(id="energy-row"):
             yield Sparkline([], id="energy")
             # The sparkline stretches its data to full height: its top is this.
             yield Static(id="energy-max")
-        yield Static(id="readout-counts")
+        yield Line(id="readout-counts")
 
     def watch_metrics(self, metrics: Metrics | None) -> None:
         if metrics is None:
@@ -74,12 +76,9 @@ class Readout(Vertical):
 
 
     def _refresh_texts(self) -> None:
-        # Each line is one row high (app.tcss), so a new text needs no layout
-        # of the screen; and an unchanged one no repaint.
+        # Each line is one row high (app.tcss).
         for selector, text in (("#readout-speed", self._speed_text()), ("#readout-counts", self._counts_text())):
-            line = self.query_one(selector, Static)
-            if line.content != text:
-                line.update(text, layout=False)
+            self.query_one(selector, Line).show(text)
 
     def on_mount(self) -> None:
         for name in ("fps", "physics_ms", "metrics", "paused", "frame", "realtime_factor"):
