@@ -1,7 +1,8 @@
 """Benchmark: ms per frame for every scene and for cloths of 200, 800 and 3200
 points, against the literal object-per-point port of the original, the
 floor that the original's arithmetic alone sets on the 800-point cloth, and
-the largest cloth whose physics alone keeps 60 fps on this machine.
+the largest cloth whose physics alone keeps 60 fps on this machine (the
+cloth scene in a larger `--world`).
 
     python -m physics.bench [--frames N]
 """
@@ -10,7 +11,9 @@ from __future__ import annotations
 
 import argparse
 import math
+import statistics
 import time
+from copy import deepcopy
 from collections.abc import Callable
 
 from . import literal
@@ -141,24 +144,63 @@ def ms_per_frame(step: Callable[[], None], frames: int) -> float:
     return best * 1000.0
 
 
-def largest_cloth_at(fps: float, frames: int) -> tuple[int, int, float]:
-    """(cols, rows, ms/frame) of the largest 2:1 cloth whose physics alone,
-    with the cloth scene's parameters, steps within 1/fps of a second."""
+# Frames the cloth falls and swings before it is timed: the first frames
+# stretch it most and cost the most passes' worth of movement.
+SETTLE_FRAMES = 60
+# The largest tear threshold allowed: every stick is still checked every frame,
+# as in the cloth scene, but none snaps, so the cloth stays one body and no
+# contacts between torn pieces (their cost grows with the pieces) come in.
+UNTORN = 3.0
+
+
+def hanging_cloth(width: int, height: int) -> World:
+    """The cloth scene as `--world WIDTHxHEIGHT` lays it out, with its
+    parameters but a tear threshold it never reaches, after its first fall."""
+    scene = SCENES["cloth"]
+    world = scene(scene.params().replace(tear=UNTORN), width, height)
+    for _ in range(SETTLE_FRAMES):
+        world.step()
+    return world
+
+
+def steady_ms(world: World, frames: int, repeats: int = 5) -> tuple[float, float, float]:
+    """(median, fastest, slowest) ms/frame over `repeats` runs of `frames`
+    frames, each from the same state (a copy of `world`), so every run does
+    the same work. In CPU time: the other processes of a shared machine
+    delay a run but do not add to it."""
+    runs = []
+    for _ in range(repeats):
+        copy = deepcopy(world)
+        start = time.process_time()
+        for _ in range(frames):
+            copy.step()
+        runs.append((time.process_time() - start) / frames * 1000.0)
+        if copy.broken or copy.body_count != 1:
+            raise RuntimeError(f"the {world.width}x{world.height} cloth tore while it was timed")
+    return statistics.median(runs), min(runs), max(runs)
+
+
+def largest_cloth_at(fps: float, frames: int) -> tuple[World, tuple[float, float, float]]:
+    """The largest 2:1 world (at least the default 40x20) whose hanging cloth's
+    physics alone steps within 1/fps of a second (by the median of five runs),
+    and its (median, fastest, slowest) ms/frame."""
     budget = 1000.0 / fps
-    params = SCENES["cloth"].params()
+    timed: dict[int, tuple[World, tuple[float, float, float]]] = {}
 
-    def ms(rows: int) -> float:
-        world = cloth_world(2 * rows, rows)
-        world.params = params
-        return ms_per_frame(world.step, frames)
+    def fits(height: int) -> bool:
+        world = hanging_cloth(2 * height, height)
+        timed[height] = world, steady_ms(world, frames)
+        return timed[height][1][0] <= budget
 
-    low, high = 2, 4  # low fits; grow high until it does not
-    while ms(high) <= budget:
+    low, high = 20, 40  # grow high until it does not fit
+    if not fits(low):
+        return timed[low]
+    while fits(high):
         low, high = high, high * 2
     while high - low > 1:
         middle = (low + high) // 2
-        low, high = (middle, high) if ms(middle) <= budget else (low, middle)
-    return 2 * low, low, ms(low)
+        low, high = (middle, high) if fits(middle) else (low, middle)
+    return timed[low]
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -203,11 +245,12 @@ def main(argv: list[str] | None = None) -> None:
     print(f"Per point, the pile of {big.point_count} costs {big_cost / small_cost:.2f}x what the pile of "
           f"{small.point_count} does: contact cost grows with the points, not their square.")
 
-    cols, rows, ms = largest_cloth_at(60, max(frames // 6, 5))
+    world, (median, fastest, slowest) = largest_cloth_at(60, max(frames // 2, 10))
     print()
-    print(f"The largest cloth whose physics alone runs at 60 fps here, with the cloth scene's")
-    print(f"parameters: {cols}x{rows} ({cols * rows} points), {ms:.2f} ms/frame. A --world of at least")
-    print(f"{cols + 6}x{rows + 10} holds it.")
+    print("The largest cloth whose physics alone runs at 60 fps here: the cloth scene")
+    print(f"in --world {world.width}x{world.height}, {world.point_count} points and {world.stick_count} sticks, "
+          f"hanging untorn: {median:.2f} ms of CPU a frame")
+    print(f"(median of five runs of the same frames; {fastest:.2f} to {slowest:.2f}).")
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from physics import SCENES, Params, World
+from physics import bench
 from physics.bench import PILE_POINTS, cloth_world, literal_copy, pile_world, straight_line_frame
 
 
@@ -84,3 +85,23 @@ def test_the_bench_piles_are_the_pile_scene_widened_to_the_points_asked_for():
         assert world.height == SCENES["pile"]().height      # as deep a fall and heap
         assert world.body_count > points / 4 - 1            # squares and triangles
     assert [w.width for w in piles] == sorted(w.width for w in piles)
+
+
+def test_the_largest_cloth_search_finds_the_last_world_within_the_budget(monkeypatch):
+    # A stand-in cost: half a millisecond a row of world, so 60 fps (16.7 ms)
+    # holds 33 rows and not 34.
+    monkeypatch.setattr(bench, "hanging_cloth", lambda width, height: World(width, height))
+    monkeypatch.setattr(bench, "steady_ms", lambda world, frames: (world.height * 0.5,) * 3)
+    world, (median, _, _) = bench.largest_cloth_at(60, frames=1)
+    assert (world.width, world.height, median) == (66, 33, 16.5)
+
+
+def test_the_timed_cloth_hangs_untorn_in_one_piece_and_a_torn_one_is_refused():
+    world = bench.hanging_cloth(40, 20)
+    median, fastest, slowest = bench.steady_ms(world, frames=5, repeats=3)
+    assert 0.0 < fastest <= median <= slowest
+    assert world.point_count == SCENES["cloth"](width=40, height=20).point_count
+    torn = bench.hanging_cloth(40, 20)
+    torn.params = torn.params.replace(tear=0.0001)
+    with pytest.raises(RuntimeError, match="tore"):
+        bench.steady_ms(torn, frames=2, repeats=1)
