@@ -11,7 +11,7 @@ from typing import Self
 from textual.app import ComposeResult
 from textual.geometry import Region
 from textual.containers import VerticalScroll
-from textual.widgets import Label, Static
+from textual.widgets import Static
 
 from physics import PARAM_SPECS, SCENES, Params
 from physics.params import DERIVED, Derived
