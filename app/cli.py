@@ -19,7 +19,7 @@ from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec
 
 from . import presets, replay
 from .export import FORMATS, ExportError, export
-from .inputs import InputError, Stamped
+from .inputs import SCENE_KEYS_TEXT, InputError, Stamped
 from .launch import FRAME_RATE, ZOOMS, Launch, UsageError
 from .progress import INTERRUPTED_STATUS, LongRun
 from .render import STYLES
@@ -210,7 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("--out", type=Path, required=True, metavar="SHEET.svg", help="the SVG sheet to write")
     sweep.add_argument("--keys", default="", metavar="FRAME:KEY,...",
                        help="keys pressed before given frames in every combination, e.g. '10:right,40:r' "
-                            "(left, right, up, r, 1-6)")
+                            f"(left, right, up, r, {SCENE_KEYS_TEXT.replace(' ', ', ')})")
     sweep.add_argument("--csv", type=Path, default=None, metavar="FILE",
                        help="also write every combination's metrics, frame by frame")
     export = commands.add_parser("export", help="write the scene with these parameters as a standalone program")

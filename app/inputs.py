@@ -363,6 +363,13 @@ class SwitchScene(Input):
         return cls(words[0])
 
 
+# The key that switches to each scene: digits 1-9, then 0 for the tenth, as on
+# a keyboard's number row. Scenes past the tenth have no key.
+SCENE_KEYS: dict[str, str] = {str(number % 10): name
+                              for number, name in enumerate(SCENES, start=1) if number <= 10}
+SCENE_KEYS_TEXT = f"1-{min(len(SCENES), 9)}" + (" 0" if len(SCENES) >= 10 else "")
+
+
 @dataclass(frozen=True)
 class Pause(LoopInput):
     """Stop (True) or resume (False) time; the loop keeps applying inputs."""

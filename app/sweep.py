@@ -19,9 +19,9 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
-from physics import SCENES, SPECS_BY_NAME
+from physics import SPECS_BY_NAME
 
-from .inputs import Input, Kick, LoopInput, Restart, Stamped, SwitchScene
+from .inputs import SCENE_KEYS, Input, Kick, LoopInput, Restart, Stamped, SwitchScene
 from .launch import Launch, UsageError
 from .loop import Loop
 from .render import Row
@@ -142,7 +142,7 @@ def run_one(sweep: Sweep, changes: dict[str, float | int],
 # Keys a sweep can press (`--keys`), as the app's canvas would take them.
 KEY_INPUTS: dict[str, Input] = {
     "left": Kick("left"), "right": Kick("right"), "up": Kick("up"), "r": Restart(),
-    **{str(number): SwitchScene(name) for number, name in enumerate(SCENES, start=1)},
+    **{key: SwitchScene(name) for key, name in SCENE_KEYS.items()},
 }
 
 

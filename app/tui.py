@@ -37,7 +37,7 @@ from . import compare, export, presets, replay
 from .history import Change, History
 from .launch import FRAME_RATE, Launch
 from .commands import VerletCommands
-from .inputs import (Choose, CompareOff, CompareOn, CopyParams, Drag, FromWorld, Grab, Input, Kick, Pause, Pin,
+from .inputs import (SCENE_KEYS, Choose, CompareOff, CompareOn, CopyParams, Drag, FromWorld, Grab, Input, Kick, Pause, Pin,
                      Release, ResetAll, ResetParam, Restart, SetParam, SetParams, Stamped, Step, Swap, SwitchScene)
 from .loop import Frame, Loop, ParamChange
 from .render import STYLES
@@ -156,9 +156,8 @@ class VerletApp(App):
         Binding("question_mark", "help", "help", tooltip="this list of every key and mouse action"),
         Binding("q", "quit", "quit", tooltip="quit"),
         Binding("ctrl+c", "quit", "quit", show=False, priority=True, tooltip="quit"),
-        # Digits 1-9, then 0 for the tenth scene.
-        *(Binding(str(n % 10), f"scene({n})", f"scene {name}", show=False, tooltip=f"scene: {name}")
-          for n, name in enumerate(SCENES, start=1) if n <= 10),
+        *(Binding(key, f"scene('{name}')", f"scene {name}", show=False, tooltip=f"scene: {name}")
+          for key, name in SCENE_KEYS.items()),
     ]
 
     class FrameReady(Message):
@@ -463,7 +462,7 @@ class VerletApp(App):
         self.profile.add(phases)
 
     def _notify_scene(self, name: str) -> None:
-        """One scene toast at a time: pressing 1-6 quickly must not stack a
+        """One scene toast at a time: pressing scene keys quickly must not stack a
         toast a press over the panel (and slow every frame's paint)."""
         if self._scene_toast is not None:
             # Textual has no public way to take one toast back.
@@ -659,10 +658,8 @@ class VerletApp(App):
     def action_restart(self) -> None:
         self.submit(Restart())
 
-    def action_scene(self, number: int) -> None:
-        names = list(SCENES)
-        if 1 <= number <= len(names):
-            self.switch_scene(names[number - 1])
+    def action_scene(self, name: str) -> None:
+        self.switch_scene(name)
 
     def switch_scene(self, name: str) -> None:
         self.submit(SwitchScene(name))

@@ -259,6 +259,20 @@ def test_a_sweep_presses_keys_and_replays_inputs_in_every_combination(tmp_path, 
     assert (tmp_path / "file.svg").read_text() == (tmp_path / "keys.svg").read_text()
 
 
+def test_the_app_record_and_sweep_take_the_same_scene_keys():
+    """0 is the tenth scene in the app; a recording and a sweep spell it the same."""
+    from app.recorder import KNOWN_KEYS
+    from app.sweep import key_inputs
+    from physics import SCENES
+
+    app_keys = {binding.key: binding.action for binding in VerletApp.BINDINGS if binding.action.startswith("scene(")}
+    assert len(app_keys) == min(len(SCENES), 10) and "0" in app_keys and "10" not in app_keys
+    for key, action in app_keys.items():
+        assert key in KNOWN_KEYS
+        (stamped,) = key_inputs(f"3:{key}", 5)
+        assert action == f"scene({stamped.input.name!r})"
+
+
 def test_a_sweep_refuses_unknown_keys_and_compare_mode(tmp_path, capsys):
     for extra, fragment in ((["--keys", "3:space"], "KEY one of left, right, up, r, 1"),
                             (["--keys", "99:right"], "FRAME from 1 to 20"),

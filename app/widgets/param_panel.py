@@ -13,9 +13,10 @@ from textual.geometry import Region
 from textual.containers import VerticalScroll
 from textual.widgets import Static
 
-from physics import PARAM_SPECS, SCENES, Params
+from physics import PARAM_SPECS, Params
 from physics.params import DERIVED, Derived
 
+from ..inputs import SCENE_KEYS_TEXT
 from .convergence import ConvergenceView
 from .line import Line
 from .param_row import ParamRow
@@ -24,7 +25,7 @@ KEYS_HELP = (
     "tab ↑↓ sliders  ←→ adjust  esc back\n"
     "enter type value  d default  D all\n"
     "^z undo  ^y redo  ^p palette  ? keys\n"
-    f"1-{len(SCENES)} scenes  e export  drag pulls\n"
+    f"{SCENE_KEYS_TEXT} scenes  e export  drag pulls\n"
     "right-click pins"
 )
 
