@@ -388,7 +388,7 @@ def _export(args: argparse.Namespace, launch: Launch) -> None:
     try:
         program = export(launch.scene, params, args.format, launch.world_size)
     except ExportError as error:
-        raise UsageError(f"export: {error}") from None
+        raise UsageError(str(error)) from None
     if args.out is None:
         sys.stdout.write(program)
         return

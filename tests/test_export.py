@@ -321,8 +321,16 @@ def test_bad_export_command_exits_2_naming_the_problem(capsys, argv, named):
 def test_scenes_with_what_export_lacks_are_refused(scene, named):
     assert set(SCENES) == set(EXPORTABLE) | {"ragdoll", "stack", "drape", "ramp", "pile"}
     with pytest.raises(ExportError, match=named):
-        # (Friction and radius, which they also tune, would be named first.)
         export(scene, SCENES[scene].params().replace(friction=0.0, radius=0.5), "python")
+
+
+def test_a_refusal_names_every_reason_at_once(capsys):
+    """The stack tunes friction and has bodies that collide: both are named, so
+    the user does not meet the second only after fixing the first."""
+    code, out, err = run_cli(capsys, ["export", "--format", "python", "--scene", "stack"])
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "friction = 0.6 (neutral: 0.0)" in err and "bodies that collide" in err
+    assert err.startswith("verlet-tui: error: export cannot express")
 
 
 def torn_cloth_frames(collisions: int) -> list[list[float]]:

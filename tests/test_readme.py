@@ -7,6 +7,7 @@ import re
 from pathlib import Path
 
 from app.gallery import SHOTS
+from app.inputs import SCENE_KEYS
 from physics import PARAM_SPECS, SCENES
 
 README = (Path(__file__).parent.parent / "README.md").read_text(encoding="utf-8")
@@ -36,7 +37,8 @@ def test_readme_parameter_table_matches_param_specs():
 def test_readme_lists_every_scene():
     for name in SCENES:
         table_row(name)
-    assert f"`1` … `{len(SCENES)}`" in README
+    keys = list(SCENE_KEYS)
+    assert f"`{keys[0]}` … `{keys[-2]}`, `{keys[-1]}`" in README  # 1 … 9, 0
 
 
 def test_every_scene_has_a_screenshot_made_by_the_recorder_in_the_readme():

@@ -41,7 +41,7 @@ SUPPORTED_PARAMS = frozenset({
     "compliance", "substeps", "classic_bounce", "tear",
 })
 # Parameters the programs honour by lacking the feature: contacts, areas
-# (see _check_world, which refuses a world that would need it).
+# (see _world_refusals, which refuses a world that would need it).
 FEATURE_FREE_PARAMS = frozenset({"collisions", "pressure"})
 
 # Every attribute a freshly built World has that the templates express (or that
@@ -102,9 +102,11 @@ def export(scene: str, params: Params, fmt: str, world_size: tuple[int, int] = (
 def blueprint(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)) -> Blueprint:
     if scene not in SCENES:
         raise ExportError(f"unknown scene {scene!r}; choose from {', '.join(SCENES)}")
-    _check_params(params)
     world = SCENES[scene](params, *world_size)
-    _check_world(world, scene)
+    # Every reason at once: a user fixing one at a time would meet the next only after.
+    refusals = _param_refusals(params) + _world_refusals(world, scene)
+    if refusals:
+        raise ExportError("; and ".join(refusals))
     n = params.substeps
     return Blueprint(
         scene=scene,
@@ -130,15 +132,17 @@ def unsupported_params(params: Params) -> list[ParamSpec]:
             and getattr(params, spec.name) != spec.default]
 
 
-def _check_params(params: Params) -> None:
+def _param_refusals(params: Params) -> list[str]:
     refused = unsupported_params(params)
-    if refused:
-        named = ", ".join(f"{spec.name} = {getattr(params, spec.name)!r} (neutral: {spec.default!r})"
-                          for spec in refused)
-        raise ExportError(f"export cannot express {named} yet; set it to its neutral value to export")
+    if not refused:
+        return []
+    named = ", ".join(f"{spec.name} = {getattr(params, spec.name)!r} (neutral: {spec.default!r})"
+                      for spec in refused)
+    return [f"export cannot express {named} yet; set it to its neutral value to export"]
 
 
-def _check_world(world: World, scene: str) -> None:
+def _world_refusals(world: World, scene: str) -> list[str]:
+    refusals = []
     state = dict(vars(world))
     # Two-way sticks are what the templates draw; ropes and struts are not.
     state["stick_kind"] = [kind for kind in world.stick_kind if kind != STICK]
@@ -147,16 +151,17 @@ def _check_world(world: World, scene: str) -> None:
     unknown = sorted(name for name, value in state.items()
                      if name not in _KNOWN_WORLD_STATE and value)
     if unknown:
-        raise ExportError(f"scene {scene!r} uses {', '.join(unknown)}, which export cannot express yet")
+        refusals.append(f"scene {scene!r} uses {', '.join(unknown)}, which export cannot express yet")
     if world.params.collisions == 1:
         if world.body_count > 1:
-            raise ExportError(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
-                              "set collisions to 0 to export")
-        if world.params.tear > 0.0:
-            raise ExportError(f"scene {scene!r} tears (tear = {world.params.tear!r}) with collisions = 1: "
-                              "the pieces torn off would collide, which export cannot express yet; "
-                              "set collisions or tear to 0 to export")
+            refusals.append(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
+                            "set collisions to 0 to export")
+        elif world.params.tear > 0.0:
+            refusals.append(f"scene {scene!r} tears (tear = {world.params.tear!r}) with collisions = 1: "
+                            "the pieces torn off would collide, which export cannot express yet; "
+                            "set collisions or tear to 0 to export")
     if world.held is not None:
-        raise ExportError("export cannot express a held point")
+        refusals.append("export cannot express a held point")
     if world.old_xs != world.xs or world.old_ys != world.ys:
-        raise ExportError(f"scene {scene!r} starts its points moving, which export cannot express yet")
+        refusals.append(f"scene {scene!r} starts its points moving, which export cannot express yet")
+    return refusals
