@@ -51,3 +51,10 @@ def test_every_scene_has_a_screenshot_made_by_the_recorder_in_the_readme():
     for path in shown:
         svg = (root / path).read_text(encoding="utf-8")
         assert "<svg" in svg[:200], path
+
+
+def test_readme_gives_compare_modes_smallest_terminals():
+    from app.tui import compare_sizes
+
+    side, stacked = compare_sizes((40, 20))
+    assert f"at least {side[0]}×{side[1]} and one above the other\nwhen it is at least {stacked[0]}×{stacked[1]}" in README
