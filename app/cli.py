@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
 
-from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec, unknown_name
 
 from . import presets, replay
 from .export import FORMATS, ExportError, export
@@ -144,10 +144,15 @@ def _compare_change(text: str) -> tuple[str, float | int]:
     name, equals, value_text = text.partition("=")
     name = name.strip().replace("-", "_")
     spec = SPECS_BY_NAME.get(name)
-    if not equals or spec is None:
+    if not equals:
         raise argparse.ArgumentTypeError(
             f"must be NAME=VALUE with NAME one of {', '.join(SPECS_BY_NAME)}, such as damping=0.95; got {text!r}")
-    return name, _number_parser(spec)(value_text.strip())
+    if spec is None:
+        raise argparse.ArgumentTypeError(unknown_name(name))
+    try:
+        return name, _number_parser(spec)(value_text.strip())
+    except argparse.ArgumentTypeError as error:
+        raise argparse.ArgumentTypeError(f"{name} {error}") from None
 
 
 def _add_compare(parser: argparse.ArgumentParser, defaults: bool = True) -> None:

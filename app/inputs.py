@@ -51,7 +51,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, ClassVar
 
-from physics import SCENES, SPECS_BY_NAME
+from physics import SCENES, SPECS_BY_NAME, unknown_name
 
 from . import compare
 
@@ -243,7 +243,7 @@ class SetParam(Input):
         name, text = words
         spec = SPECS_BY_NAME.get(name)
         if spec is None:
-            raise ValueError(f"unknown parameter {name!r}; choose from {', '.join(SPECS_BY_NAME)}")
+            raise ValueError(unknown_name(name))
         try:
             return cls(name, spec.read(text))
         except ValueError as error:
@@ -270,7 +270,7 @@ class ResetParam(Input):
         if words[0] == "all":
             return ResetAll()
         if words[0] not in SPECS_BY_NAME:
-            raise ValueError(f"unknown parameter {words[0]!r}; choose all or one of {', '.join(SPECS_BY_NAME)}")
+            raise ValueError(unknown_name(words[0], choose="choose all or one of"))
         return cls(words[0])
 
 
@@ -304,8 +304,10 @@ class _Choices(Input):
         for word in words:
             name, equals, text = word.partition("=")
             spec = SPECS_BY_NAME.get(name)
-            if not equals or spec is None:
+            if not equals:
                 raise ValueError(f"expected {cls.usage} with NAME one of {', '.join(SPECS_BY_NAME)}, got {word!r}")
+            if spec is None:
+                raise ValueError(unknown_name(name))
             try:
                 choices.append((name, spec.read(text)))
             except ValueError as error:

@@ -11,13 +11,12 @@ table; written by `dump` (a flat file of numbers needs no TOML library).
 
 from __future__ import annotations
 
-import difflib
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, unknown_name
 
 from .render import STYLES
 
@@ -78,9 +77,7 @@ def from_mapping(data: dict[str, Any], source: str) -> Preset:
 
 
 def _unknown_key(key: str) -> str:
-    near = difflib.get_close_matches(key.replace("-", "_"), ALLOWED_KEYS, n=1, cutoff=0.6)
-    hint = f" (did you mean {near[0]!r}?)" if near else ""
-    return f"unknown key {key!r}{hint}; allowed keys: {', '.join(ALLOWED_KEYS)}"
+    return unknown_name(key, ALLOWED_KEYS, kind="key", choose="allowed keys:")
 
 
 def load(path: str | Path) -> Preset:

@@ -10,7 +10,7 @@ import time
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, World, measure
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, World, measure, unknown_name
 from physics.metrics import Convergence, Metrics, stick_errors, watched_step
 
 GRAB_RADIUS = 2.5  # cells: near enough to a point to pick it up
@@ -56,7 +56,7 @@ class Session:
         """
         unknown = set(changes) - set(SPECS_BY_NAME)
         if unknown:
-            raise ValueError(f"unknown parameter {min(unknown)!r}; choose from {', '.join(SPECS_BY_NAME)}")
+            raise ValueError(unknown_name(min(unknown)))
         params = self.defaults.replace(**{**self.overrides, **changes})
         self.overrides = {spec.name: getattr(params, spec.name) for spec in PARAM_SPECS
                           if spec.name in self.overrides or spec.name in changes}

@@ -9,7 +9,6 @@ ran it or in which order they finished.
 
 from __future__ import annotations
 
-import difflib
 import itertools
 import math
 import multiprocessing
@@ -19,7 +18,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
-from physics import SPECS_BY_NAME
+from physics import SPECS_BY_NAME, unknown_name
 
 from .inputs import SCENE_KEYS, Input, Kick, LoopInput, Restart, Stamped, SwitchScene
 from .launch import Launch, UsageError
@@ -51,10 +50,7 @@ def parse_vary(text: str) -> Vary:
         raise UsageError(f"argument --vary: must be NAME=V1,V2,... such as damping=0.9,0.99, got {text!r}")
     spec = SPECS_BY_NAME.get(name)
     if spec is None:
-        near = difflib.get_close_matches(name, SPECS_BY_NAME, n=1, cutoff=0.6)
-        hint = f" (did you mean {near[0]!r}?)" if near else ""
-        raise UsageError(f"argument --vary: unknown parameter {name!r}{hint}; "
-                         f"choose from {', '.join(SPECS_BY_NAME)}")
+        raise UsageError(f"argument --vary: {unknown_name(name)}")
     texts = [part.strip() for part in values_text.split(",") if part.strip()]
     if not texts:
         raise UsageError(f"argument --vary: {name} has no values; give them as {name}=V1,V2,...")

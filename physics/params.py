@@ -7,6 +7,7 @@ validation) reads `PARAM_SPECS`; adding a parameter is one row here.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -113,6 +114,15 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
 )
 
 SPECS_BY_NAME: dict[str, ParamSpec] = {spec.name: spec for spec in PARAM_SPECS}
+
+
+def unknown_name(name: str, choices: Any = SPECS_BY_NAME, kind: str = "parameter",
+                 choose: str = "choose from") -> str:
+    """The message for a name that is not one of `choices`: the nearest real
+    one, if any is near, and every one allowed."""
+    near = difflib.get_close_matches(name.replace("-", "_"), list(choices), n=1, cutoff=0.6)
+    hint = f" (did you mean {near[0]!r}?)" if near else ""
+    return f"unknown {kind} {name!r}{hint}; {choose} {', '.join(choices)}"
 
 
 def _validate(self: Any) -> None:

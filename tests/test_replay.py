@@ -225,8 +225,8 @@ def test_a_bad_inputs_file_exits_2_naming_the_line(tmp_path, capsys, monkeypatch
     (["--inputs-only"], "--inputs-only: needs --inputs FILE"),
     (["--inputs", "/nonexistent/x.inputs"], "--inputs: cannot read /nonexistent/x.inputs"),
     (["--compare", "damping"], "--compare: must be NAME=VALUE"),
-    (["--compare", "dampin=0.5"], "--compare: must be NAME=VALUE with NAME one of damping"),
-    (["--compare", "damping=5"], "--compare: must be from 0.00 to 1.00, got '5'"),
+    (["--compare", "dampin=0.5"], "--compare: unknown parameter 'dampin' (did you mean 'damping'?); choose from damping"),
+    (["--compare", "damping=5"], "--compare: damping must be from 0.00 to 1.00, got '5'"),
     (["--scene", "rope", "--compare-params", "PRESET"], "is for the cloth scene, and world A shows rope"),
     (["--record-inputs", "/nonexistent/dir/x.inputs"], "--record-inputs: cannot write"),
 ], ids=["only-without-file", "missing-file", "no-equals", "unknown", "out-of-range", "other-scene", "no-folder"])
