@@ -79,11 +79,16 @@ async def _record(launch: Launch, frames: int, every: int, out: Path, keys: dict
                   inputs: Sequence[Stamped]) -> None:
     app = VerletApp(launch, screenshot_dir=out, realtime=False)
     async with app.run_test(headless=True, size=size) as pilot:
-        for stamped in inputs:
-            app.loop.push(stamped)
+        # Each input is pushed at its own frame, as a hand would give it: the
+        # panel follows the parameters only once no pushed input still waits.
+        due = iter(sorted(inputs, key=lambda stamped: stamped.frame))
+        waiting = next(due, None)
         for frame in range(1, frames + 1):
             for key in keys.get(frame, ()):
                 await pilot.press(key)
+            while waiting is not None and waiting.frame <= frame:
+                app.loop.push(waiting)
+                waiting = next(due, None)
             app.advance()
             if frame % every == 0:
                 await pilot.pause()

@@ -5,6 +5,7 @@ and `--compare`, sweeps with keys and inputs, and bad files exiting 2."""
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -182,6 +183,22 @@ def test_record_replays_an_inputs_file_as_keys_would(tmp_path, capsys):
     (a,), (b,) = (list((tmp_path / name).glob("*.svg")) for name in "ab")
     assert braille(a) == braille(b) != ""
     capsys.readouterr()
+
+
+def test_a_recorded_replay_shows_the_parameters_in_force_while_inputs_still_wait(tmp_path, capsys):
+    """A kick waiting for frame 50 must not keep the panel on the square's values
+    when the file switched to the cloth at frame 1."""
+    path = tmp_path / "hand.inputs"
+    path.write_text("1 reset all\n1 scene cloth\n50 kick right\n")
+    main(["record", "--frames", "10", "--every", "10", "--out", str(tmp_path / "a"), "--inputs", str(path)])
+    main(["record", "--scene", "cloth", "--frames", "10", "--every", "10", "--out", str(tmp_path / "b")])
+    capsys.readouterr()
+    (replayed,), (launched,) = (list((tmp_path / name).glob("*.svg")) for name in "ab")
+    def panel(path: Path) -> list[str]:
+        return re.findall(r"│([a-z]+)[━─●]+([\d.]+)│", "".join(svg_text(path).split()))
+
+    assert ("tear", "0.90") in panel(replayed)  # the cloth's, not the square's 0.00
+    assert panel(replayed) == panel(launched) and len(panel(launched)) >= 10
 
 
 def test_record_in_compare_mode_shows_both_worlds(tmp_path, capsys):
