@@ -285,14 +285,14 @@ def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | N
     return changes
 
 
-def _replayed(args: argparse.Namespace) -> list[Stamped]:
+def _replayed(args: argparse.Namespace, launch: Launch) -> list[Stamped]:
     """The inputs file's inputs (`--inputs`), or none; UsageError names a bad line."""
     if args.inputs is None:
         if args.inputs_only:
             raise UsageError("argument --inputs-only: needs --inputs FILE, the inputs to replay")
         return []
     try:
-        return replay.load(args.inputs, args.inputs_only)
+        return replay.load(args.inputs, args.inputs_only, comparing=launch.compare is not None)
     except InputError as error:
         raise UsageError(f"argument --inputs: {error}") from None
 
@@ -317,7 +317,7 @@ def main(argv: Sequence[str] | None = None) -> None:
         if args.command is not None:
             SUBCOMMANDS[args.command](args, launch)
             return
-        inputs = _replayed(args)
+        inputs = _replayed(args, launch)
         _check_writable(args.record_inputs, "--record-inputs")
     except UsageError as error:
         _fail(parser, str(error))
@@ -328,7 +328,7 @@ def _record(args: argparse.Namespace, launch: Launch) -> None:
     from .recorder import parse_keys, record, write_flipbook
 
     keys = parse_keys(args.keys, args.frames)
-    inputs = _replayed(args)
+    inputs = _replayed(args, launch)
     if args.every > args.frames:
         raise UsageError(f"argument --every: must be at most --frames ({args.frames}), "
                          f"got {args.every}: nothing would be written")
@@ -350,7 +350,7 @@ def _sweep(args: argparse.Namespace, launch: Launch) -> None:
     if launch.compare is not None:
         raise UsageError("argument --compare: a sweep compares the combinations of its --vary values; "
                          "compare mode is for the app and record")
-    inputs = sorted([*sweep.key_inputs(args.keys, args.frames), *sweep.sweep_inputs(_replayed(args))],
+    inputs = sorted([*sweep.key_inputs(args.keys, args.frames), *sweep.sweep_inputs(_replayed(args, launch))],
                     key=lambda stamped: stamped.frame)
     plan = sweep.Sweep(launch, tuple(sweep.parse_vary(text) for text in args.vary), args.frames, args.every,
                        tuple(inputs))

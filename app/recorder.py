@@ -10,7 +10,7 @@ import re
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from .inputs import Stamped
+from .inputs import CompareOn, Stamped
 from .launch import Launch, UsageError
 from .tui import VerletApp, compare_sizes, needed_size
 from .widgets.canvas import Canvas
@@ -57,12 +57,14 @@ def record(launch: Launch, frames: int, every: int, out: Path,
     interrupted knows what was kept; `stepped` is called after every frame.
     `inputs` are replayed, each at the start of its frame.
     """
-    smallest = needed_size(launch.world_size) if launch.compare is None else compare_sizes(launch.world_size)[0]
+    # Compare mode, from the launch or from an inputs file's 'compare on', needs room for two worlds.
+    comparing = launch.compare is not None or any(isinstance(stamped.input, CompareOn) for stamped in inputs)
+    smallest = compare_sizes(launch.world_size)[0] if comparing else needed_size(launch.world_size)
     if size is None:
         size = smallest
     elif size[0] < smallest[0] or size[1] < smallest[1]:
         width, height = launch.world_size
-        worlds = f"a {width}x{height} world" if launch.compare is None else f"two {width}x{height} worlds"
+        worlds = f"two {width}x{height} worlds" if comparing else f"a {width}x{height} world"
         raise UsageError(f"argument --size: must be at least {smallest[0]}x{smallest[1]} to show "
                          f"{worlds} beside the panel, got {size[0]}x{size[1]}")
     try:

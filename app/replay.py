@@ -15,7 +15,8 @@ from __future__ import annotations
 from collections.abc import Iterable
 from pathlib import Path
 
-from .inputs import CompareOn, FromWorld, Input, ResetAll, SetParam, Stamped, SwitchScene, read_file, write_file
+from .inputs import (CompareOff, CompareOn, FromWorld, Input, InputError, ResetAll, SetParam, Stamped, SwitchScene,
+                     read_file, write_file)
 from .session import Session
 
 
@@ -39,10 +40,27 @@ def physical_only(inputs: Iterable[Stamped]) -> list[Stamped]:
     return [stamped for stamped in inputs if stamped.input.physical]
 
 
-def load(path: Path, inputs_only: bool) -> list[Stamped]:
-    """An inputs file, all of it or its physical inputs alone (InputError names a bad line)."""
+def load(path: Path, inputs_only: bool, comparing: bool = False) -> list[Stamped]:
+    """An inputs file, all of it or its physical inputs alone (InputError names
+    a bad line). `comparing`: the launch starts in compare mode."""
     inputs = read_file(path)
-    return physical_only(inputs) if inputs_only else inputs
+    replayed = physical_only(inputs) if inputs_only else inputs
+    _check_worlds(replayed, comparing, path)
+    return replayed
+
+
+def _check_worlds(inputs: Iterable[Stamped], comparing: bool, path: Path) -> None:
+    """An input for world B where there is only world A would reach nothing:
+    refused, rather than silently dropped."""
+    for stamped in inputs:
+        item = stamped.input
+        if isinstance(item, CompareOn):
+            comparing = True
+        elif isinstance(item, CompareOff):
+            comparing = False
+        elif isinstance(item, FromWorld) and item.world == 1 and not comparing:
+            raise InputError(f"{path}: {stamped.text()!r} is for world B, but at frame {stamped.frame} there "
+                             "is only world A; put a 'compare on' line before it, or launch with --compare")
 
 
 def save(path: Path, inputs: Iterable[Stamped]) -> None:

@@ -185,6 +185,20 @@ def test_record_replays_an_inputs_file_as_keys_would(tmp_path, capsys):
     capsys.readouterr()
 
 
+def test_world_b_inputs_replay_where_there_is_a_world_b(tmp_path, capsys):
+    """Launched in compare mode, or after a 'compare on' line, B's inputs are fine."""
+    path = tmp_path / "b.inputs"
+    path.write_text("1 B param damping 0.5\n")
+    main(["record", "--frames", "3", "--every", "3", "--out", str(tmp_path / "a"), "--inputs", str(path),
+          "--compare", "gravity=5"])
+    path.write_text("1 compare on\n2 B param damping 0.5\n")
+    main(["record", "--frames", "3", "--every", "3", "--out", str(tmp_path / "b"), "--inputs", str(path)])
+    capsys.readouterr()
+    for name in "ab":
+        (shot,) = (tmp_path / name).glob("*.svg")
+        assert "B 0.50" in svg_text(shot)
+
+
 def test_a_recorded_replay_shows_the_parameters_in_force_while_inputs_still_wait(tmp_path, capsys):
     """A kick waiting for frame 50 must not keep the panel on the square's values
     when the file switched to the cloth at frame 1."""
@@ -219,7 +233,9 @@ def test_record_in_compare_mode_shows_both_worlds(tmp_path, capsys):
     ("1 param damping 7\n", ["line 1", "damping must be from 0.00 to 1.00"]),
     ("1 B kick right\n", ["line 1", "cannot come from one"]),
     ("1 compare sideways\n", ["line 1", "compare on|off A|off B"]),
-], ids=["unknown", "bad-frame", "order", "out-of-range", "kick-from-one-world", "bad-compare"])
+    ("2 compare on\n3 compare off A\n4 B param damping 0.9\n",
+     ["'4 B param damping 0.9' is for world B", "only world A", "'compare on' line before it"]),
+], ids=["unknown", "bad-frame", "order", "out-of-range", "kick-from-one-world", "bad-compare", "b-without-compare"])
 @pytest.mark.parametrize("command", [[], ["record", "--frames", "5", "--out", "OUT"],
                                      ["sweep", "--frames", "5", "--vary", "damping=0.9", "--out", "OUT/s.svg"]],
                          ids=["app", "record", "sweep"])
