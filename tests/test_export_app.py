@@ -34,6 +34,7 @@ async def test_e_offers_every_format_and_writes_the_chosen_program(tmp_path, mon
         assert isinstance(app.screen, ExportChooser)
         labels = [str(option.prompt) for option in app.screen.query_one("#export-chooser").options]
         assert labels == ["TOML preset", "Python", "JavaScript", "C#"]
+        assert "esc cancels" in app.screen.query_one("#export-chooser").border_subtitle
         await pilot.press("down", "enter")
         await pilot.pause()
         assert not isinstance(app.screen, ExportChooser)

@@ -24,6 +24,7 @@ class ExportChooser(ModalScreen[str | None]):
         chooser = OptionList(*(Option(label, id=key) for key, label in self.formats.items()),
                              id="export-chooser")
         chooser.border_title = "Export as"
+        chooser.border_subtitle = "enter chooses · esc cancels"  # a modal screen has no footer
         yield chooser
 
     def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
