@@ -117,6 +117,10 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
     inv = 1.0 / cell
     floor = math.floor
     grid: dict[int, list[int]] = {}
+    # The body whose sticks alone a cell holds, or -1 when it holds several
+    # bodies': a point skips a cell of its own body's sticks whole, so an
+    # untorn stretch of cloth costs a lookup, not a look at every stick.
+    owner: dict[int, int] = {}
     boxes = []
     # Boxes around each motion this substep, widened by a radius more than
     # contact needs: the relaxation moves points a little further.
@@ -129,6 +133,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
         y0 = min(ya, yb, oya, oyb) - margin
         y1 = max(ya, yb, oya, oyb) + margin
         boxes.append((x0, x1, y0, y1))
+        stick_body = body[a]
         for cx in range(floor(x0 * inv), floor(x1 * inv) + 1):
             base = cx * _ROW
             for cy in range(floor(y0 * inv), floor(y1 * inv) + 1):
@@ -136,8 +141,11 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
                 found = grid.get(key)
                 if found is None:
                     grid[key] = [k]
+                    owner[key] = stick_body
                 else:
                     found.append(k)
+                    if owner[key] != stick_body:
+                        owner[key] = -1
     pairs = []
     get = grid.get
     for p in range(len(xs)):
@@ -155,7 +163,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
             base = cx * _ROW
             for cy in range(cy0, cy1 + 1):
                 found = get(base + cy)
-                if found is None:
+                if found is None or (owner[base + cy] == mine and not self_collision):
                     continue
                 for k in found:
                     a = stick_a[k]
