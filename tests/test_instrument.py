@@ -240,7 +240,8 @@ async def test_keys_typed_in_the_same_instant_as_enter_reach_the_field():
             app.post_message(events.Key(key, key if len(key) == 1 else None))
         for _ in range(100):  # until the keys have been handled, however loaded the machine
             await pilot.pause(0.05)
-            if app.session.params.damping != 0.99 or app.session.scene != "square":
+            handled = app.session.params.damping != 0.99 and app.focused is slider(app, "damping")
+            if handled or app.session.scene != "square":
                 break
         assert app.session.scene == "square"
         assert app.session.params.damping == 0.935
