@@ -11,7 +11,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from .inputs import CompareOn, Stamped
-from .launch import Launch, UsageError
+from .launch import Launch, UsageError, frame_keys
 from .tui import VerletApp, compare_sizes, needed_size
 from .widgets.canvas import Canvas
 from .widgets.slider import Slider
@@ -31,14 +31,7 @@ def parse_keys(text: str, frames: int) -> dict[int, list[str]]:
     """'10:right,40:space' -> {10: ['right'], 40: ['space']}: keys pressed
     before the given frame is stepped."""
     script: dict[int, list[str]] = {}
-    for item in filter(None, (part.strip() for part in text.split(","))):
-        frame_text, _, key = item.partition(":")
-        try:
-            frame = int(frame_text)
-        except ValueError:
-            frame = 0
-        if not 1 <= frame <= frames or not key:
-            raise UsageError(f"argument --keys: {item!r} must be FRAME:KEY with FRAME from 1 to {frames}")
+    for item, frame, key in frame_keys(text, frames):
         if key not in KNOWN_KEYS:
             raise UsageError(f"argument --keys: unknown key {key!r} in {item!r}; "
                              f"known keys: {', '.join(sorted(KNOWN_KEYS))}")

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from physics import SPECS_BY_NAME, unknown_name
 
 from .inputs import SCENE_KEYS, Input, Kick, LoopInput, Restart, Stamped, SwitchScene
-from .launch import Launch, UsageError
+from .launch import Launch, UsageError, frame_keys
 from .loop import Loop
 from .render import Row
 from .replay import physical_only
@@ -144,17 +144,7 @@ KEY_INPUTS: dict[str, Input] = {
 
 def key_inputs(text: str, frames: int) -> list[Stamped]:
     """'10:right,40:r' -> the inputs those keys give, at the start of those frames."""
-    stamped = []
-    for item in filter(None, (part.strip() for part in text.split(","))):
-        frame_text, _, key = item.partition(":")
-        try:
-            frame = int(frame_text)
-        except ValueError:
-            frame = 0
-        if not 1 <= frame <= frames or key not in KEY_INPUTS:
-            raise UsageError(f"argument --keys: {item!r} must be FRAME:KEY with FRAME from 1 to {frames} "
-                             f"and KEY one of {', '.join(KEY_INPUTS)}")
-        stamped.append(Stamped(frame, KEY_INPUTS[key]))
+    stamped = [Stamped(frame, KEY_INPUTS[key]) for _, frame, key in frame_keys(text, frames, KEY_INPUTS)]
     return sorted(stamped, key=lambda item: item.frame)
 
 
