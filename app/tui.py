@@ -163,6 +163,12 @@ class VerletApp(App):
     class FrameReady(Message):
         """The worker has finished frames for the UI to show."""
 
+    def get_css_variables(self) -> dict[str, str]:
+        # app.tcss sizes the panel and readout from the same constants the
+        # size arithmetic above uses, so the two cannot drift apart.
+        return {**super().get_css_variables(), "panel-width": str(PANEL_WIDTH),
+                "readout-height": str(READOUT_HEIGHT)}
+
     def __init__(self, launch: Launch | None = None, *, screenshot_dir: Path = Path("screenshots"),
                  realtime: bool = True, inputs_path: Path | None = None,
                  replay_inputs: list[Stamped] | None = None) -> None:

@@ -19,7 +19,7 @@ from app import presets
 from app.launch import Launch
 from app.commands import VerletCommands
 from app.render import STYLES, classic_frame, row_text
-from app.tui import VerletApp
+from app.tui import PANEL_WIDTH, READOUT_HEIGHT, VerletApp, canvas_size
 from app.widgets.canvas import Canvas
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
@@ -749,6 +749,17 @@ async def test_too_small_terminal_shows_needed_size_then_recovers():
         assert not app.screen.has_class("-too-small")
         assert app.query_one("#too-small").region.area == 0
         assert app.canvas.region.width == 40 and app.canvas.region.height == 20
+
+
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 30), (143, 41)])
+async def test_the_layout_gives_the_canvas_what_the_size_arithmetic_says(terminal):
+    # needed_size and the recorder's terminal sizes rest on canvas_size.
+    app = make_app()
+    async with app.run_test(size=terminal) as pilot:
+        await pilot.pause()
+        assert app.query_one("#panel").outer_size.width == PANEL_WIDTH
+        assert app.query_one(Readout).outer_size.height == READOUT_HEIGHT
+        assert tuple(app.canvas.size) == canvas_size(terminal)
 
 
 async def test_shrinking_terminal_shows_the_message():
