@@ -3,7 +3,13 @@ for some seconds; print the process's CPU (all its threads) and the fps and
 real-time factor its readout showed.
 
     python -m app.livebench [--scene cloth] [--world 40x20] [--size 100x30]
-                            [--seconds 20] [--warmup 3] [--keys KEY ...]
+                            [--compare NAME=VALUE ...] [--seconds 20] [--warmup 3]
+                            [--keys KEY ...] [--series]
+
+`--compare` starts the app in compare mode (the command line's own option),
+so the measurement is of compare mode itself and not of the change into it;
+`--keys c` measures the change (`--series` prints every fps sample, the
+first ones after the keys being the change).
 
 The CPU share comes from /proc/PID/stat (user + system clock ticks over the
 wall time), so it is meaningful on a shared machine; the load average is
@@ -15,6 +21,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -47,11 +54,14 @@ def _app_pid(socket: str, session: str) -> int:
 
 
 def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
-            keys: list[str]) -> dict:
+            keys: list[str], compare: list[str] = ()) -> dict:
     socket, session = f"livebench-{uuid.uuid4().hex[:8]}", "bench"
     cols, rows = size.split("x")
+    command = [str(COMMAND), "--scene", scene, "--world", world]
+    for change in compare:
+        command += ["--compare", change]
     subprocess.run(["tmux", "-L", socket, "new-session", "-d", "-x", cols, "-y", rows, "-s", session,
-                    f"{COMMAND} --scene {scene} --world {world}"], check=True, env=ENV)
+                    shlex.join(command)], check=True, env=ENV)
     try:
         pid = _app_pid(socket, session)
         time.sleep(warmup)
@@ -78,20 +88,26 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--scene", default="cloth")
     parser.add_argument("--world", default="40x20")
     parser.add_argument("--size", default="100x30", help="terminal COLSxROWS (default 100x30)")
+    parser.add_argument("--compare", action="append", default=[], metavar="NAME=VALUE",
+                        help="start in compare mode, B = A plus this change (repeatable)")
     parser.add_argument("--seconds", type=float, default=20.0)
     parser.add_argument("--warmup", type=float, default=3.0)
     parser.add_argument("--keys", nargs="*", default=[], help="tmux keys to send after the warm-up")
+    parser.add_argument("--series", action="store_true", help="print every fps sample (two a second)")
     args = parser.parse_args(argv)
     if shutil.which("tmux") is None:
         parser.error("needs tmux")
-    result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys)
+    result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys, args.compare)
     load = os.getloadavg()
     fps, factors = result["fps"], result["factors"]
     shown = (f"fps min {min(fps)} mean {sum(fps) / len(fps):.1f}, real-time factor min {min(factors):.2f}"
              if fps else "no fps shown (paused?)")
-    print(f"{args.scene} --world {args.world} in tmux {args.size}, {args.seconds:.0f} s: "
+    mode = "".join(f" --compare {change}" for change in args.compare)
+    print(f"{args.scene} --world {args.world}{mode} in tmux {args.size}, {args.seconds:.0f} s: "
           f"CPU {result['cpu']:.1f}% of one core, {shown}  (load average {load[0]:.2f} {load[1]:.2f}, "
           f"{os.cpu_count()} cores)")
+    if args.series:
+        print("fps samples:", " ".join(map(str, fps)))
 
 
 if __name__ == "__main__":

@@ -45,6 +45,7 @@ from .session import Session
 from .widgets.canvas import Canvas
 from .widgets.convergence import ConvergenceView
 from .widgets.help_screen import HelpScreen
+from .widgets.line import Line
 from .widgets.export_chooser import ExportChooser
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
@@ -225,7 +226,7 @@ class VerletApp(App):
                             box.border_title = name
                             yield Canvas(self.session.world_size, id="canvas" if index == 0 else "canvas-b")
                             yield Readout(id="readout" if index == 0 else "readout-b")
-                yield Static(id="divergence")
+                yield Line(id="divergence")
             yield ParamPanel(self.session.params, id="panel")
             yield Profile(id="profile")
         yield Static(id="too-small")
@@ -503,7 +504,7 @@ class VerletApp(App):
         if len(sessions) > 1:
             with self.loop.lock:  # the worker may be stepping them
                 apart = compare.divergence(sessions[0].world, sessions[1].world)
-            self.query_one("#divergence", Static).update(
+            self.query_one("#divergence", Line).show(
                 f"divergence A↔B: mean {apart.mean:.3f} · max {apart.max:.3f} cells")
         # The panel's convergence readout is of the world the panel edits.
         edited = self.edited

@@ -8,6 +8,7 @@ lockstep through keys and the mouse, the layouts and the too-small message.
 from __future__ import annotations
 
 import pytest
+from textual.widget import Widget
 from textual.widgets import Label, Static
 
 from app.commands import VerletCommands
@@ -17,6 +18,7 @@ from app.tui import VerletApp, canvas_size, compare_canvas_size, compare_sizes
 from app.widgets.convergence import ConvergenceView
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
+from app.widgets.sparkline import Sparkline
 from physics import SCENES
 
 WIDE = (130, 30)
@@ -165,6 +167,35 @@ async def test_readouts_show_each_world_and_the_divergence_between_them():
         assert readout_a.metrics.energy != readout_b.metrics.energy
         assert "strain" in text_of(app, "#readout-b #readout-speed")
         assert "torn" in text_of(app, "#readout-b #readout-counts")
+
+
+async def test_new_readout_and_divergence_figures_cost_no_layout(monkeypatch):
+    # A layout of this screen costs milliseconds; the readouts change four
+    # times a second, so every figure sits in a box of a fixed size.
+    app = make_app(compare={"iterations": 3})
+    async with app.run_test(size=WIDE) as pilot:
+        app.advance()
+        await pilot.pause()
+        layouts = []
+        refresh = Widget.refresh
+
+        def spy(widget, *regions, layout=False, **kwargs):
+            if layout:
+                layouts.append(widget)
+            return refresh(widget, *regions, layout=layout, **kwargs)
+
+        monkeypatch.setattr(Widget, "refresh", spy)
+        selectors = ("#divergence", "#readout #energy-max", "#readout-b #energy-max", "#readout #readout-speed",
+                     "#readout-b #readout-counts", "#error-figures")
+        before = [text_of(app, selector) for selector in selectors]
+        for _ in range(8):
+            app.action_kick_up()  # the energy's maximum goes up
+            app.advance()
+            await pilot.pause()
+        after = [text_of(app, selector) for selector in selectors]
+        assert all(old != new for old, new in zip(before, after)), (before, after)
+        assert layouts == []
+        assert app.readouts[1].query_one(Sparkline).data != []
 
 
 async def test_palette_copies_and_swaps():

@@ -5,9 +5,12 @@ from __future__ import annotations
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
-from textual.widgets import Label, Sparkline
+from textual.widgets import Label
 
 from physics.metrics import Convergence
+
+from .line import Line
+from .sparkline import Sparkline
 
 
 class ConvergenceView(Vertical):
@@ -15,10 +18,10 @@ class ConvergenceView(Vertical):
     after each relaxation pass as a sparkline: where it flattens, more
     iterations stop helping."""
 
-    convergence: reactive[Convergence | None] = reactive(None)
+    convergence: reactive[Convergence | None] = reactive(None, repaint=False)  # its lines show it
 
     def compose(self) -> ComposeResult:
-        yield Label(id="error-figures")
+        yield Line(id="error-figures")
         with Horizontal(id="error-passes"):
             yield Label("per pass ", classes="caption")
             yield Sparkline([], id="error-sparkline")
@@ -26,7 +29,7 @@ class ConvergenceView(Vertical):
     def watch_convergence(self, convergence: Convergence | None) -> None:
         if convergence is None:
             return
-        self.query_one("#error-figures", Label).update(
+        self.query_one("#error-figures", Line).show(
             f"error  mean {percent(convergence.mean)}  worst {percent(convergence.worst)}")
         self.query_one(Sparkline).data = list(convergence.passes)
 

@@ -7,11 +7,10 @@ from collections import deque
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
-from textual.widgets import Sparkline, Static
-
 from physics import Metrics
 
 from .line import Line
+from .sparkline import Sparkline
 
 ENERGY_HISTORY = 48  # samples kept for the sparkline: bounded, so memory stays flat
 # Below this real-time factor the simulation is in slow motion, and says so;
@@ -22,12 +21,13 @@ SLOW_MOTION = 0.98
 class Readout(Vertical):
     """Shows what the app sets on it; it measures nothing itself."""
 
-    fps: reactive[float | None] = reactive(None)
-    physics_ms: reactive[float] = reactive(0.0)
-    metrics: reactive[Metrics | None] = reactive(None)
-    paused: reactive[bool] = reactive(False)
-    frame: reactive[int] = reactive(0)
-    realtime_factor: reactive[float | None] = reactive(None)
+    # The lines below show these; the readout itself has nothing to repaint.
+    fps: reactive[float | None] = reactive(None, repaint=False)
+    physics_ms: reactive[float] = reactive(0.0, repaint=False)
+    metrics: reactive[Metrics | None] = reactive(None, repaint=False)
+    paused: reactive[bool] = reactive(False, repaint=False)
+    frame: reactive[int] = reactive(0, repaint=False)
+    realtime_factor: reactive[float | None] = reactive(None, repaint=False)
 
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
@@ -37,8 +37,9 @@ class Readout(Vertical):
         yield Line(id="readout-speed")
         with Horizontal(id="energy-row"):
             yield Sparkline([], id="energy")
-            # The sparkline stretches its data to full height: its top is this.
-            yield Static(id="energy-max")
+            # The sparkline stretches its data to full height: its top is this
+            # (as wide as its widest text, so a new value is no new layout).
+            yield Line(id="energy-max")
         yield Line(id="readout-counts")
 
     def watch_metrics(self, metrics: Metrics | None) -> None:
@@ -48,11 +49,11 @@ class Readout(Vertical):
         # height, and a body at rest must not show its rounding noise as waves.
         self._energy.append(float(f"{metrics.energy:.3g}"))
         self.query_one(Sparkline).data = list(self._energy)
-        self.query_one("#energy-max", Static).update(f"max {_compact(max(self._energy))}")
+        self.query_one("#energy-max", Line).show(f"max {_compact(max(self._energy))}")
 
     def clear_history(self) -> None:
         self._energy.clear()
-        self.query_one("#energy-max", Static).update("")
+        self.query_one("#energy-max", Line).show("")
 
     def _speed_text(self) -> str:
         if self.paused:
@@ -87,7 +88,7 @@ class Readout(Vertical):
 
 
 def _compact(value: float) -> str:
-    """A number in at most six characters: 812, 20.0k, 3.1M."""
+    """A number in at most six characters, seven if negative: 812, 20.0k, 3.1M."""
     for limit, suffix in ((1e6, "M"), (1e3, "k")):
         if abs(value) >= limit:
             return f"{value / limit:.1f}{suffix}"
