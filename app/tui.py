@@ -9,6 +9,7 @@ goes through `VerletApp.submit`.
 
 from __future__ import annotations
 
+import gc
 import sys
 import time
 from collections import deque
@@ -28,7 +29,7 @@ from textual.message import Message
 from textual.reactive import reactive
 from textual.screen import Screen
 from textual.widget import Widget
-from textual.widgets import Footer, Static
+from textual.widgets import Static
 from textual.worker import get_current_worker
 
 from physics import SCENES, Metrics
@@ -47,6 +48,7 @@ from .widgets.convergence import ConvergenceView
 from .widgets.help_screen import HelpScreen
 from .widgets.line import Line
 from .widgets.export_chooser import ExportChooser
+from .widgets.footer import Footer
 from .widgets.param_panel import ParamPanel
 from .widgets.param_row import ParamRow
 from .widgets.profile import Profile
@@ -54,6 +56,10 @@ from .widgets.readout import Readout
 from .widgets.slider import Slider
 
 READOUT_RATE = 4
+# The footer's keys left out where they do not all fit, first to last (the
+# actions): at 80 columns it keeps kick, pause, step, reset, compare, edit
+# A/B, help and quit; the panel's own lines name undo and the palette.
+FOOTER_DROP = ("screenshot", "cycle_style", "undo", "command_palette", "restart", "step_once")
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # Inputs after which the panel shows the session's parameters again.
 PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene, FromWorld, CompareOn, CompareOff,
@@ -65,6 +71,16 @@ READOUT_HEIGHT = 3
 
 def _applied(frames: list[Frame], kinds: tuple[type[Input], ...]) -> bool:
     return any(isinstance(stamped.input, kinds) for frame in frames for stamped in frame.applied)
+
+
+def _freeze_startup_objects() -> None:
+    """Leave the objects of the app's start (its widgets, styles, modules:
+    most of those alive) out of the garbage collector's full collections: a
+    burst of new objects (entering compare mode restyles, lays out, composes
+    a new footer) then costs no collection of everything, a stall of tens of
+    milliseconds, over 100 under load."""
+    gc.collect()
+    gc.freeze()
 
 
 def _is_input(event: events.Event) -> bool:
@@ -230,7 +246,7 @@ class VerletApp(App):
             yield ParamPanel(self.session.params, id="panel")
             yield Profile(id="profile")
         yield Static(id="too-small")
-        yield Footer()
+        yield Footer(drop=FOOTER_DROP)
 
     # The widgets every frame reaches, found once: they live as long as the
     # app, and a query of the screen a frame, per canvas, adds up.
@@ -272,6 +288,7 @@ class VerletApp(App):
         if self.realtime:
             self.run_worker(self._run_loop, name="frame loop", thread=True, exclusive=True)
             self._readout_timer = self.set_interval(1 / READOUT_RATE, self._update_readout)
+            self.call_after_refresh(_freeze_startup_objects)
         self._update_readout()
 
     def on_resize(self, event: events.Resize) -> None:
@@ -574,14 +591,17 @@ class VerletApp(App):
         self.refresh_bindings()
 
     def watch_editing(self) -> None:
-        self._show_compare()
+        self._show_editing()
         self._sync_panel()
 
     def _show_compare(self) -> None:
-        self.screen.set_class(self.comparing, "-compare")
+        self.query_one("#left").set_class(self.comparing, "-compare")
+        self._show_editing()
+        self._relayout(self.size)
+
+    def _show_editing(self) -> None:
         for index, box in enumerate(self.query(".world")):
             box.set_class(self.comparing and index == self.editing, "-editing")
-        self._relayout(self.size)
 
     def action_toggle_compare(self) -> None:
         """Into compare mode (B a copy of A, both restarted: in lockstep), or
@@ -653,10 +673,12 @@ class VerletApp(App):
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         # Stepping one frame only makes sense (and is only offered) while
         # paused; choosing the world to edit, in compare mode.
+        # Dimmed otherwise, not hidden: the footer keeps its keys, and
+        # dimming one is cheaper than composing them anew.
         if action == "step_once":
-            return self.paused
+            return self.paused or None
         if action == "edit_other":
-            return self.comparing
+            return self.comparing or None
         return True
 
     def action_step_once(self) -> None:

@@ -51,7 +51,7 @@ async def test_c_enters_compare_mode_with_b_a_copy_of_a_and_both_restarted():
             app.advance()
         await pilot.press("c")
         a, b = app.loop.sessions
-        assert app.comparing and app.screen.has_class("-compare")
+        assert app.comparing and app.query_one("#left").has_class("-compare")
         assert b.params == a.params and b.params.gravity == 12.0
         assert positions(app) == [SCENES["cloth"]().positions()] * 2
         assert app.query_one("#world-b").display and app.query_one("#divergence").display
@@ -78,7 +78,7 @@ async def test_c_again_leaves_keeping_the_world_being_edited():
 async def test_b_toggles_the_edited_world_only_in_compare_mode():
     app = make_app()
     async with app.run_test(size=WIDE) as pilot:
-        assert app.check_action("edit_other", ()) is False
+        assert app.check_action("edit_other", ()) is None  # offered, dimmed
         await pilot.press("b")
         assert app.editing == 0
         await pilot.press("c", "b")
