@@ -4,7 +4,7 @@ real-time factor its readout showed.
 
     python -m app.livebench [--scene cloth] [--world 40x20] [--size 100x30]
                             [--compare NAME=VALUE ...] [--seconds 20] [--warmup 3]
-                            [--keys KEY ...] [--series]
+                            [--keys KEY ...] [--series] [--busy N]
 
 `--compare` starts the app in compare mode (the command line's own option),
 so the measurement is of compare mode itself and not of the change into it;
@@ -13,7 +13,8 @@ first ones after the keys being the change).
 
 The CPU share comes from /proc/PID/stat (user + system clock ticks over the
 wall time), so it is meaningful on a shared machine; the load average is
-printed beside it, since other processes still slow this one.
+printed beside it, since other processes still slow this one. `--busy N`
+runs N processes that only spin alongside, for a load that can be repeated.
 """
 
 from __future__ import annotations
@@ -94,18 +95,25 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--warmup", type=float, default=3.0)
     parser.add_argument("--keys", nargs="*", default=[], help="tmux keys to send after the warm-up")
     parser.add_argument("--series", action="store_true", help="print every fps sample (two a second)")
+    parser.add_argument("--busy", type=int, default=0, help="processes that spin alongside, for a load")
     args = parser.parse_args(argv)
     if shutil.which("tmux") is None:
         parser.error("needs tmux")
-    result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys, args.compare)
-    load = os.getloadavg()
+    spinners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(args.busy)]
+    try:
+        result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys, args.compare)
+        load = os.getloadavg()
+    finally:
+        for spinner in spinners:
+            spinner.kill()
+            spinner.wait()
     fps, factors = result["fps"], result["factors"]
     shown = (f"fps min {min(fps)} mean {sum(fps) / len(fps):.1f}, real-time factor min {min(factors):.2f}"
              if fps else "no fps shown (paused?)")
     mode = "".join(f" --compare {change}" for change in args.compare)
     print(f"{args.scene} --world {args.world}{mode} in tmux {args.size}, {args.seconds:.0f} s: "
           f"CPU {result['cpu']:.1f}% of one core, {shown}  (load average {load[0]:.2f} {load[1]:.2f}, "
-          f"{os.cpu_count()} cores)")
+          f"{os.cpu_count()} cores{f', {args.busy} busy' if args.busy else ''})")
     if args.series:
         print("fps samples:", " ".join(map(str, fps)))
 

@@ -39,6 +39,9 @@ from .session import Session
 PHASES = ("inputs", *WORLD_PHASES, "render")
 # The longest the worker gives way to the UI for one input (`Loop.hold`).
 HOLD_LIMIT = 0.1  # seconds
+# How many frames behind its schedule `Loop.run` makes up before it gives up
+# on real time: a few, so a moment's stall is not followed by a fast-forward.
+CATCH_UP = 4
 
 
 @dataclass(frozen=True)
@@ -236,15 +239,22 @@ class Loop:
             measure_every: int = 1) -> None:
         """Tick at `frame_rate` until `stop` is set, handing each frame to `show`.
 
-        A frame that takes longer than its time is not caught up: the
-        simulation runs slower than real time (the frame's `realtime_factor`
-        says how much) and the inputs keep flowing. Paused, it sleeps until an
-        input arrives. `measure_every` ticks, a frame carries metrics.
+        Frames keep to a fixed schedule: one that starts late (the process
+        had no core for a while) is made up by the next ones, which come
+        sooner, so a simulation that costs less than its frame time keeps
+        real time. They still come at least half a frame apart: two handed
+        over together would reach the screen as one (the UI paints only the
+        newer). Further behind than `CATCH_UP` frames (a frame takes longer
+        than its time), the schedule starts again from now: the simulation
+        runs slower than real time (the frame's `realtime_factor` says how
+        much) and the inputs keep flowing. Paused, it sleeps until an input
+        arrives. `measure_every` ticks, a frame carries metrics.
         """
         period = 1.0 / frame_rate
         recent: deque[tuple[float, int]] = deque(maxlen=int(frame_rate))  # (time, frame), the last second
         deadline = time.monotonic()
         ticks = 0
+        cost = period  # of the frame before: what the next is likely to cost
         while not stop.is_set():
             self._wake.clear()
             if self.paused and not self._pending:
@@ -253,6 +263,7 @@ class Loop:
                 self._wake.wait(0.2)
                 deadline = time.monotonic()
                 continue
+            started = time.monotonic()
             frame = self.tick(measure=ticks % measure_every == 0 or self.paused)
             ticks += 1
             now = time.monotonic()
@@ -260,7 +271,12 @@ class Loop:
             if not self.paused and len(recent) > 1 and now > recent[0][0]:
                 frame.realtime_factor = (recent[-1][1] - recent[0][1]) / (frame_rate * (now - recent[0][0]))
             show(frame)
-            deadline = max(deadline + period, now)
-            # Behind time, still a breath: the UI thread gets the GIL for input.
-            stop.wait(max(deadline - time.monotonic(), 0.001))
-
+            deadline += period
+            shown = time.monotonic()
+            if shown - deadline > CATCH_UP * period:
+                deadline = shown
+            # A stall is seldom two frames running: the cheaper of the last
+            # two is what the next should cost.
+            cost, likely = now - started, min(cost, now - started)
+            # Even behind time, a breath: the UI thread gets the GIL for input.
+            stop.wait(max(deadline - shown, period / 2 - likely, 0.001))

@@ -270,3 +270,74 @@ def test_a_stream_of_holds_slows_the_step_but_never_stops_it():
         stop.set()
         dragger.join()
     assert 0.0 < waited < 0.6 * elapsed
+
+
+class FakeClock:
+    """The loop's clock, advanced only by the work it does and the waits it asks for."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+        self.stop_at = float("inf")
+
+    def monotonic(self) -> float:
+        return self.now
+
+    def perf_counter(self) -> float:
+        return time.perf_counter()
+
+
+class FakeStop:
+    def __init__(self, clock: FakeClock) -> None:
+        self.clock = clock
+
+    def is_set(self) -> bool:
+        return self.clock.now >= self.clock.stop_at
+
+    def wait(self, seconds: float) -> bool:
+        self.clock.now += seconds
+        return self.is_set()
+
+
+def run_on_fake_clock(monkeypatch, frame_costs, seconds: float = 1.0) -> list[tuple[float, object]]:
+    """Run the loop for `seconds` of a fake clock, each step costing the next
+    of `frame_costs` (seconds); returns (time handed over, frame) of each frame."""
+    import app.loop
+
+    clock = FakeClock()
+    clock.stop_at = seconds
+    monkeypatch.setattr(app.loop, "time", clock)
+    session = Session("square")
+    real_step = session.step
+    costs = iter(frame_costs)
+
+    def step(give_way=None) -> bool:
+        clock.now += next(costs)
+        return real_step(give_way)
+
+    monkeypatch.setattr(session, "step", step)
+    loop = Loop([session])
+    shown: list[tuple[float, object]] = []
+    loop.run(60, lambda frame: shown.append((clock.now, frame)), FakeStop(clock))
+    return shown
+
+
+def test_run_makes_up_a_late_frame_and_keeps_real_time(monkeypatch):
+    """One frame held up for 40 ms (the process had no core): the next ones
+    come sooner, so a second still holds 60 frames, and never two at once,
+    which the screen would show as one."""
+    costs = [0.001] * 10 + [0.040] + [0.001] * 1000
+    shown = run_on_fake_clock(monkeypatch, costs)
+    assert len(shown) == 60
+    gaps = [b - a for (a, _), (b, _) in zip(shown, shown[1:])]
+    assert min(gaps) >= 0.5 / 60 - 1e-9
+    assert max(gaps) > 0.040  # the stalled frame, made up afterwards
+    assert shown[-1][1].realtime_factor > 0.98
+
+
+def test_run_far_behind_runs_slower_than_real_time_without_bursts(monkeypatch):
+    """Every frame takes two frame times: the simulation runs at half speed,
+    not in a hurry to make up what it never can."""
+    shown = run_on_fake_clock(monkeypatch, [2 / 60] * 1000, seconds=2.0)
+    gaps = [b - a for (a, _), (b, _) in zip(shown, shown[1:])]
+    assert min(gaps) >= 2 / 60
+    assert 0.45 < shown[-1][1].realtime_factor < 0.5
