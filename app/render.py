@@ -611,7 +611,16 @@ def _style(colour: str | None) -> Style:
     return Style(color=colour, bold=bold or None)
 
 
-def row_segments(row: Row) -> list[Segment]:
-    """A row as Rich segments (points bold), ready for `textual.strip.Strip(segments, width)`."""
-    style = _style
-    return [Segment(text, style(colour)) for text, colour in row]
+@lru_cache(maxsize=8192)
+def _segment(text: str, colour: str | None, base: Style | None) -> Segment:
+    style = _style(colour)
+    return Segment(text, style if base is None else base + style)
+
+
+def row_segments(row: Row, base: Style | None = None) -> list[Segment]:
+    """A row as Rich segments (points bold) over `base` (the widget's own
+    style), ready for `textual.strip.Strip(segments, width)`. A big cloth's
+    row is hundreds of runs, most of them seen before (a braille cell in a
+    colour), so each run's segment, style and all, is made once."""
+    segment = _segment
+    return [segment(text, colour, base) for text, colour in row]

@@ -1,10 +1,14 @@
 """The canvas repaints only what changed (issue 9): the rows that differ from
-the frame before, each Strip built once; focus rebuilds them all."""
+the frame before, each Strip built once (from cached segments, without the
+ANSI filter); focus rebuilds them all."""
 
 from __future__ import annotations
 
+from textual.filter import ANSIToTruecolor, DimFilter
+from textual.strip import Strip
+
 from app.launch import Launch
-from app.render import render_rows
+from app.render import render_rows, row_segments
 from app.tui import VerletApp
 
 
@@ -38,3 +42,30 @@ async def test_a_focus_change_repaints_every_row_in_the_new_background():
         assert unfocused is not focused
         assert unfocused.text == focused.text
         assert {s.style.bgcolor for s in unfocused} != {s.style.bgcolor for s in focused}
+
+
+async def test_a_row_is_painted_in_its_colours_over_the_canvas_style_as_apply_style_would():
+    # The segments (style and all) come from a cache: the Strip must be the
+    # one Rich's own way of styling gives.
+    app = VerletApp(Launch("cloth", {}, "braille", (40, 20)), realtime=False)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        canvas = app.canvas
+        rows = render_rows(app.session.world, "braille")
+        canvas.show(rows)
+        for y in (0, 3, 19):
+            expected = Strip(row_segments(rows[y]), 40).apply_style(canvas.rich_style)
+            assert list(canvas.render_line(y)) == list(expected)
+        assert len({segment.style for y in range(20) for segment in canvas.render_line(y)}) > 2
+
+
+async def test_the_canvas_skips_only_the_ansi_to_truecolor_filter(monkeypatch):
+    # Its colours are all truecolor already; NO_COLOR and dim still apply.
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        dim = DimFilter()
+        monkeypatch.setattr(app, "_filters", [*app._filters, dim])
+        assert any(isinstance(f, ANSIToTruecolor) for f in app.get_line_filters())
+        assert list(app.canvas.get_line_filters()) == [dim]
+        assert any(isinstance(f, ANSIToTruecolor) for f in app.readout.get_line_filters())

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from time import perf_counter
 from typing import ClassVar
 
+from rich.style import Style
 from textual import events
 from textual.binding import Binding, BindingType
+from textual.filter import ANSIToTruecolor, LineFilter
 from textual.geometry import Region, Size
 from textual.message import Message
 from textual.strip import Strip
@@ -66,6 +69,7 @@ class Canvas(Widget, can_focus=True):
         self._strips: list[Strip | None] = []
         self.frames_painted = 0  # frames shown, changed or not: the fps
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
+        self._style: Style | None = None  # `rich_style`, which walks the ancestors: once for all rows
         self._dragging = False
 
     def show(self, rows: list[Row], view: View | None = None) -> None:
@@ -95,6 +99,15 @@ class Canvas(Widget, can_focus=True):
         # Focus changes the background: every Strip has it baked in.
         super().notify_style_update()
         self._strips = [None] * len(self._rows)
+        self._style = None
+
+    def get_line_filters(self) -> Sequence[LineFilter]:
+        # Every colour here is "#rrggbb" (the widget's own too, unless the app
+        # is in ANSI colours, when this filter is off anyway): turning ANSI
+        # colours into truecolor would only copy each segment of each changed
+        # row, a third of a big cloth's paint. The others (NO_COLOR, dim) stay.
+        return [line_filter for line_filter in super().get_line_filters()
+                if not isinstance(line_filter, ANSIToTruecolor)]
 
     def render_line(self, y: int) -> Strip:
         if y >= len(self._rows):
@@ -102,7 +115,9 @@ class Canvas(Widget, can_focus=True):
         strip = self._strips[y]
         if strip is None:
             started = perf_counter()
-            strip = Strip(row_segments(self._rows[y]), self.view.cols).apply_style(self.rich_style)
+            if self._style is None:
+                self._style = self.rich_style
+            strip = Strip(row_segments(self._rows[y], self._style), self.view.cols)
             self._strips[y] = strip
             self.paint_seconds += perf_counter() - started
         return strip
