@@ -506,7 +506,7 @@ class VerletApp(App):
                 fps = (painted - painted_then) / (now - then)
                 cpu = (used - used_then) / (now - then) * 100.0
             self._samples.append((now, painted, used))
-        if self.screen.has_class("-profile"):
+        if self.profile.display:
             self.profile.show_totals(self._latest.realtime_factor if self._latest else None,
                                                 cpu, self.paused)
         for readout, session, metrics in zip(self.readouts, sessions, self._latest_metrics):
@@ -702,8 +702,12 @@ class VerletApp(App):
         self._update_readout()
 
     def action_toggle_profile(self) -> None:
-        """The profile panel in place of the parameters, or back."""
-        self.screen.toggle_class("-profile")
+        """The profile panel in place of the parameters, or back. Both are
+        mounted; only which one shows changes (a class on the screen would
+        restyle every widget on it: about 100 ms)."""
+        profile = self.profile
+        profile.display = not profile.display
+        self.query_one(ParamPanel).display = not profile.display
         self._update_readout()
 
     def action_toggle_zoom(self) -> None:
