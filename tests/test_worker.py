@@ -10,6 +10,7 @@ responsiveness the issue asks for against a step several times slower.
 from __future__ import annotations
 
 import asyncio
+import itertools
 import time
 
 import pytest
@@ -18,6 +19,7 @@ from app.inputs import Kick, SetParam
 from app.launch import Launch
 from app.session import Session
 from app.tui import VerletApp
+from app.widgets import canvas as canvas_module
 from app.widgets.slider import Slider
 
 SIZE = (80, 24)
@@ -78,15 +80,7 @@ async def test_a_slow_frame_leaves_key_presses_handled_and_painted_within_100_ms
         hand_over(frame)
 
     monkeypatch.setattr(app, "_hand_over", timed_hand_over)
-    painted: list[tuple[float, str]] = []  # what each screen update wrote, and when
-    display = app._display
-
-    def recording_display(screen, renderable) -> None:
-        if renderable is not None:
-            painted.append((time.perf_counter(), "".join(s.text for s in app.console.render(renderable))))
-        display(screen, renderable)
-
-    monkeypatch.setattr(app, "_display", recording_display)
+    painted = record_paints(app, monkeypatch)
     async with app.run_test(size=(140, 44)) as pilot:
         await wait_until(pilot, lambda: app.loop.frame >= 2)
         app.query_one("#slider-damping", Slider).focus()
@@ -109,6 +103,20 @@ async def test_a_slow_frame_leaves_key_presses_handled_and_painted_within_100_ms
     latencies.sort()
 
     assert latencies[len(latencies) // 2] < 0.1, latencies
+
+
+def record_paints(app: VerletApp, monkeypatch) -> list[tuple[float, str]]:
+    """What each screen update of `app` writes, and when."""
+    painted: list[tuple[float, str]] = []
+    display = app._display
+
+    def recording_display(screen, renderable) -> None:
+        if renderable is not None:
+            painted.append((time.perf_counter(), "".join(s.text for s in app.console.render(renderable))))
+        display(screen, renderable)
+
+    monkeypatch.setattr(app, "_display", recording_display)
+    return painted
 
 
 async def wait_until_painted(painted: list[tuple[float, str]], since: float, text: str) -> None:
@@ -152,3 +160,73 @@ async def test_p_shows_the_profile_with_every_phase_and_the_cpu():
         assert "real time" in text
         await pilot.press("p")
         assert app.query_one("#panel").display and not profile.display
+
+
+def slow_paint(monkeypatch, seconds_per_row: float) -> None:
+    """Building each row's Strip takes this long, on the UI thread."""
+    row_segments = canvas_module.row_segments
+
+    def slow_row_segments(row, base=None):
+        time.sleep(seconds_per_row)
+        return row_segments(row, base)
+
+    monkeypatch.setattr(canvas_module, "row_segments", slow_row_segments)
+
+
+def every_row_changing(app: VerletApp, monkeypatch) -> None:
+    """Every row of every frame unlike the frame before's (a picture that
+    never settles): the last run of each row alternates between two colours."""
+    render, frames = app.loop._render, itertools.count()
+
+    def changing(views):
+        colour = ("#010101", "#020202")[next(frames) % 2]
+        return [[[*row[:-1], (row[-1][0], colour)] for row in rows] for rows in render(views)]
+
+    monkeypatch.setattr(app.loop, "_render", changing)
+
+
+async def test_a_key_is_painted_within_100_ms_while_a_big_picture_is_being_painted(monkeypatch):
+    # The whole cloth takes 20 rows x 8 ms = 160 ms to paint; the canvas
+    # paints a changed frame in slices, and the key's repaint comes between two.
+    slow_paint(monkeypatch, 0.008)
+    app = VerletApp(Launch("cloth", {}, "braille", (40, 20)))
+    every_row_changing(app, monkeypatch)
+    painted = record_paints(app, monkeypatch)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.loop.frame >= 5)
+        latencies = []
+        for _ in range(5):
+            await asyncio.sleep(0.05)
+            started = time.perf_counter()
+            app.simulate_key("space")
+            await wait_until_painted(painted, started, "PAUSED")
+            latencies.append(next(t for t, text in painted if t > started and "PAUSED" in text) - started)
+            app.simulate_key("space")
+            await wait_until(pilot, lambda: not app.paused)
+            frame = app.loop.frame
+            await wait_until(pilot, lambda: app.loop.frame > frame + 2)
+    latencies.sort()
+    assert latencies[len(latencies) // 2] < 0.1, latencies
+
+
+async def test_a_slow_paint_shows_only_the_newest_frame(monkeypatch):
+    # Painting takes longer than several frames: the UI skips to the newest
+    # frame the worker has finished, never painting one older than that.
+    slow_paint(monkeypatch, 0.01)
+    app = VerletApp(Launch("cloth", {}, "braille", (40, 20)))
+    every_row_changing(app, monkeypatch)
+    shown: list[tuple[int, int]] = []  # (frame shown, newest frame finished by then)
+    show = app._show
+
+    def recording_show(frames) -> None:
+        show(frames)
+        shown.append((frames[-1].frame, app.loop.frame))
+
+    monkeypatch.setattr(app, "_show", recording_show)
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: len(shown) >= 15)
+    numbers = [number for number, _ in shown]
+    assert numbers == sorted(set(numbers))
+    assert any(b - a > 1 for a, b in zip(numbers, numbers[1:]))  # frames skipped, not queued
+    # The newest finished frame is at most the one being computed meanwhile.
+    assert all(newest - number <= 1 for number, newest in shown)

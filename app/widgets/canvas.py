@@ -17,13 +17,19 @@ from textual.widget import Widget
 
 from ..render import Row, View, row_segments
 
+# The most Strip building one screen update does for a new frame (seconds);
+# the rest of the changed rows wait for the next updates. A frame of the
+# 40x20 cloth takes well under a millisecond, one of a 400x200 cloth 50.
+PAINT_SLICE = 0.015
+
 
 class Canvas(Widget, can_focus=True):
     """Draws one frame of rows with `render_line`.
 
     Only the rows that differ from the frame before are repainted, and each
     row's Strip is built once, when first painted: a settled or paused picture
-    costs nothing, and a swinging cloth only the rows it crosses.
+    costs nothing, and a swinging cloth only the rows it crosses. A picture
+    too big to paint at once is painted a slice of rows per screen update.
 
     Mouse positions are posted in world units, mapped back through the view
     the frame was drawn for, so the app never needs to know how the picture
@@ -70,6 +76,10 @@ class Canvas(Widget, can_focus=True):
         self.frames_painted = 0  # frames shown, changed or not: the fps
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._style: Style | None = None  # `rich_style`, which walks the ancestors: once for all rows
+        self._waiting: set[int] = set()  # changed rows not yet refreshed
+        self._slicing = False  # a refresh of the next slice of them is due
+        self._runs_painted = 0
+        self._seconds_per_run = 0.0  # building a Strip, per run of its row
         self._dragging = False
 
     def show(self, rows: list[Row], view: View | None = None) -> None:
@@ -87,12 +97,35 @@ class Canvas(Widget, can_focus=True):
             old = []        # a new layout: every row again
         if len(old) != len(rows):
             self._strips = [None] * len(rows)
+            self._waiting.clear()
             self.refresh()
             return
-        width, strips = self.view.cols, self._strips
+        strips, waiting = self._strips, self._waiting
         for y, (before, now) in enumerate(zip(old, rows)):
             if before != now:
                 strips[y] = None
+                waiting.add(y)
+        if not self._slicing:   # else the next slice takes these too
+            self._refresh_waiting()
+
+    def _refresh_waiting(self) -> None:
+        """Refresh the changed rows, as many as `PAINT_SLICE` of painting
+        allows, the rest after the screen has been updated: a key that comes
+        meanwhile is handled and shown between two slices, not after a whole
+        big picture. A row refreshed late is painted from the newest frame:
+        for a moment the screen may show parts of two frames, never a frame
+        older than the newest."""
+        self._slicing = False
+        waiting, rows, width = self._waiting, self._rows, self.view.cols
+        budget = PAINT_SLICE / self._seconds_per_run if self._seconds_per_run else float("inf")
+        for y in sorted(waiting):
+            if budget <= 0:
+                self._slicing = True
+                self.call_after_refresh(self._refresh_waiting)
+                return
+            waiting.discard(y)
+            if y < len(rows):
+                budget -= len(rows[y])
                 self.refresh(Region(0, y, width, 1))
 
     def notify_style_update(self) -> None:
@@ -117,9 +150,12 @@ class Canvas(Widget, can_focus=True):
             started = perf_counter()
             if self._style is None:
                 self._style = self.rich_style
-            strip = Strip(row_segments(self._rows[y], self._style), self.view.cols)
+            row = self._rows[y]
+            strip = Strip(row_segments(row, self._style), self.view.cols)
             self._strips[y] = strip
             self.paint_seconds += perf_counter() - started
+            self._runs_painted += len(row)
+            self._seconds_per_run = self.paint_seconds / self._runs_painted
         return strip
 
     # -- mouse ------------------------------------------------------------------
