@@ -19,15 +19,13 @@ import argparse
 import asyncio
 import gc
 import os
-import re
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 from physics import SCENES
 from physics.world import PHASES as WORLD_PHASES
 
+from . import livebench
 from .launch import Launch
 from .render import STYLES
 from .tui import VerletApp, compare_sizes
@@ -74,36 +72,6 @@ async def _run(scene: str, style: str, frames: int,
     return world_time * scale, render_time * scale, paint_time * scale, start_memory, end_memory
 
 
-def _cpu_seconds(pid: int) -> float:
-    """User and system time of a process so far, from /proc."""
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
-def in_tmux(arguments: list[str], size: tuple[int, int], seconds: float) -> tuple[list[int], float]:
-    """Run `verlet-tui ARGUMENTS` in a real terminal (a tmux server of its own)
-    for `seconds`: the fps its readout shows once a second, and its CPU use
-    (share of one core) over that time."""
-    socket = f"verlet-bench-{os.getpid()}"
-    command = " ".join(["exec", str(Path(sys.executable).parent / "verlet-tui"), *arguments])
-    tmux = ["tmux", "-L", socket]
-    subprocess.run([*tmux, "new-session", "-d", "-x", str(size[0]), "-y", str(size[1]), command], check=True)
-    try:
-        time.sleep(3.0)  # start-up and the first readout
-        pid = int(subprocess.run([*tmux, "display", "-p", "#{pane_pid}"], check=True,
-                                 capture_output=True, text=True).stdout)
-        started, cpu = time.monotonic(), _cpu_seconds(pid)
-        readings = []
-        while time.monotonic() - started < seconds:
-            time.sleep(1.0)
-            screen = subprocess.run([*tmux, "capture-pane", "-p"], check=True, capture_output=True, text=True).stdout
-            readings += [int(fps) for fps in re.findall(r"(\d+) fps", screen)[:1]]
-        used = (_cpu_seconds(pid) - cpu) / (time.monotonic() - started)
-    finally:
-        subprocess.run([*tmux, "kill-server"], capture_output=True)
-    return readings, used
-
-
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m app.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=3000, help="frames per style (default 3000)")
@@ -124,13 +92,11 @@ def main(argv: list[str] | None = None) -> None:
           f"{start[0]:>9} → {end[0]:<6}{start[1]:>9} → {end[1]:<6}   (compare mode, {STYLES[0]})")
     if args.tmux:
         print(f"\nin tmux, {args.tmux:.0f} s each (load average {os.getloadavg()[0]:.2f} at the start)")
-        for name, arguments, size in (("one world", [], (100, 30)),
-                                      ("compare", ["--compare", "iterations=3"], (130, 30))):
-            readings, cpu = in_tmux(["--scene", args.scene, *arguments], size, args.tmux)
-            low, high = (min(readings), max(readings)) if readings else (0, 0)
-            print(f"{name:<10} {size[0]}x{size[1]}: {low}-{high} fps shown, "
-                  f"median {sorted(readings)[len(readings) // 2] if readings else 0}; CPU {cpu * 100:.0f}% of a core")
-
+        for name, compare, size in (("one world", [], "100x30"), ("compare", ["iterations=3"], "130x30")):
+            shown = livebench.measure(args.scene, "40x20", size, args.tmux, 3.0, [], compare)
+            fps = sorted(shown["fps"]) or [0]
+            print(f"{name:<10} {size}: {fps[0]}-{fps[-1]} fps shown, median {fps[len(fps) // 2]}; "
+                  f"CPU {shown['cpu']:.0f}% of a core")
 
 if __name__ == "__main__":
     main()
