@@ -42,6 +42,15 @@ def divergence(a: World, b: World) -> Divergence:
     return Divergence(math.fsum(distances) / len(distances), max(distances))
 
 
+def divergence_text(apart: Divergence, width: int) -> str:
+    """The divergence line for `width` columns: in full where it fits, else
+    shorter (two decimals, no arrow) rather than cut before `max`."""
+    full = f"divergence A↔B: mean {apart.mean:.3f} · max {apart.max:.3f} cells"
+    if len(full) <= width:
+        return full
+    return f"divergence mean {apart.mean:.2f} max {apart.max:.2f} cells"
+
+
 def twin(session: Session) -> Session:
     """A new session of the same scene, size and parameters, at the scene's start."""
     return Session(session.scene, session.overrides, session.world_size)

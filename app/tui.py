@@ -521,8 +521,8 @@ class VerletApp(App):
         if len(sessions) > 1:
             with self.loop.lock:  # the worker may be stepping them
                 apart = compare.divergence(sessions[0].world, sessions[1].world)
-            self.query_one("#divergence", Line).show(
-                f"divergence A↔B: mean {apart.mean:.3f} · max {apart.max:.3f} cells")
+            line = self.query_one("#divergence", Line)
+            line.show(compare.divergence_text(apart, line.content_size.width))
         # The panel's convergence readout is of the world the panel edits.
         edited = self.edited
         self.query_one(ConvergenceView).convergence = edited.convergence

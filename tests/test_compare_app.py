@@ -149,6 +149,22 @@ async def test_every_input_reaches_both_worlds_at_the_same_frame():
         assert [session.scene for session in app.loop.sessions] == ["rope", "rope"]
 
 
+async def test_the_divergence_line_fits_a_narrow_stacked_layout_whole():
+    app = make_app("square")
+    async with app.run_test(size=(80, 50)) as pilot:
+        await pilot.press("c", "b")
+        app.query_one("#slider-gravity").focus()
+        await pilot.press("end")
+        for _ in range(30):
+            app.advance()
+        await pilot.pause()
+        apart = divergence(*(session.world for session in app.loop.sessions))
+        line = app.query_one("#divergence")
+        assert apart.max > 10.0  # two digits before the point: the widest it gets here
+        assert text_of(app, "#divergence") == f"divergence mean {apart.mean:.2f} max {apart.max:.2f} cells"
+        assert len(text_of(app, "#divergence")) <= line.content_size.width
+
+
 async def test_readouts_show_each_world_and_the_divergence_between_them():
     app = make_app("square")
     async with app.run_test(size=WIDE) as pilot:
