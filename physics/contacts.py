@@ -9,9 +9,10 @@ its square), catches the points whose motion crossed a stick or an obstacle
 every pass.
 
 A point is a disc of radius `params.radius`; sticks and obstacles are thin.
-A point near a stick is kept on the side it came from (its side at the start
-of the substep), so a point pushed deep by other constraints is pushed back,
-never through. Friction is position-based, as in Müller et al. 2007 and
+A point near a stick is kept on the side it came from, remembered from
+substep to substep while the pair lasts (`World.contact_sides`), so a point
+pushed deep by other constraints, or left across a stick when a frame's
+iterations ran out, is pushed back out, never on through. Friction is position-based, as in Müller et al. 2007 and
 Macklin et al. 2014: at a contact the tangential part of the substep's motion
 is undone up to `friction` times the depth just corrected (static friction),
 beyond that reduced by it (dynamic friction).
@@ -26,6 +27,14 @@ from typing import Any
 # A physics.world.World: typed loosely, since world.py imports this module.
 World = Any
 Solve = Callable[[], None]
+
+# Sweeps over the pairs in a substep's last relaxation pass. One sweep
+# leaves contacts that share a point or a stick undoing each other (each is
+# solved in turn), and with few iterations that ends a frame with a point
+# inside another body; two more settle them, at the cost of two passes of
+# contacts a substep (measured: a square dropped on another ends inside it
+# at 3 to 5 iterations with 1 sweep, in none of those cases with 3).
+LAST_PASS_SWEEPS = 3
 
 # Grid keys are cx * _ROW + cy: unique while |cy| < _ROW / 2, far beyond any
 # world (the ceiling is 50 view heights up; a cell is at least one unit).
@@ -52,9 +61,14 @@ def prepare(world: World, bodies: bool) -> Solve | None:
     cap = world.MAX_SPEED / world.params.substeps
     sqrt = math.sqrt
 
+    passes_left = world.params.iterations
+
     def solve() -> None:
+        nonlocal passes_left
+        passes_left -= 1
         if pairs:
-            _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
+            for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
+                _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
         if circles:
             _solve_circles(xs, ys, oxs, oys, circles, friction, bounce, cap, sqrt)
         if segments:
@@ -148,7 +162,11 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
                         owner[key] = -1
     pairs = []
     get = grid.get
-    for p in range(len(xs)):
+    n = len(xs)
+    kept = world.contact_sides
+    sides: dict[int, float] = {}
+    joined = world.joined()
+    for p in range(n):
         x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
         px0 = (x if x < ox else ox) - margin
         px1 = (ox if x < ox else x) + margin
@@ -179,25 +197,41 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
                         if k in seen:
                             continue
                         seen.add(k)
-                    side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts)
+                    side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
+                                           kept, sides, k * n + p)
                     if side:
                         pairs.append((p, a, b, side))
+    world.contact_sides = sides
     return pairs
 
 
 def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
-                    p: int, a: int, b: int, radius: float, body: list[int],
-                    impacts: dict[int, float]) -> float:
-    """The side of stick a–b (+1 or -1) point p started the substep on, and
-    the swept test: if p's motion relative to the stick crossed it, both
-    bodies are to stop short of it. 0 when the three were in line at the
-    start (no side to keep)."""
+                    p: int, a: int, b: int, radius: float, body: list[int], impacts: dict[int, float],
+                    joined: list[bool], kept: dict[int, float], sides: dict[int, float], key: int) -> float:
+    """The side of stick a–b (+1 or -1) point p is to be kept on, and the
+    swept test: if p's motion relative to the stick crossed it, both bodies
+    are to stop short of it. 0 when there is no side to keep (the three were
+    in line at the start). The side is remembered in `sides` under `key`.
+
+    Beside the stick, within its length, a point changes sides only by
+    crossing it, which the swept test stops: so there the side is the one
+    remembered from the last substep (in `kept`), and a point the last
+    substep left on the wrong side (the iterations ran out, or the solve at
+    a corner pushed it round) is pushed back out, not on through. Beyond an
+    end, and for a pair just found, it is the side p started the substep
+    on; beyond a free end, which a point may go round, it is not remembered."""
     oax, oay, obx, oby = oxs[a], oys[a], oxs[b], oys[b]
     ex, ey = obx - oax, oby - oay
     length2 = ex * ex + ey * ey
     opx, opy = oxs[p], oys[p]
     t = ((opx - oax) * ex + (opy - oay) * ey) / length2 if length2 > 0.0 else 0.0
-    t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+    if 0.0 <= t <= 1.0:
+        side = kept.get(key, 0.0)
+        remember = True
+    else:
+        side = 0.0
+        remember = joined[a] if t < 0.0 else joined[b]
+        t = 0.0 if t < 0.0 else 1.0
     # Where the point started, carried along with the stick's nearest point:
     # its motion in the stick's frame runs from there to where it is now.
     sx = opx + (1.0 - t) * (xs[a] - oax) + t * (xs[b] - obx)
@@ -205,6 +239,9 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
     ax, ay, bx, by = xs[a], ys[a], xs[b], ys[b]
     ex, ey = bx - ax, by - ay
     start = ex * (sy - ay) - ey * (sx - ax)
+    if side and start * side <= 0.0:
+        sides[key] = side
+        return side     # on the wrong side already (or on the line): nothing to sweep
     if start == 0.0:
         return 0.0
     px, py = xs[p], ys[p]
@@ -221,7 +258,10 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
             if stop is not None:
                 _impact(impacts, body[p], stop)
                 _impact(impacts, body[a], stop)
-    return 1.0 if start > 0.0 else -1.0
+    side = 1.0 if start > 0.0 else -1.0
+    if remember:
+        sides[key] = side
+    return side
 
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float]) -> tuple[list, list]:

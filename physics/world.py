@@ -67,6 +67,12 @@ class World:
         self._one_sided: list[tuple[int, int, float, int]] | None = None
         self._bodies: list[int] | None = None
         self._body_count = 0
+        self._joined: list[bool] | None = None
+        # The side of a stick each point near it is kept on, by
+        # physics.contacts: carried from substep to substep while the pair
+        # lasts, so a contact still unresolved at a frame's end is pushed
+        # back out the way it came in. Keys: stick * point_count + point.
+        self.contact_sides: dict[int, float] = {}
         self._held: int | None = None
         self._held_mass = 0.0
         self._target = (0.0, 0.0)
@@ -139,6 +145,8 @@ class World:
         self._solver_sticks = None
         self._one_sided = None
         self._bodies = None
+        self._joined = None
+        self.contact_sides = {}
 
     # -- reading ----------------------------------------------------------------
 
@@ -197,6 +205,17 @@ class World:
             self._bodies = [number.setdefault(root(i), len(number)) for i in range(len(self.xs))]
             self._body_count = len(number)
         return self._bodies
+
+    def joined(self) -> list[bool]:
+        """Whether each point joins two or more sticks: the end of a stick
+        that is not joined is a free end, which another body may go round."""
+        if self._joined is None:
+            count = [0] * len(self.xs)
+            for a, b in zip(self.stick_a, self.stick_b):
+                count[a] += 1
+                count[b] += 1
+            self._joined = [c > 1 for c in count]
+        return self._joined
 
     @property
     def body_count(self) -> int:
@@ -373,6 +392,8 @@ class World:
             extras.append(lambda: solve_areas(xs, ys, w, areas, pressure))
         params = self.params
         bodies = params.collisions == 1 and (params.self_collision == 1 or self.body_count > 1)
+        if not bodies and self.contact_sides:
+            self.contact_sides = {}     # no pair lasts while bodies pass through
         if bodies or self.circles or self.segments:
             solve = contacts.prepare(self, bodies)
             if solve is not None:

@@ -118,6 +118,60 @@ def test_a_point_thrown_at_max_speed_at_a_moving_square_is_caught():
         assert world.xs[bullet] < min(world.xs[i] for i in square)
 
 
+def place(world: World, i: int, x: float, y: float) -> None:
+    """Put point i at (x, y), at rest."""
+    world.xs[i] = world.old_xs[i] = x
+    world.ys[i] = world.old_ys[i] = y
+
+
+def bar_and_point(x: float, y: float) -> World:
+    """A pinned bar from (10, 10) to (20, 10), and a free point of another
+    body at (x, y), at rest, with no gravity: only the contact moves it."""
+    world = World(40, 20, Params(gravity=0.0, classic_bounce=0))
+    world.add_stick(world.add_point(10, 10, pinned=True), world.add_point(20, 10, pinned=True))
+    world.add_point(x, y)
+    return world
+
+
+def test_a_point_left_across_a_stick_is_pushed_back_out_the_way_it_came():
+    # The frame ended with the contact unresolved (the iterations ran out):
+    # the point, resting on the bar from above, was left 0.2 below its line.
+    # Decided afresh, its side would be below, and it would be pushed on
+    # through; it is remembered, and the point goes back on top.
+    world = bar_and_point(15, 9.5)
+    world.step()
+    assert world.ys[2] == pytest.approx(9.5)
+    place(world, 2, 15, 10.2)
+    world.step()
+    assert world.ys[2] == pytest.approx(9.5)
+
+
+def test_a_point_may_go_round_a_free_end_to_the_other_side():
+    # Above the bar, then beyond its free right end (still above its line),
+    # then under it: the side beyond a free end is not kept, so under the bar
+    # it stays, clear of it, untouched.
+    world = bar_and_point(19.5, 9.4)
+    for x, y in ((19.5, 9.4), (20.7, 9.9), (19.5, 10.6)):
+        place(world, 2, x, y)
+        world.step()
+        assert (world.xs[2], world.ys[2]) == pytest.approx((x, y))
+
+
+def test_the_sides_kept_last_only_while_the_pair_does():
+    world = bar_and_point(15, 9.5)
+    world.step()
+    assert list(world.contact_sides.values()) == [-1.0]     # above the bar (y grows down)
+    place(world, 2, 15, 2)      # far from the bar: the pair is gone
+    world.step()
+    assert world.contact_sides == {}
+    place(world, 2, 15, 9.5)
+    world.step()
+    assert world.contact_sides
+    world.params = world.params.replace(collisions=0)
+    world.step()
+    assert world.contact_sides == {}
+
+
 def test_dragging_one_body_into_another_pushes_it():
     world = World(40, 20, SETTLED)
     pusher = add_square(world, 4, 14, 4)

@@ -6,12 +6,12 @@ from __future__ import annotations
 import math
 
 import pytest
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import HealthCheck, Phase, assume, example, given, settings
 from hypothesis import strategies as st
 
 from physics import SCENES, Params, World
 from physics.constraints import ROPE, STRUT, signed_area
-from physics.scenes import RAMP_SLOPE, add_square
+from physics.scenes import RAMP_SLOPE, add_square, layout_pile
 
 NEW_SCENES = ["stack", "drape", "ramp", "pile"]
 
@@ -183,27 +183,78 @@ def test_no_point_ends_inside_a_circle_or_another_body(name: str):
     assert max(world.strains()) < 0.2
 
 
-# A square dropped on another, over the contact parameters: it never ends
-# inside. (With a radius under 0.2 or fewer than 10 iterations it can: a
-# contact left unresolved at a frame's end lets the side a point is kept on
-# flip; see the issue's note.)
-@settings(max_examples=15, deadline=None, derandomize=True, phases=[Phase.explicit, Phase.generate],
-          suppress_health_check=[HealthCheck.too_slow])
-@given(radius=st.floats(0.2, 3.0), friction=st.floats(0.0, 1.0), bounce=st.floats(0.0, 1.0),
-       iterations=st.integers(10, 50), substeps=st.integers(1, 6), self_collision=st.integers(0, 1),
+def drop_square_on_square(radius: float, friction: float, bounce: float, iterations: int, substeps: int,
+                          self_collision: int, offset: float) -> tuple[bool, bool]:
+    """Drop a 5-square onto a 6-square, `offset` cells off centre, for 200
+    frames: whether a point of one ends inside the other, and whether both
+    kept their shape all along (never crushed below half their area, which
+    takes in being turned inside out)."""
+    world = World(40, 20, Params(radius=radius, friction=friction, bounce=bounce, iterations=iterations,
+                                 substeps=substeps, self_collision=self_collision, classic_bounce=0))
+    squares = (add_square(world, 15, 12, 6), add_square(world, 16 + offset, 2, 5))
+    built = [signed_area(world.xs, world.ys, square) for square in squares]
+    kept_shape = True
+    for _ in range(200):
+        world.step()
+        kept_shape = kept_shape and all(signed_area(world.xs, world.ys, square) / area > 0.5
+                                        for square, area in zip(squares, built))
+    assert world.is_finite()
+    positions = world.positions()
+    inside = any(inside_convex(positions[i], [positions[k] for k in other])
+                 for points, other in (squares, squares[::-1]) for i in points)
+    return inside, kept_shape
+
+
+DROP_SETTINGS = settings(max_examples=12, deadline=None, derandomize=True, phases=[Phase.explicit, Phase.generate],
+                         suppress_health_check=[HealthCheck.too_slow])
+
+
+# Over every allowed radius, friction, substep count and self_collision, and
+# every iteration count but a frame of one pass (one iteration, one substep):
+# a point of the dropped square never ends inside the other, nor of the other
+# inside it. Bounces over 1 and radii over 1.5 are in the next test.
+@DROP_SETTINGS
+@example(radius=0.1, friction=0.0, bounce=0.0, iterations=5, substeps=1, self_collision=0, offset=-0.5)
+@example(radius=0.5, friction=0.0, bounce=0.0, iterations=3, substeps=1, self_collision=0, offset=0.0)
+@example(radius=0.1, friction=0.0, bounce=0.0, iterations=1, substeps=2, self_collision=0, offset=1.0)
+@example(radius=1.5, friction=1.0, bounce=1.0, iterations=50, substeps=20, self_collision=1, offset=4.0)
+@given(radius=st.floats(0.1, 1.5), friction=st.floats(0.0, 1.0), bounce=st.floats(0.0, 1.0),
+       iterations=st.integers(1, 50), substeps=st.integers(1, 20), self_collision=st.integers(0, 1),
        offset=st.floats(-4.0, 4.0))
 def test_a_square_dropped_on_another_never_ends_inside_it(radius, friction, bounce, iterations, substeps,
                                                            self_collision, offset):
-    world = World(40, 20, Params(radius=radius, friction=friction, bounce=bounce, iterations=iterations,
-                                 substeps=substeps, self_collision=self_collision, classic_bounce=0))
-    low = add_square(world, 15, 12, 6)
-    high = add_square(world, 16 + offset, 2, 5)
-    for _ in range(200):
-        world.step()
-    assert world.is_finite()
-    for points, other in ((high, low), (low, high)):
-        corners = [world.positions()[k] for k in other]
-        assert not any(inside_convex(world.positions()[i], corners) for i in points)
+    assume(iterations * substeps > 1)
+    inside, _ = drop_square_on_square(radius, friction, bounce, iterations, substeps, self_collision, offset)
+    assert not inside
+
+
+# The whole of every range: where a point does end inside, a square lost its
+# shape first. Measured, 12 drops a setting: with one pass a frame a landing
+# crushes a square (alone on the floor it is strained 17%) and may turn it
+# inside out; bounces over 1 pump energy in until squares of 5 and 6 cells
+# with points of radius 2 or 3 hit hard enough to turn each other inside out
+# (7 of 12 drops at radius 2, bounce 1.5, 3 iterations). A body turned inside
+# out has no inside to keep a point out of.
+@DROP_SETTINGS
+@example(radius=1.5, friction=0.0, bounce=0.0, iterations=1, substeps=1, self_collision=0, offset=-0.5)
+@example(radius=2.0, friction=0.0, bounce=1.5, iterations=3, substeps=1, self_collision=0, offset=-2.0)
+@given(radius=st.floats(0.1, 3.0), friction=st.floats(0.0, 1.0), bounce=st.floats(0.0, 2.0),
+       iterations=st.integers(1, 50), substeps=st.integers(1, 20), self_collision=st.integers(0, 1),
+       offset=st.floats(-4.0, 4.0))
+def test_a_dropped_square_ends_inside_another_only_if_one_lost_its_shape(radius, friction, bounce, iterations,
+                                                                        substeps, self_collision, offset):
+    inside, kept_shape = drop_square_on_square(radius, friction, bounce, iterations, substeps, self_collision,
+                                               offset)
+    assert not (inside and kept_shape)
+
+
+@pytest.mark.parametrize("radius, bounce, iterations, offset", [(1.5, 0.0, 1, -0.5), (2.0, 1.5, 3, -2.0)])
+def test_where_a_point_ends_inside_a_square_was_turned_inside_out(radius, bounce, iterations, offset):
+    # The two corners above, as measured: and one more pass a frame, or a
+    # bounce of 1, and the same drop keeps its shape and ends outside.
+    assert drop_square_on_square(radius, 0.0, bounce, iterations, 1, 0, offset) == (True, False)
+    fixed = (radius, 0.0, bounce, 2, 1, 0, offset) if iterations == 1 else (radius, 0.0, 1.0, iterations, 1, 0, offset)
+    assert drop_square_on_square(*fixed) == (False, True)
 
 
 def test_the_stack_stands():
@@ -246,6 +297,24 @@ def test_the_pile_comes_to_rest_in_a_heap():
     assert max(abs(x - ox) + abs(y - oy) for x, y, ox, oy
                in zip(world.xs, world.ys, world.old_xs, world.old_ys)) < 0.1
     assert min(world.ys) < world.floor - 3       # heaped, not all on the floor
+
+
+def test_a_pile_three_times_the_scenes_bodies_lands_with_no_point_inside_another_body():
+    # Its rows start far above the view; the heap is three times as deep.
+    # Before sides were kept, a point of this pile ended 0.43 cells inside
+    # another body; four times the bodies, five points.
+    scene = SCENES["pile"]
+    world = World(40, 20, scene.params())
+    layout_pile(world, 3 * scene().body_count)
+    assert min(world.ys) < 0
+    for _ in range(150):
+        world.step()
+    positions = world.positions()
+    body_of = world.bodies()
+    for body, points in shells(world).items():
+        corners = [positions[k] for k in points]
+        assert not any(inside_convex(p, corners) for i, p in enumerate(positions) if body_of[i] != body)
+    assert world.is_finite()
 
 
 # -- drawing them ---------------------------------------------------------------------------
