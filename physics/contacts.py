@@ -12,10 +12,11 @@ A point is a disc of radius `params.radius`; sticks and obstacles are thin.
 A point near a stick is kept on the side it came from, remembered from
 substep to substep while the pair lasts (`World.contact_sides`), so a point
 pushed deep by other constraints, or left across a stick when a frame's
-iterations ran out, is pushed back out, never on through. Friction is position-based, as in Müller et al. 2007 and
-Macklin et al. 2014: at a contact the tangential part of the substep's motion
-is undone up to `friction` times the depth just corrected (static friction),
-beyond that reduced by it (dynamic friction).
+iterations ran out, is pushed back out, never on through. Friction is
+position-based, as in Müller et al. 2007 and Macklin et al. 2014: at a
+contact the tangential part of the substep's motion is undone up to
+`friction` times the depth just corrected (static friction), beyond that
+reduced by it (dynamic friction).
 """
 
 from __future__ import annotations
