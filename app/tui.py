@@ -240,7 +240,8 @@ class VerletApp(App):
                     for index, name in enumerate(compare.NAMES):
                         with Vertical(id=f"world-{name.lower()}", classes="world") as box:
                             box.border_title = name
-                            yield Canvas(self.session.world_size, id="canvas" if index == 0 else "canvas-b")
+                            yield Canvas(self.session.world_size, sliced=self.realtime,
+                                         id="canvas" if index == 0 else "canvas-b")
                             yield Readout(id="readout" if index == 0 else "readout-b")
                 yield Line(id="divergence")
             yield ParamPanel(self.session.params, id="panel")

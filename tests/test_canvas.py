@@ -4,12 +4,15 @@ ANSI filter); focus rebuilds them all."""
 
 from __future__ import annotations
 
+import time
+
 from textual.filter import ANSIToTruecolor, DimFilter
 from textual.strip import Strip
 
 from app.launch import Launch
 from app.render import render_rows, row_segments
 from app.tui import VerletApp
+from app.widgets import canvas as canvas_module
 
 
 async def test_only_changed_rows_get_new_strips_and_an_unchanged_frame_none():
@@ -69,3 +72,44 @@ async def test_the_canvas_skips_only_the_ansi_to_truecolor_filter(monkeypatch):
         assert any(isinstance(f, ANSIToTruecolor) for f in app.get_line_filters())
         assert list(app.canvas.get_line_filters()) == [dim]
         assert any(isinstance(f, ANSIToTruecolor) for f in app.readout.get_line_filters())
+
+
+def record_updates(app: VerletApp, monkeypatch) -> list[str]:
+    """The text of each screen update the app writes."""
+    updates: list[str] = []
+    display = app._display
+
+    def recording_display(screen, renderable) -> None:
+        if renderable is not None:
+            updates.append("".join(segment.text for segment in app.console.render(renderable)))
+        display(screen, renderable)
+
+    monkeypatch.setattr(app, "_display", recording_display)
+    return updates
+
+
+async def test_a_slow_picture_is_painted_whole_when_stepped_by_hand_and_in_slices_live(monkeypatch):
+    row_segments = canvas_module.row_segments
+
+    def slow_row_segments(row, base=None):
+        time.sleep(0.005)  # 20 rows: 100 ms a picture, several slices
+        return row_segments(row, base)
+
+    monkeypatch.setattr(canvas_module, "row_segments", slow_row_segments)
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    updates = record_updates(app, monkeypatch)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        canvas = app.canvas
+        # Stepped by hand (recording, snapshots), a frame is painted whole at once.
+        canvas.show([[("a" * 40, None)] for _ in range(20)])
+        await pilot.pause()
+        with_a = [update.count("a" * 40) for update in updates if "a" * 40 in update]
+        assert with_a == [20]
+        # Live, a slice of rows at each screen update, every row in the end.
+        canvas.sliced = True
+        canvas.show([[("b" * 40, None)] for _ in range(20)])
+        for _ in range(50):
+            await pilot.pause(0.01)
+        with_b = [update.count("b" * 40) for update in updates if "b" * 40 in update]
+        assert len(with_b) > 2 and sum(with_b) == 20

@@ -67,9 +67,12 @@ class Canvas(Widget, can_focus=True):
     class Released(Message):
         """The button went up."""
 
-    def __init__(self, world_size: tuple[int, int], *, id: str | None = None) -> None:
+    def __init__(self, world_size: tuple[int, int], *, sliced: bool = True, id: str | None = None) -> None:
+        """`sliced`: a big picture may be painted over several screen updates
+        (live); not where each frame is captured whole (recording, tests)."""
         super().__init__(id=id)
         self.world_size = world_size
+        self.sliced = sliced
         self.view = View(*world_size)
         self._rows: list[Row] = []
         self._strips: list[Strip | None] = []
@@ -78,7 +81,6 @@ class Canvas(Widget, can_focus=True):
         self._style: Style | None = None  # `rich_style`, which walks the ancestors: once for all rows
         self._waiting: set[int] = set()  # changed rows not yet refreshed
         self._slicing = False  # a refresh of the next slice of them is due
-        self._runs_painted = 0
         self._seconds_per_run = 0.0  # building a Strip, per run of its row
         self._dragging = False
 
@@ -117,11 +119,11 @@ class Canvas(Widget, can_focus=True):
         older than the newest."""
         self._slicing = False
         waiting, rows, width = self._waiting, self._rows, self.view.cols
-        budget = PAINT_SLICE / self._seconds_per_run if self._seconds_per_run else float("inf")
+        budget = (PAINT_SLICE / self._seconds_per_run if self.sliced and self._seconds_per_run
+                  else float("inf"))
         for y in sorted(waiting):
             if budget <= 0:
-                self._slicing = True
-                self.call_after_refresh(self._refresh_waiting)
+                self._slicing = True  # the next slice once this one is painted
                 return
             waiting.discard(y)
             if y < len(rows):
@@ -142,6 +144,14 @@ class Canvas(Widget, can_focus=True):
         return [line_filter for line_filter in super().get_line_filters()
                 if not isinstance(line_filter, ANSIToTruecolor)]
 
+    def render_lines(self, crop: Region) -> list[Strip]:
+        lines = super().render_lines(crop)
+        if self._slicing:
+            # This slice is being painted: the next after this screen update,
+            # and any input that came meanwhile between the two.
+            self.call_later(self._refresh_waiting)
+        return lines
+
     def render_line(self, y: int) -> Strip:
         if y >= len(self._rows):
             return Strip.blank(self.size.width, self.rich_style)
@@ -153,9 +163,10 @@ class Canvas(Widget, can_focus=True):
             row = self._rows[y]
             strip = Strip(row_segments(row, self._style), self.view.cols)
             self._strips[y] = strip
-            self.paint_seconds += perf_counter() - started
-            self._runs_painted += len(row)
-            self._seconds_per_run = self.paint_seconds / self._runs_painted
+            seconds = perf_counter() - started
+            self.paint_seconds += seconds
+            # Of the last rows, mostly: a new scene or style paints at its own cost.
+            self._seconds_per_run = (self._seconds_per_run + seconds / len(row)) / 2
         return strip
 
     # -- mouse ------------------------------------------------------------------
