@@ -129,9 +129,13 @@ class VerletServer(Server):
 
     def request_exit(self) -> None:
         # A second ctrl+c must not cut short the ending of the app processes
-        # (which takes at most QUIT_GRACE).
+        # (which takes at most QUIT_GRACE), nor, arriving after the loop has
+        # closed and handed SIGINT back to Python, end the server with a
+        # KeyboardInterrupt (exit status -2): both signals are ignored from
+        # now on, outside the loop's keeping.
         for signum in STOP_SIGNALS:
-            self.loop.add_signal_handler(signum, lambda: None)
+            self.loop.remove_signal_handler(signum)
+            signal.signal(signum, signal.SIG_IGN)
         super().request_exit()
 
     async def on_startup(self, app: web.Application) -> None:

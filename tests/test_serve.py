@@ -318,6 +318,19 @@ def test_stopping_the_server_ends_every_app_process(browser, serve, signals):
         tab.page.close()
 
 
+def test_ctrl_c_held_down_through_the_whole_shutdown_still_exits_cleanly(serve):
+    # Some of these arrive after the event loop has closed, when Python's own
+    # SIGINT handler would be back and raise KeyboardInterrupt.
+    served = serve()
+    deadline = time.monotonic() + WAIT
+    while served.process.poll() is None and time.monotonic() < deadline:
+        served.process.send_signal(signal.SIGINT)
+        time.sleep(0.002)
+    _, err = served.process.communicate(timeout=WAIT)
+    assert served.process.returncode == 0, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+
+
 def test_a_killed_server_leaves_no_app_process_behind(browser, serve):
     # SIGKILL gives the server no chance to end them: the kernel tells them.
     served = serve()
