@@ -15,13 +15,6 @@ FAR = Size(10_000, 1)  # room enough to measure a key's own width
 
 
 class Footer(TextualFooter):
-    # Textual's compact footer leaves no space after a group's description.
-    DEFAULT_CSS = """
-    Footer.-compact FooterLabel {
-        margin: 0 1 0 0;
-    }
-    """
-
     """The keys of the bindings in force, compact, every one in full.
 
     Where they do not all fit, the footer leaves out whole keys, the least
@@ -34,6 +27,13 @@ class Footer(TextualFooter):
     hundred milliseconds or so here. When the same keys are shown and only
     which of them are enabled changed (step while paused, b in compare
     mode), this one dims or lights the keys it has instead.
+    """
+
+    # Textual's compact footer leaves no space after a group's description.
+    DEFAULT_CSS = """
+    Footer.-compact FooterLabel {
+        margin: 0 1 0 0;
+    }
     """
 
     def __init__(self, drop: Sequence[str] = ()) -> None:
@@ -50,6 +50,8 @@ class Footer(TextualFooter):
             super().bindings_changed(screen)
             return
         enabled = {binding.key: on for binding, on in bindings}
+        # FooterKey keeps its enabled state in `_disabled` and has no public
+        # setter: Textual itself only ever composes a new one.
         for key in self.query(FooterKey):
             if key.key in enabled and key._disabled == enabled[key.key]:
                 key._disabled = not enabled[key.key]
