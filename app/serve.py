@@ -117,6 +117,7 @@ class VerletServer(Server):
         self.app_argv = app_argv
         self.sock = sock
         self.sessions: dict[AppProcess, web.WebSocketResponse] = {}
+        self.stopping = False
 
     def serve(self, debug: bool = False) -> None:
         """Serve until ctrl+c or SIGTERM, then end every app process."""
@@ -132,7 +133,13 @@ class VerletServer(Server):
         # (which takes at most QUIT_GRACE), nor, arriving after the loop has
         # closed and handed SIGINT back to Python, end the server with a
         # KeyboardInterrupt (exit status -2): both signals are ignored from
-        # now on, outside the loop's keeping.
+        # now on, outside the loop's keeping. Signals that came before that
+        # may already have queued more calls of this; those do nothing, since
+        # the GracefulExit they would raise lands in aiohttp's shutdown, and
+        # ends the server with its exit status 1.
+        if self.stopping:
+            return
+        self.stopping = True
         for signum in STOP_SIGNALS:
             self.loop.remove_signal_handler(signum)
             signal.signal(signum, signal.SIG_IGN)

@@ -331,6 +331,28 @@ def test_ctrl_c_held_down_through_the_whole_shutdown_still_exits_cleanly(serve):
     assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
 
 
+def test_only_the_first_stop_request_ends_the_server(monkeypatch):
+    # Two ctrl+c in one turn of the loop queue two calls; a second GracefulExit
+    # would land in aiohttp's shutdown and end the server with exit status 1.
+    import asyncio
+
+    from aiohttp.web_runner import GracefulExit
+
+    from app.serve import VerletServer
+
+    # request_exit ignores ctrl+c and SIGTERM from then on; the test process must not.
+    monkeypatch.setattr(signal, "signal", lambda *_: None)
+    with socket.create_server(("127.0.0.1", 0)) as sock:
+        server = VerletServer(["true"], sock)
+        server.loop = asyncio.new_event_loop()
+        try:
+            with pytest.raises(GracefulExit):
+                server.request_exit()
+            assert server.request_exit() is None
+        finally:
+            server.loop.close()
+
+
 def test_a_killed_server_leaves_no_app_process_behind(browser, serve):
     # SIGKILL gives the server no chance to end them: the kernel tells them.
     served = serve()
