@@ -17,6 +17,7 @@ from copy import deepcopy
 from collections.abc import Callable
 
 from . import literal
+from .metrics import points_inside_other_bodies
 from .scenes import SCENES, add_cloth, layout_pile
 from .world import World
 
@@ -76,6 +77,35 @@ def piles_us_per_point(frames: int) -> list[tuple[World, float]]:
                 world.step()
             best[k] = min(best[k], (time.process_time() - start) / frames)
     return [(world, seconds * 1e6 / world.point_count) for world, seconds in zip(worlds, best)]
+
+
+# A drag no body can get out of the way of: a point of the landed pile
+# scene pulled half a cell a frame along the floor, through the whole heap,
+# to the far wall and back, then up out of the heap to stand above it.
+DRAG_LANDING_FRAMES = 100
+DRAG_PATH = ([(3.0 + k * 0.5, 16.5) for k in range(60)] + [(33.0 - k * 0.5, 17.5) for k in range(50)]
+             + [(8.0, 17.5 - k * 0.5) for k in range(20)] + [(8.0, 8.0)] * 60)
+DRAG_SETTLE_FRAMES = 300
+
+
+def drag_through_pile() -> tuple[int, int, float, float]:
+    """DRAG_PATH through the pile scene: (points inside another body at the
+    path's end, still held; points inside one once let go and settled; how
+    far the held point ended from the cursor; the worst strain settled)."""
+    world = SCENES["pile"]()
+    for _ in range(DRAG_LANDING_FRAMES):
+        world.step()
+    held = world.nearest_point(*DRAG_PATH[0], 3.0)
+    world.grab(held)
+    for x, y in DRAG_PATH:
+        world.drag_to(x, y)
+        world.step()
+    held_inside = points_inside_other_bodies(world)
+    miss = math.dist((world.xs[held], world.ys[held]), DRAG_PATH[-1])
+    world.release()
+    for _ in range(DRAG_SETTLE_FRAMES):
+        world.step()
+    return held_inside, points_inside_other_bodies(world), miss, max(world.strains())
 
 
 Lists = list[float]
@@ -244,6 +274,12 @@ def main(argv: list[str] | None = None) -> None:
     (small, small_cost), (big, big_cost) = piles[0], piles[-1]
     print(f"Per point, the pile of {big.point_count} costs {big_cost / small_cost:.2f}x what the pile of "
           f"{small.point_count} does: contact cost grows with the points, not their square.")
+
+    held_inside, let_go_inside, miss, strain = drag_through_pile()
+    print()
+    print(f"A point of the pile dragged along the floor through the heap and out: {held_inside} points inside")
+    print(f"another body while held, {let_go_inside} once let go; the held point ends {miss:.3f} cells from the")
+    print(f"cursor; worst strain settled {strain:.1%}.")
 
     world, (median, fastest, slowest) = largest_cloth_at(60, max(frames // 2, 10))
     print()

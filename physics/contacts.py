@@ -42,11 +42,13 @@ LAST_PASS_SWEEPS = 3
 _ROW = 1 << 32
 
 
-def prepare(world: World, bodies: bool) -> Solve | None:
+def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | None:
     """The contact pass for this substep, or None when nothing can touch.
 
     `bodies`: whether to look for contacts between bodies (or, with
-    `self_collision`, within one); obstacles are always solid.
+    `self_collision`, within one); obstacles are always solid. `steady`: a
+    body the swept test does not stop (its motion too short to go through
+    anything), so that no contact freezes it.
     """
     radius = world.params.radius
     friction = world.params.friction
@@ -55,6 +57,7 @@ def prepare(world: World, bodies: bool) -> Solve | None:
     circles, segments = _obstacle_pairs(world, radius, impacts)
     if not (pairs or circles or segments):
         return None
+    impacts.pop(steady, None)
     if impacts:
         _rewind(world, impacts)
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass

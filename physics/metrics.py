@@ -40,6 +40,32 @@ def potential_energy(world: World) -> float:
     return g * sum(floor - y for y, w in zip(world.ys, world.inv_mass) if w != 0.0)
 
 
+def inside_convex(point: tuple[float, float], corners: list[tuple[float, float]]) -> bool:
+    """Whether `point` is inside the convex polygon `corners` (in order
+    round it, either way)."""
+    signs = set()
+    for (x1, y1), (x2, y2) in zip(corners, corners[1:] + corners[:1]):
+        c = (x2 - x1) * (point[1] - y1) - (y2 - y1) * (point[0] - x1)
+        signs.add(c > 0)
+    return len(signs) == 1
+
+
+def points_inside_other_bodies(world: World) -> int:
+    """How many points lie inside a body not their own: each body of three
+    or more points taken as the polygon of its points in index order, as the
+    scenes build their squares and triangles."""
+    positions = world.positions()
+    body_of = world.bodies()
+    bodies: dict[int, list[int]] = {}
+    for i, body in enumerate(body_of):
+        bodies.setdefault(body, []).append(i)
+    return sum(
+        inside_convex(point, [positions[k] for k in points])
+        for body, points in bodies.items() if len(points) >= 3
+        for point, own in zip(positions, body_of) if own != body
+    )
+
+
 def measure(world: World) -> Metrics:
     return Metrics(
         kinetic=kinetic_energy(world),

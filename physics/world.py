@@ -316,6 +316,17 @@ class World:
             start_x, start_y = self.xs[held], self.ys[held]
             target_x, target_y = self._target
         integrate = relax = extra = bounds = 0.0
+        # A held point has infinite mass: moved far in one substep near
+        # another body, it wedges that body into the rest (a drag through a
+        # heap left most of its points inside other bodies), and the swept
+        # test, made for straight motion, misjudges the sides of the sticks
+        # its body swings through. Near other bodies it moves at most a
+        # radius a substep, so each substep's contacts push them aside before
+        # it moves on, and the swept test does not stop its body: a move that
+        # short goes through nothing, and stopping it would freeze a drag for
+        # good under a body resting on the held point.
+        wary = held is not None and params.collisions == 1 and self.body_count > 1
+        steady = None
         for sub in range(1, n + 1):
             started = perf_counter()
             if held is not None:
@@ -329,9 +340,14 @@ class World:
                     to_y = start_y + (target_y - start_y) * sub / n
                 else:
                     to_x, to_y = target_x, target_y
+                if wary and self._passes_another_body(held, from_x, from_y, to_x, to_y):
+                    to_x, to_y = _toward(from_x, from_y, to_x, to_y, params.radius)
+                    steady = self.bodies()[held]
+                else:
+                    steady = None
                 self._place_held(held, from_x, from_y, to_x, to_y)
             integrated = perf_counter()
-            extras = self._extra_solvers()
+            extras = self._extra_solvers(steady)
             if params.compliance > 0.0:
                 in_extras, in_bounds = self._relax_xpbd(sticks, params.iterations, alpha_tilde(params), extras,
                                                         on_pass)
@@ -373,14 +389,36 @@ class World:
         xs[:] = new_xs
         ys[:] = new_ys
 
+    def _passes_another_body(self, held: int, x0: float, y0: float, x1: float, y1: float) -> bool:
+        """Whether a point of another body than the held point's is within
+        reach of its move from (x0, y0) to (x1, y1): a stick and a radius,
+        so that no stick the move or the held body's own sticks could touch
+        is missed."""
+        ex, ey = x1 - x0, y1 - y0
+        length2 = ex * ex + ey * ey or 1.0      # not moving: t below is 0
+        reach = max(self.rest, default=0.0) + self.params.radius
+        reach2 = reach * reach
+        body = self.bodies()
+        mine = body[held]
+        for x, y, b in zip(self.xs, self.ys, body):
+            if b != mine:
+                t = ((x - x0) * ex + (y - y0) * ey) / length2
+                t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+                dx = x - x0 - t * ex
+                dy = y - y0 - t * ey
+                if dx * dx + dy * dy < reach2:
+                    return True
+        return False
+
     def _place_held(self, i: int, from_x: float, from_y: float, x: float, y: float) -> None:
         self.old_xs[i], self.old_ys[i] = from_x, from_y
         self.xs[i], self.ys[i] = x, y
 
-    def _extra_solvers(self) -> list[Callable[[], None]]:
+    def _extra_solvers(self, steady: int | None = None) -> list[Callable[[], None]]:
         """What each relaxation pass solves after the sticks, this substep:
         ropes and struts, areas, contacts. Empty for a world of one body with
-        no obstacles, ropes, struts or areas (the original's square)."""
+        no obstacles, ropes, struts or areas (the original's square).
+        `steady`: a body the swept test is not to stop (`contacts.prepare`)."""
         extras: list[Callable[[], None]] = []
         xs, ys, w = self.xs, self.ys, self.inv_mass
         one_sided = self._one_sided_sticks()
@@ -395,7 +433,7 @@ class World:
         if not bodies and self.contact_sides:
             self.contact_sides = {}     # no pair lasts while bodies pass through
         if bodies or self.circles or self.segments:
-            solve = contacts.prepare(self, bodies)
+            solve = contacts.prepare(self, bodies, steady)
             if solve is not None:
                 extras.append(solve)
         return extras
@@ -588,6 +626,15 @@ class World:
         if self._held is not None:
             flags[self._held] = self._held_mass == 0.0
         return flags
+
+
+def _toward(x: float, y: float, to_x: float, to_y: float, limit: float) -> tuple[float, float]:
+    """(to_x, to_y), or the point `limit` from (x, y) on the way there."""
+    dx, dy = to_x - x, to_y - y
+    d = math.hypot(dx, dy)
+    if d <= limit:
+        return to_x, to_y
+    return x + dx * limit / d, y + dy * limit / d
 
 
 def _capped(speed: float, cap: float) -> float:

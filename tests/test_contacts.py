@@ -7,6 +7,7 @@ import math
 import pytest
 
 from physics import SCENES, Params, World
+from physics.bench import drag_through_pile
 
 SETTLED = Params(bounce=0.2, classic_bounce=0)
 
@@ -183,6 +184,44 @@ def test_dragging_one_body_into_another_pushes_it():
         world.step()
     assert centre(world, pushed)[0] > start + 5
     assert min(world.xs[i] for i in pushed) >= max(world.xs[i] for i in pusher) + world.params.radius - 0.05
+
+
+def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body():
+    # The held point has infinite mass: pulled half a cell a frame through
+    # the pile, it used to wedge bodies into each other and stick in the heap
+    # (241 points inside while held, 265 once let go, the held point 8.7
+    # cells from the cursor, bodies strained 189%).
+    held_inside, let_go_inside, miss, strain = drag_through_pile()
+    assert (held_inside, let_go_inside) == (0, 0)
+    assert miss == 0.0              # out of the heap, it is on the cursor again
+    assert strain < 0.2
+
+
+def test_a_held_point_follows_the_cursor_exactly_where_nothing_is_near():
+    world = SCENES["pile"]()
+    for _ in range(100):
+        world.step()
+    held = world.nearest_point(2, 14, 3.0)
+    world.grab(held)
+    world.drag_to(2, 2)
+    for _ in range(30):
+        world.step()                # out of the heap, a radius a frame
+    assert world.positions()[held] == (2.0, 2.0)
+    for x in (12.0, 25.0, 36.0, 4.0):     # far above the heap, in long jumps
+        world.drag_to(x, 2.0)
+        world.step()
+        assert world.positions()[held] == (x, 2.0)
+
+
+def test_near_another_body_a_held_point_moves_at_most_a_radius_a_substep():
+    world = World(40, 20, SETTLED.replace(substeps=2, gravity=0.0))
+    pusher = add_square(world, 4, 14, 4)
+    add_square(world, 12, 14, 4)
+    world.grab(pusher[1])
+    world.drag_to(20, 14)
+    world.step()
+    assert world.xs[pusher[1]] == pytest.approx(8 + 2 * world.params.radius)
+    assert world.old_xs[pusher[1]] == pytest.approx(8 + world.params.radius)
 
 
 def test_self_collision_keeps_a_body_off_its_own_sticks():

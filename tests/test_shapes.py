@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from physics import SCENES, Params, World
 from physics.constraints import ROPE, STRUT, signed_area
+from physics.metrics import inside_convex, points_inside_other_bodies
 from physics.scenes import RAMP_SLOPE, add_square, layout_pile
 
 NEW_SCENES = ["stack", "drape", "ramp", "pile"]
@@ -133,14 +134,6 @@ def test_the_ragdoll_falls_and_lies_like_a_figure(kicks: int):
 
 
 # -- the new scenes -----------------------------------------------------------------------
-
-
-def inside_convex(point, corners) -> bool:
-    signs = set()
-    for (x1, y1), (x2, y2) in zip(corners, corners[1:] + corners[:1]):
-        c = (x2 - x1) * (point[1] - y1) - (y2 - y1) * (point[0] - x1)
-        signs.add(c > 0)
-    return len(signs) == 1
 
 
 def shells(world: World) -> dict[int, list[int]]:
@@ -309,11 +302,7 @@ def test_a_pile_three_times_the_scenes_bodies_lands_with_no_point_inside_another
     assert min(world.ys) < 0
     for _ in range(150):
         world.step()
-    positions = world.positions()
-    body_of = world.bodies()
-    for body, points in shells(world).items():
-        corners = [positions[k] for k in points]
-        assert not any(inside_convex(p, corners) for i, p in enumerate(positions) if body_of[i] != body)
+    assert points_inside_other_bodies(world) == 0
     assert world.is_finite()
 
 
