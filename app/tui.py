@@ -141,12 +141,15 @@ class VerletApp(App):
     TITLE = "verlet-tui"
     COMMANDS = App.COMMANDS | {VerletCommands}
 
-    paused: reactive[bool] = reactive(False, init=False)
-    style_name: reactive[str] = reactive(STYLES[0], init=False)
-    zoom_fit: reactive[bool] = reactive(True, init=False)
+    # None of these repaints anything by itself: an app's reactive would
+    # repaint the whole screen, a 400x200 picture is megabytes of output for
+    # the terminal, and each watcher repaints just what changes.
+    paused: reactive[bool] = reactive(False, init=False, repaint=False)
+    style_name: reactive[str] = reactive(STYLES[0], init=False, repaint=False)
+    zoom_fit: reactive[bool] = reactive(True, init=False, repaint=False)
     # Compare mode: two sessions in the loop (the loop says so: see _show).
-    comparing: reactive[bool] = reactive(False, init=False)
-    editing: reactive[int] = reactive(0, init=False)  # the world the panel edits: 0 A, 1 B
+    comparing: reactive[bool] = reactive(False, init=False, repaint=False)
+    editing: reactive[int] = reactive(0, init=False, repaint=False)  # the world the panel edits: 0 A, 1 B
 
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("space", "toggle_pause", "pause", tooltip="pause / run (paused, nothing ticks)"),

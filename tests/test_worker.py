@@ -14,6 +14,7 @@ import itertools
 import time
 
 import pytest
+from textual._compositor import ChopsUpdate, LayoutUpdate
 
 from app.inputs import Kick, SetParam
 from app.launch import Launch
@@ -230,3 +231,54 @@ async def test_a_slow_paint_shows_only_the_newest_frame(monkeypatch):
     assert any(b - a > 1 for a, b in zip(numbers, numbers[1:]))  # frames skipped, not queued
     # The newest finished frame is at most the one being computed meanwhile.
     assert all(newest - number <= 1 for number, newest in shown)
+
+
+def record_spans(app: VerletApp, monkeypatch) -> list[list[tuple[int, int, int]]]:
+    """The (row, first column, end column) spans each screen update of `app`
+    writes: a terminal takes in a whole 400x200 picture's megabytes slowly."""
+    updates: list[list[tuple[int, int, int]]] = []
+    display = app._display
+
+    def recording_display(screen, renderable) -> None:
+        if isinstance(renderable, ChopsUpdate):
+            updates.append(list(renderable.spans))
+        elif isinstance(renderable, LayoutUpdate):
+            region = renderable.region
+            updates.append([(y, region.x, region.right) for y in region.line_range])
+        display(screen, renderable)
+
+    monkeypatch.setattr(app, "_display", recording_display)
+    return updates
+
+
+async def test_space_in_a_big_world_repaints_the_readout_and_the_footer_not_the_picture(monkeypatch):
+    app = VerletApp(Launch("cloth", {}, "braille", (160, 60)), realtime=False)
+    updates = record_spans(app, monkeypatch)
+    async with app.run_test(size=(200, 64)) as pilot:
+        for _ in range(3):
+            app.advance()
+        await pilot.pause()
+        updates.clear()
+        await pilot.press("space")
+        await pilot.pause()
+        assert app.paused and "PAUSED" in str(app.query_one("#readout-speed").render())
+        rows = {y for update in updates for y, _, _ in update}
+        # The picture did not change: only the readout's rows and the footer's.
+        assert rows and min(rows) >= app.canvas.region.bottom, sorted(rows)
+
+
+async def test_the_profile_takes_the_panels_place_and_leaves_the_canvas_as_it_was(monkeypatch):
+    app = VerletApp(Launch("cloth", {}, "braille", (40, 20)), realtime=False)
+    updates = record_spans(app, monkeypatch)
+    async with app.run_test(size=(200, 64)) as pilot:
+        app.advance()
+        await pilot.pause()
+        canvas, panel = app.canvas.region, app.query_one("#panel").region
+        updates.clear()
+        await pilot.press("p")
+        await pilot.pause()
+        assert app.profile.region == panel
+        assert app.canvas.region == canvas
+        # Only the panel's columns are written: the picture is not painted again.
+        assert updates and all(x1 >= panel.x for update in updates for _, x1, _ in update)
+
