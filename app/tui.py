@@ -211,6 +211,7 @@ class VerletApp(App):
         self.history = History()
         self._merge_keys: dict[int, object] = {}  # id(input) -> its slider gesture
         self._travelling: set[int] = set()  # id(input) of undo's and redo's own inputs
+        self._own_pauses: set[int] = set()  # id(input) of the space key's, shown already
         self.set_reactive(VerletApp.style_name, launch.style)
         self.set_reactive(VerletApp.zoom_fit, launch.zoom == "fit")
         self.loop.fit = self.zoom_fit
@@ -428,6 +429,7 @@ class VerletApp(App):
                 self._merge_keys.pop(id(stamped.input), None)
                 self._travelling.discard(id(stamped.input))
                 self._follow_up(stamped.input)
+                self._own_pauses.discard(id(stamped.input))
             for error in frame.errors:
                 self.notify(error, title="Input refused", severity="error")
             if frame.metrics is not None:
@@ -470,8 +472,10 @@ class VerletApp(App):
             self._clear_histories()
         elif isinstance(item, ResetAll) and not self.replaying:
             self.notify("Every parameter is back to the scene's default.", timeout=3)
-        elif isinstance(item, Pause) and item.paused != self.paused:
+        elif isinstance(item, Pause) and id(item) not in self._own_pauses and item.paused != self.paused:
             # A replayed pause: the app shows it, and does not push it again.
+            # Not the app's own: applied a big world's slow frame later, it
+            # could undo a press made meanwhile.
             self.set_reactive(VerletApp.paused, item.paused)
             self._paused_changed()
 
@@ -661,7 +665,9 @@ class VerletApp(App):
         self.paused = not self.paused
 
     def watch_paused(self, paused: bool) -> None:
-        self.submit(Pause(paused))
+        item = Pause(paused)
+        self._own_pauses.add(id(item))
+        self.submit(item)
         self._paused_changed()
 
     def _paused_changed(self) -> None:

@@ -282,3 +282,20 @@ async def test_the_profile_takes_the_panels_place_and_leaves_the_canvas_as_it_wa
         # Only the panel's columns are written: the picture is not painted again.
         assert updates and all(x1 >= panel.x for update in updates for _, x1, _ in update)
 
+
+async def test_a_pause_applied_late_does_not_undo_a_press_made_meanwhile(monkeypatch):
+    # In a big world a frame takes a second or more: the worker applies a
+    # press long after it was made, and the user may have pressed again.
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)))
+    held: list = []
+    monkeypatch.setattr(app, "_hand_over", held.append)  # the frames wait, unshown
+    async with app.run_test(size=SIZE) as pilot:
+        await wait_until(pilot, lambda: app.loop.frame >= 2)
+        await pilot.press("space", "space")  # pause, run again: both applied...
+        await wait_until(pilot, lambda: sum(len(frame.applied) for frame in held) == 2)
+        frames = list(held)
+        await pilot.press("space")  # ...and paused again before the UI hears of them
+        app._show(frames)
+        assert app.paused and "PAUSED" in str(app.query_one("#readout-speed").render())
+        await wait_until(pilot, lambda: app.loop.paused)
+        assert app.paused
