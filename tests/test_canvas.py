@@ -4,7 +4,9 @@ ANSI filter); focus rebuilds them all."""
 
 from __future__ import annotations
 
+import queue
 import time
+from types import SimpleNamespace
 
 from textual.filter import ANSIToTruecolor, DimFilter
 from textual.strip import Strip
@@ -113,3 +115,29 @@ async def test_a_slow_picture_is_painted_whole_when_stepped_by_hand_and_in_slice
             await pilot.pause(0.01)
         with_b = [update.count("b" * 40) for update in updates if "b" * 40 in update]
         assert len(with_b) > 2 and sum(with_b) == 20
+
+
+async def test_a_big_picture_is_painted_a_bounded_slice_at_a_time_as_the_terminal_takes_it(monkeypatch):
+    # A slice is at most SLICE_RUNS runs (each a colour change: bytes to
+    # write), and the next waits until the terminal has begun to take the
+    # one before: a key's repaint never queues behind a whole big picture.
+    monkeypatch.setattr(canvas_module, "SLICE_RUNS", 100)  # 3 rows of 40 runs
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    updates = record_updates(app, monkeypatch)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        output = queue.Queue()  # Textual's Linux driver writes from a thread this feeds
+        app._driver._writer_thread = SimpleNamespace(_queue=output)
+        output.put("an update the terminal has yet to take")
+        canvas = app.canvas
+        canvas.sliced = True
+        row = [("b", ("#010101", "#020202")[x % 2]) for x in range(40)]
+        canvas.show([list(row) for _ in range(20)])
+        for _ in range(10):
+            await pilot.pause(0.01)
+        assert sum(update.count("b" * 40) for update in updates) == 3
+        output.get()  # taken
+        for _ in range(50):
+            await pilot.pause(0.01)
+        painted = [update.count("b" * 40) for update in updates if "b" * 40 in update]
+        assert sum(painted) == 20 and max(painted) == 3

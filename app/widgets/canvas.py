@@ -21,6 +21,13 @@ from ..render import Row, View, row_segments
 # the rest of the changed rows wait for the next updates. A frame of the
 # 40x20 cloth takes well under a millisecond, one of a 400x200 cloth 50.
 PAINT_SLICE = 0.015
+# And the most runs: each is a colour change, 20-25 bytes of output, so this
+# is about 150 KB, which tmux takes in 15-20 ms (a 400x200 cloth's frame is
+# 76,000 runs, 1.7 MB). A key's repaint waits behind what the terminal has
+# yet to take: at most this slice and the one before.
+SLICE_RUNS = 6000
+# How often a slice waiting for the terminal looks again (seconds).
+OUTPUT_POLL = 0.004
 
 
 class Canvas(Widget, can_focus=True):
@@ -119,8 +126,12 @@ class Canvas(Widget, can_focus=True):
         older than the newest."""
         self._slicing = False
         waiting, rows, width = self._waiting, self._rows, self.view.cols
-        budget = (PAINT_SLICE / self._seconds_per_run if self.sliced and self._seconds_per_run
-                  else float("inf"))
+        if not self.sliced:
+            budget = float("inf")
+        elif self._seconds_per_run:
+            budget = min(PAINT_SLICE / self._seconds_per_run, SLICE_RUNS)
+        else:
+            budget = SLICE_RUNS
         for y in sorted(waiting):
             if budget <= 0:
                 self._slicing = True  # the next slice once this one is painted
@@ -149,8 +160,17 @@ class Canvas(Widget, can_focus=True):
         if self._slicing:
             # This slice is being painted: the next after this screen update,
             # and any input that came meanwhile between the two.
-            self.call_later(self._refresh_waiting)
+            self.call_later(self._next_slice)
         return lines
+
+    def _next_slice(self) -> None:
+        """The next slice once the terminal has begun to take this one: not
+        while the output has an update still waiting, or a big picture's
+        slices would queue up ahead of any key's repaint."""
+        if _output_waiting(self.app):
+            self.set_timer(OUTPUT_POLL, self._next_slice)
+        else:
+            self._refresh_waiting()
 
     def render_line(self, y: int) -> Strip:
         if y >= len(self._rows):
@@ -192,3 +212,11 @@ class Canvas(Widget, can_focus=True):
             self._dragging = False
             self.release_mouse()
             self.post_message(self.Released())
+
+
+def _output_waiting(app) -> bool:
+    """Whether the app's output has a screen update not yet being written.
+    Textual's Linux driver writes from a thread that a queue feeds (it has no
+    public way to ask); other drivers (headless, the web's) write at once."""
+    queue = getattr(getattr(app._driver, "_writer_thread", None), "_queue", None)
+    return queue is not None and queue.qsize() > 0
