@@ -5,6 +5,7 @@ real-time factor its readout showed.
     python -m app.livebench [--scene cloth] [--world 40x20] [--size 100x30]
                             [--compare NAME=VALUE ...] [--seconds 20] [--warmup 3]
                             [--keys KEY ...] [--series] [--busy N]
+                            [--latency KEY=TEXT ...] [--repeat N]
 
 `--compare` starts the app in compare mode (the command line's own option),
 so the measurement is of compare mode itself and not of the change into it;
@@ -15,6 +16,13 @@ The CPU share comes from /proc/PID/stat (user + system clock ticks over the
 wall time), so it is meaningful on a shared machine; the load average is
 printed beside it, since other processes still slow this one. `--busy N`
 runs N processes that only spin alongside, for a load that can be repeated.
+
+`--latency space=PAUSED` measures a key instead: it sends the key, polls
+the screen until the text appears, and prints the milliseconds; beside
+them, when the bytes bearing the text reached tmux (tmux's `pipe-pane`
+copies what it reads from the app), so what is the app's own time (until
+it has written the change) and what is tmux's (taking the bytes in). The
+key is pressed again to go back (unmeasured), `--repeat` times.
 """
 
 from __future__ import annotations
@@ -24,6 +32,7 @@ import os
 import re
 import shlex
 import shutil
+import statistics
 import subprocess
 import sys
 import time
@@ -54,33 +63,118 @@ def _app_pid(socket: str, session: str) -> int:
     return pane
 
 
-def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
-            keys: list[str], compare: list[str] = ()) -> dict:
-    socket, session = f"livebench-{uuid.uuid4().hex[:8]}", "bench"
-    cols, rows = size.split("x")
+# Run by tmux's pipe-pane: the monotonic time of each read from the app that
+# completes the text argv[2], a line each to the file argv[1].
+_STAMPER = """
+import os, sys, time
+text, out, tail = sys.argv[2].encode(), open(sys.argv[1], "w", buffering=1), b""
+while data := os.read(0, 1 << 20):
+    if text in tail + data:
+        print(time.monotonic(), file=out)
+    tail = (tail + data)[-len(text):]
+"""
+
+
+class _Tmux:
+    """The app in a tmux server of its own."""
+
+    def __init__(self, command: list[str], size: str) -> None:
+        self.socket, self.session = f"livebench-{uuid.uuid4().hex[:8]}", "bench"
+        cols, rows = size.split("x")
+        self("new-session", "-d", "-x", cols, "-y", rows, "-s", self.session, shlex.join(command))
+
+    def __call__(self, *args: str) -> str:
+        return subprocess.run(["tmux", "-L", self.socket, *args], check=True, capture_output=True,
+                              text=True, env=ENV).stdout
+
+    def screen(self) -> str:
+        return self("capture-pane", "-p", "-t", self.session)
+
+    def keys(self, *keys: str) -> None:
+        self("send-keys", "-t", self.session, *keys)
+
+    def close(self) -> None:
+        subprocess.run(["tmux", "-L", self.socket, "kill-server"], capture_output=True)
+
+
+def _wait_for(tmux: _Tmux, shown: bool, text: str, timeout: float = 10.0) -> float | None:
+    """Poll the screen until `text` is (or is no longer) on it; the time then."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if (text in tmux.screen()) == shown:
+            return time.monotonic()
+        time.sleep(0.005)
+    return None
+
+
+def key_latency(tmux: _Tmux, key: str, text: str, repeat: int) -> list[tuple[float | None, float | None]]:
+    """(ms until `text` was on the screen, ms until tmux had read it from the
+    app) after `key`, `repeat` times; None where it never came."""
+    stamps = Path(f"/tmp/livebench-{uuid.uuid4().hex[:8]}.times")
+    tmux("pipe-pane", "-t", tmux.session, shlex.join([sys.executable, "-c", _STAMPER, str(stamps), text]))
+    results = []
+    try:
+        for _ in range(repeat):
+            time.sleep(0.5)  # a few frames, painted as usual
+            if _wait_for(tmux, False, text) is None:
+                print(f"{text!r} still on the screen 10 s after {key}: {key} again", file=sys.stderr)
+                tmux.keys(key)
+                continue
+            pressed = time.monotonic()
+            tmux.keys(key)
+            on_screen = _wait_for(tmux, True, text)
+            time.sleep(0.2)  # the stamper's line
+            read = [float(line) for line in stamps.read_text().split() if float(line) > pressed]
+            results.append(((on_screen - pressed) * 1000 if on_screen else None,
+                            (read[0] - pressed) * 1000 if read else None))
+            time.sleep(0.3)
+            tmux.keys(key)  # back, for the next time
+    finally:
+        tmux("pipe-pane", "-t", tmux.session)
+        stamps.unlink(missing_ok=True)
+    return results
+
+
+def _command(scene: str, world: str, compare: list[str]) -> list[str]:
     command = [str(COMMAND), "--scene", scene, "--world", world]
     for change in compare:
         command += ["--compare", change]
-    subprocess.run(["tmux", "-L", socket, "new-session", "-d", "-x", cols, "-y", rows, "-s", session,
-                    shlex.join(command)], check=True, env=ENV)
+    return command
+
+
+def latencies(scene: str, world: str, size: str, warmup: float, pairs: list[tuple[str, str]],
+              repeat: int, compare: list[str] = ()) -> dict[tuple[str, str], list]:
+    """`key_latency` of each (key, text) in turn, in one run of the app."""
+    tmux = _Tmux(_command(scene, world, compare), size)
+    try:
+        _wait_for(tmux, True, "fps", timeout=60)
+        time.sleep(warmup)
+        return {pair: key_latency(tmux, *pair, repeat) for pair in pairs}
+    finally:
+        tmux.close()
+
+
+def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
+            keys: list[str], compare: list[str] = ()) -> dict:
+    tmux = _Tmux(_command(scene, world, compare), size)
+    socket, session = tmux.socket, tmux.session
     try:
         pid = _app_pid(socket, session)
         time.sleep(warmup)
         for key in keys:
-            subprocess.run(["tmux", "-L", socket, "send-keys", "-t", session, key], check=True)
+            tmux.keys(key)
         fps, factors = [], []
         start_ticks, start = _cpu_ticks(pid), time.monotonic()
         while time.monotonic() - start < seconds:
             time.sleep(0.5)
-            screen = subprocess.run(["tmux", "-L", socket, "capture-pane", "-p", "-t", session],
-                                    check=True, capture_output=True, text=True).stdout
+            screen = tmux.screen()
             shown = re.search(r"(\d+) fps(?: ×(\d\.\d\d))?", screen)
             if shown:
                 fps.append(int(shown.group(1)))
                 factors.append(float(shown.group(2) or 1.0))
         cpu = (_cpu_ticks(pid) - start_ticks) / TICKS / (time.monotonic() - start) * 100
     finally:
-        subprocess.run(["tmux", "-L", socket, "kill-server"], capture_output=True)
+        tmux.close()
     return {"cpu": cpu, "fps": fps, "factors": factors}
 
 
@@ -96,26 +190,51 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--keys", nargs="*", default=[], help="tmux keys to send after the warm-up")
     parser.add_argument("--series", action="store_true", help="print every fps sample (two a second)")
     parser.add_argument("--busy", type=int, default=0, help="processes that spin alongside, for a load")
+    parser.add_argument("--latency", action="append", default=[], metavar="KEY=TEXT",
+                        help="measure how long KEY takes to show TEXT (repeatable), instead of the fps")
+    parser.add_argument("--repeat", type=int, default=5, help="presses of each --latency key (default 5)")
     args = parser.parse_args(argv)
     if shutil.which("tmux") is None:
         parser.error("needs tmux")
+    pairs = [tuple(pair.split("=", 1)) for pair in args.latency]
+    if any(len(pair) != 2 or not all(pair) for pair in pairs):
+        parser.error("--latency takes KEY=TEXT, a tmux key name and the text it shows, e.g. space=PAUSED")
     spinners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(args.busy)]
     try:
-        result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys, args.compare)
+        if pairs:
+            result = latencies(args.scene, args.world, args.size, args.warmup, pairs, args.repeat, args.compare)
+        else:
+            result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys,
+                             args.compare)
         load = os.getloadavg()
     finally:
         for spinner in spinners:
             spinner.kill()
             spinner.wait()
+    mode = "".join(f" --compare {change}" for change in args.compare)
+    where = f"{args.scene} --world {args.world}{mode} in tmux {args.size}"
+    load_text = (f"(load average {load[0]:.2f} {load[1]:.2f}, {os.cpu_count()} cores"
+                 f"{f', {args.busy} busy' if args.busy else ''})")
+    if pairs:
+        print(where, load_text)
+        for (key, text), times in result.items():
+            print(f"{key} → {text}: {_times([screen for screen, _ in times])} on the screen, "
+                  f"{_times([read for _, read in times])} read by tmux")
+        return
     fps, factors = result["fps"], result["factors"]
     shown = (f"fps min {min(fps)} mean {sum(fps) / len(fps):.1f}, real-time factor min {min(factors):.2f}"
              if fps else "no fps shown (paused?)")
-    mode = "".join(f" --compare {change}" for change in args.compare)
-    print(f"{args.scene} --world {args.world}{mode} in tmux {args.size}, {args.seconds:.0f} s: "
-          f"CPU {result['cpu']:.1f}% of one core, {shown}  (load average {load[0]:.2f} {load[1]:.2f}, "
-          f"{os.cpu_count()} cores{f', {args.busy} busy' if args.busy else ''})")
+    print(f"{where}, {args.seconds:.0f} s: CPU {result['cpu']:.1f}% of one core, {shown}  {load_text}")
     if args.series:
         print("fps samples:", " ".join(map(str, fps)))
+
+
+
+def _times(ms: list[float | None]) -> str:
+    """"40, 52, 61 ms (median 52)"; a dash for a time that never came."""
+    done = [value for value in ms if value is not None]
+    listed = ", ".join("–" if value is None else f"{value:.0f}" for value in ms)
+    return f"{listed} ms (median {statistics.median(done):.0f})" if done else f"{listed} ms"
 
 
 if __name__ == "__main__":
