@@ -91,6 +91,7 @@ class Loop:
         self._ui_idle.set()
         self._hold_until = 0.0
         self._own_until = 0.0
+        self._gave_way = 0.0  # seconds, in this frame's render
 
     # -- inputs -------------------------------------------------------------------
 
@@ -197,10 +198,11 @@ class Loop:
             if step and not self.paused:
                 self._step(frame)
             self._give_way()
-            started = time.perf_counter()
+            started, self._gave_way = time.perf_counter(), 0.0
             frame.views = self.views()
-            frame.rows = self._render(frame.views) if render else []
-            phases["render"] = (time.perf_counter() - started) * 1000.0
+            frame.rows = self._render(frame.views, self._render_give_way) if render else []
+            # Less the time given way to the UI, as the sticks' phase is.
+            phases["render"] = (time.perf_counter() - started - self._gave_way) * 1000.0
             if measure:
                 frame.metrics = [session.metrics() for session in self.sessions]
         frame.frame, frame.taken = self.frame, self._taken
@@ -213,8 +215,14 @@ class Loop:
             views = self.views()
             return self._render(views), views
 
-    def _render(self, views: list[View]) -> list[list[Row]]:
-        return [render_rows(session.world, self.style, view) for session, view in zip(self.sessions, views)]
+    def _render(self, views: list[View], give_way: Callable[[], object] | None = None) -> list[list[Row]]:
+        return [render_rows(session.world, self.style, view, give_way)
+                for session, view in zip(self.sessions, views)]
+
+    def _render_give_way(self) -> None:
+        """The renderers' give-way, on the worker: a big picture holds the
+        GIL for a hundred milliseconds and more."""
+        self._gave_way += self._give_way()
 
     def views(self) -> list[View]:
         """Where each session's picture sits on the canvas (by default the

@@ -28,6 +28,7 @@ Non-finite coordinates are skipped rather than drawn.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -168,7 +169,30 @@ def _clip(x: float, y: float, dx: float, dy: float, x_lo: float, x_hi: float,
     return (t0, t1) if t0 <= t1 else None
 
 
-def _classic_grid(world) -> list[str]:
+# A big world's picture takes the worker a hundred milliseconds and more,
+# holding the GIL: with a `give_way` (the loop's), the renderers offer it to
+# the UI every so many sticks or rows, a few milliseconds apart, so that a key
+# is handled meanwhile at full speed. Without one they run straight through.
+GIVE_WAY_STICKS = 2048
+GIVE_WAY_ROWS = 32
+GiveWay = Callable[[], object] | None
+
+
+def _giving_way(items: Iterable, give_way: GiveWay, every: int) -> Iterable:
+    """`items`, calling `give_way` before each `every`-th (none: `items` as they are)."""
+    if give_way is None:
+        return items
+    return _every(items, give_way, every)
+
+
+def _every(items: Iterable, give_way: Callable[[], object], every: int) -> Iterator:
+    for index, item in enumerate(items):
+        if not index % every:
+            give_way()
+        yield item
+
+
+def _classic_grid(world, give_way: GiveWay = None) -> list[str]:
     """The original's picture as a flat list of W*H characters."""
     W, H = world.width, world.height
     grid = [" "] * (W * H)
@@ -177,7 +201,8 @@ def _classic_grid(world) -> list[str]:
     for x1, y1, x2, y2, _dashed in _obstacle_lines(world):
         _classic_line(grid, W, H, x1, y1, x2, y2, OBSTACLE_CHAR, False)
     kinds = world.stick_kind if any(world.stick_kind) else None
-    for k, (a, b) in enumerate(zip(world.stick_a, world.stick_b)):
+    sticks = _giving_way(enumerate(zip(world.stick_a, world.stick_b)), give_way, GIVE_WAY_STICKS)
+    for k, (a, b) in sticks:
         if kinds is not None and kinds[k]:
             continue        # ropes and struts: drawn below
         x1 = xs[a]
@@ -274,19 +299,19 @@ def classic_frame(world) -> list[str]:
     return ["".join(grid[r:r + W]) for r in range(0, len(grid), W)]
 
 
-def classic_rows(world, view: View | None = None) -> list[Row]:
+def classic_rows(world, view: View | None = None, give_way: GiveWay = None) -> list[Row]:
     """`classic_frame` as runs: dots dark grey, `X` white (pinned lavender, held
     pink); on a larger canvas, the same picture at 1:1, centred."""
     W, H = world.width, world.height
-    grid = _classic_grid(world)
+    grid = _classic_grid(world, give_way)
     colours = [CLASSIC_DOT_COLOUR if ch == "." else OBSTACLE_COLOUR if ch == OBSTACLE_CHAR else None
                for ch in grid]
     point_colours = (CLASSIC_POINT_COLOUR, PINNED_COLOUR, HELD_COLOUR)
     for kind, x, y in _point_cells(world):
         colours[int(min(max(y, 0), H - 1)) * W + int(min(max(x, 0), W - 1))] = point_colours[kind]
     if view is None or (view.cols, view.rows) == (W, H):
-        return _runs(grid, colours, W, H)
-    return _runs(*_centred(grid, colours, W, H, view.cols, view.rows), view.cols, view.rows)
+        return _runs(grid, colours, W, H, give_way)
+    return _runs(*_centred(grid, colours, W, H, view.cols, view.rows), view.cols, view.rows, give_way)
 
 
 def _centred(grid: list[str], colours: list[str | None], W: int, H: int,
@@ -358,7 +383,7 @@ def _dot_tables(cols: int, rows: int, x_lo: int, x_hi: int, y_lo: int,
     return row_base, row_sel, col_cell, col_sel
 
 
-def _braille_grid(world, strain: bool, view: View) -> tuple[list[str], list[str | None]]:
+def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[list[str], list[str | None]]:
     G = view.cols
     n = G * view.rows
     kx, ky = 2.0 * view.scale, 4.0 * view.scale     # dots per world unit
@@ -381,7 +406,8 @@ def _braille_grid(world, strain: bool, view: View) -> tuple[list[str], list[str 
         top = STRAIN_LEVELS - 1
     lv = 0
     kinds = world.stick_kind if any(world.stick_kind) else None
-    for k, (a, b) in enumerate(zip(world.stick_a, world.stick_b)):
+    sticks = _giving_way(enumerate(zip(world.stick_a, world.stick_b)), give_way, GIVE_WAY_STICKS)
+    for k, (a, b) in sticks:
         if kinds is not None and kinds[k]:
             continue        # ropes and struts: drawn below
         x0 = xs[a] * kx + ox
@@ -547,27 +573,27 @@ def _draw_arrows(above: list[tuple[float, int]], row_start: int, G: int,
             colours[c] = POINT_COLOUR
 
 
-def braille_rows(world, view: View | None = None) -> list[Row]:
+def braille_rows(world, view: View | None = None, give_way: GiveWay = None) -> list[Row]:
     """Sticks as braille lines in one grey, points as blobs (pinned/held: full cells)."""
     view = view or View.one_to_one(world)
-    chars, colours = _braille_grid(world, False, view)
-    return _runs(chars, colours, view.cols, view.rows)
+    chars, colours = _braille_grid(world, False, view, give_way)
+    return _runs(chars, colours, view.cols, view.rows, give_way)
 
 
-def strain_rows(world, view: View | None = None) -> list[Row]:
+def strain_rows(world, view: View | None = None, give_way: GiveWay = None) -> list[Row]:
     """The braille picture, each cell tinted by its most strained stick."""
     view = view or View.one_to_one(world)
-    chars, colours = _braille_grid(world, True, view)
-    return _runs(chars, colours, view.cols, view.rows)
+    chars, colours = _braille_grid(world, True, view, give_way)
+    return _runs(chars, colours, view.cols, view.rows, give_way)
 
 
 # -- runs and segments ------------------------------------------------------------
 
 
-def _runs(chars: list[str], colours: list[str | None], W: int, H: int) -> list[Row]:
+def _runs(chars: list[str], colours: list[str | None], W: int, H: int, give_way: GiveWay = None) -> list[Row]:
     rows: list[Row] = []
     join = "".join
-    for base in range(0, W * H, W):
+    for base in _giving_way(range(0, W * H, W), give_way, GIVE_WAY_ROWS):
         end = base + W
         row: Row = []
         start = base
@@ -588,14 +614,15 @@ _RENDERERS = {"braille": braille_rows, "classic": classic_rows, "strain": strain
 STYLES: tuple[str, ...] = tuple(_RENDERERS)
 
 
-def render_rows(world, style: str = "braille", view: View | None = None) -> list[Row]:
+def render_rows(world, style: str = "braille", view: View | None = None, give_way: GiveWay = None) -> list[Row]:
     """Rows of (text, colour) runs in the named style (one of STYLES): the
-    view's rows of its cols cells, by default the world's own size at 1:1."""
+    view's rows of its cols cells, by default the world's own size at 1:1.
+    `give_way` is called every few milliseconds of the work (see GIVE_WAY_STICKS)."""
     try:
         renderer = _RENDERERS[style]
     except (KeyError, TypeError):
         raise ValueError(f"unknown render style {style!r}; expected one of: {', '.join(STYLES)}") from None
-    return renderer(world, view)
+    return renderer(world, view, give_way)
 
 
 def row_text(row: Row) -> str:

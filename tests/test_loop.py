@@ -341,3 +341,23 @@ def test_run_far_behind_runs_slower_than_real_time_without_bursts(monkeypatch):
     gaps = [b - a for (a, _), (b, _) in zip(shown, shown[1:])]
     assert min(gaps) >= 2 / 60
     assert 0.45 < shown[-1][1].realtime_factor < 0.5
+
+
+def test_the_worker_gives_way_while_it_renders_a_big_picture_and_counts_it_out_of_render():
+    loop = Loop([Session("cloth", {}, (160, 60))])
+    waits = []
+
+    def give_way() -> float:
+        waits.append(0.01)
+        time.sleep(0.01)  # the UI's turn
+        return 0.01
+
+    loop._give_way = give_way
+    started = time.perf_counter()
+    frame = loop.tick(step=False)
+    wall_ms = (time.perf_counter() - started) * 1000.0
+    # Once before the render, as ever, and then during it, every so many sticks and rows.
+    assert len(waits) > 2
+    assert frame.rows == loop.render()[0]
+    # The waits during the render (all but the first) are not the render's.
+    assert frame.phases_ms["render"] <= wall_ms - (len(waits) - 1) * 10.0

@@ -16,6 +16,7 @@ from app.render import (
     STICK_COLOUR, STRAIN_PALETTE, STYLES, classic_frame, render_rows, row_segments, row_text,
     strain_colour,
 )
+from app.session import Session
 from physics import SCENES, Params, World
 
 # -- an independent transcription of the original's Draw() ------------------------
@@ -645,3 +646,14 @@ def test_classic_on_a_larger_canvas_is_the_original_picture_centred():
     assert [line[10:50] for line in text[3:23]] == classic_frame(world)
     assert "".join(text[:3] + text[23:]).strip() == ""
     assert all((line[:10] + line[50:]).strip() == "" for line in text)
+
+
+@pytest.mark.parametrize("style", STYLES)
+def test_a_big_picture_gives_way_every_so_many_sticks_and_rows_and_is_the_same_picture(style):
+    world = Session("cloth", {}, (160, 60)).world  # 4001 sticks, 60 rows
+    view = render.View.of((160, 60), (160, 60), style, True)
+    calls = []
+    rows = render_rows(world, style, view, give_way=lambda: calls.append(1))
+    assert rows == render_rows(world, style, view)
+    sticks = math.ceil(len(world.stick_a) / render.GIVE_WAY_STICKS)
+    assert len(calls) == sticks + math.ceil(60 / render.GIVE_WAY_ROWS)

@@ -179,9 +179,9 @@ def every_row_changing(app: VerletApp, monkeypatch) -> None:
     never settles): the last run of each row alternates between two colours."""
     render, frames = app.loop._render, itertools.count()
 
-    def changing(views):
+    def changing(views, give_way=None):
         colour = ("#010101", "#020202")[next(frames) % 2]
-        return [[[*row[:-1], (row[-1][0], colour)] for row in rows] for rows in render(views)]
+        return [[[*row[:-1], (row[-1][0], colour)] for row in rows] for rows in render(views, give_way)]
 
     monkeypatch.setattr(app.loop, "_render", changing)
 
