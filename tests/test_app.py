@@ -760,6 +760,24 @@ async def test_the_layout_gives_the_canvas_what_the_size_arithmetic_says(termina
         assert app.query_one("#panel").outer_size.width == PANEL_WIDTH
         assert app.query_one(Readout).outer_size.height == READOUT_HEIGHT
         assert tuple(app.canvas.size) == canvas_size(terminal)
+        await pilot.press("p")  # the profile takes the panel's place, not more
+        await pilot.pause()
+        assert app.query_one("#profile").outer_size.width == PANEL_WIDTH
+        assert tuple(app.canvas.size) == canvas_size(terminal)
+
+
+async def test_the_panel_made_larger_is_the_panel_launched_at_that_size():
+    # At 80x24 the panel scrolls; its scrollbar, two columns, must not stay
+    # (the key help wrapped beside it, then too tall for the larger panel).
+    async def panel_at(size: tuple[int, int], launched: tuple[int, int]) -> tuple:
+        app = make_app()
+        async with app.run_test(size=launched) as pilot:
+            await pilot.resize_terminal(*size)
+            await pilot.pause()
+            panel = app.query_one("#panel")
+            return panel.show_vertical_scrollbar, app.query_one("#keys-help").outer_size
+
+    assert await panel_at((100, 30), launched=(80, 24)) == await panel_at((100, 30), launched=(100, 30))
 
 
 async def test_shrinking_terminal_shows_the_message():
