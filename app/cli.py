@@ -408,11 +408,16 @@ def _serve(args: argparse.Namespace, launch: Launch) -> None:
         raise SystemExit(INTERRUPTED_STATUS) from None
 
 
+# What the 'web' extra installs that app.serve imports: without the extra,
+# whichever of them app.serve imports first is the one found missing.
+WEB_EXTRA_MODULES = frozenset({"textual_serve", "aiohttp", "aiohttp_jinja2", "jinja2"})
+
+
 def _import_serve():
     try:
         from . import serve
     except ModuleNotFoundError as error:
-        if (error.name or "").partition(".")[0] != "textual_serve":
+        if (error.name or "").partition(".")[0] not in WEB_EXTRA_MODULES:
             raise
         raise UsageError("serve needs textual-serve, from the 'web' extra: "
                          "pip install -e '.[web]' (or 'verlet-tui[web]')") from None

@@ -412,14 +412,17 @@ def test_bad_app_flag_stops_serve_before_it_listens(capsys):
     assert "argument --gravity: must be from -50 to 100" in usage_error(capsys, ["serve", "--gravity", "1e9"])
 
 
-def test_without_textual_serve_serve_names_the_extra(capsys, monkeypatch):
+@pytest.mark.parametrize("missing", [["textual_serve", "textual_serve.app_service", "textual_serve.server"],
+                                     ["aiohttp_jinja2"], ["aiohttp", "aiohttp.web"]])
+def test_without_the_web_extra_serve_names_it(capsys, monkeypatch, missing):
+    # Without the extra, app.serve's first import fails (aiohttp_jinja2, as
+    # it happens), whichever of the extra's modules that is.
     import app
 
     monkeypatch.delitem(sys.modules, "app.serve", raising=False)
     monkeypatch.delattr(app, "serve", raising=False)
-    monkeypatch.setitem(sys.modules, "textual_serve", None)  # as if not installed
-    monkeypatch.setitem(sys.modules, "textual_serve.app_service", None)
-    monkeypatch.setitem(sys.modules, "textual_serve.server", None)
+    for name in missing:
+        monkeypatch.setitem(sys.modules, name, None)  # as if not installed
     assert "serve needs textual-serve, from the 'web' extra: pip install -e '.[web]'" in usage_error(
         capsys, ["serve"])
 
