@@ -45,7 +45,7 @@ from .render import STYLES
 from .session import Session
 from .widgets.canvas import Canvas
 from .widgets.convergence import ConvergenceView
-from .widgets.help_screen import HelpScreen
+from .widgets.help_screen import HelpScreen, key_label
 from .widgets.line import Line
 from .widgets.export_chooser import ExportChooser
 from .widgets.footer import Footer
@@ -179,6 +179,12 @@ class VerletApp(App):
         *(Binding(key, f"scene('{name}')", f"scene {name}", show=False, tooltip=f"scene: {name}")
           for key, name in SCENE_KEYS.items()),
     ]
+
+    # Keys with no binding of ours, for the help.
+    TEXTUAL_KEYS: ClassVar[tuple[tuple[str, str], ...]] = (
+        (key_label(App.COMMAND_PALETTE_BINDING), "the command palette: every command, found by name"),
+        ("tab shift+tab", "the next / previous of the canvas and the sliders"),
+    )
 
     class FrameReady(Message):
         """The worker has finished frames for the UI to show."""

@@ -1010,10 +1010,30 @@ async def test_question_mark_opens_the_help_generated_from_the_bindings_and_esc_
         for widget in (Canvas, Slider):
             for action, what in widget.MOUSE_ACTIONS:
                 assert action in text and what in text
+        for keys, what in VerletApp.TEXTUAL_KEYS:  # ctrl+p and tab: Textual's own
+            assert f"{keys}  " in text and what in text
         await pilot.press("escape")
         await pilot.pause()
         assert not isinstance(app.screen, HelpScreen)
         assert isinstance(app.focused, Canvas)
+
+
+async def test_at_80_columns_the_help_wraps_a_long_description_under_its_column():
+    from app.widgets.help_screen import HelpScreen
+
+    app = make_app()
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.press("question_mark")
+        await pilot.pause()
+        help_static = app.screen.query_one("#help Static", Static)
+        text = str(help_static.render())
+        assert isinstance(app.screen, HelpScreen)
+        assert max(map(len, text.splitlines())) <= help_static.size.width
+        words = " ".join(text.split())
+        for _, what in every_binding() + list(VerletApp.TEXTUAL_KEYS):
+            assert " ".join(what.split()) in words, what
+        continued = next(line for line in text.splitlines() if line.strip() == "back to one world)")
+        assert continued.index("back") == text.splitlines()[1].index("pause")
 
 
 async def test_a_new_binding_shows_up_in_the_help_by_itself(monkeypatch):

@@ -2,15 +2,18 @@
 
 Nothing here is written by hand: the keys come from the `BINDINGS` of the app
 and of each of its widget classes (anything bound later shows up by itself),
-the mouse actions from the widgets' `MOUSE_ACTIONS`. `help_sections` is pure,
-so `--help` prints the same list.
+the mouse actions from the widgets' `MOUSE_ACTIONS`, the keys Textual itself
+handles from `TEXTUAL_KEYS`. `help_sections` is pure, so `--help` prints the
+same list.
 """
 
 from __future__ import annotations
 
+import textwrap
 from collections.abc import Iterable
 from typing import ClassVar
 
+from textual import events
 from textual.app import ComposeResult
 from textual.binding import Binding, BindingType
 from textual.containers import VerticalScroll
@@ -34,7 +37,7 @@ def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tu
     """(section title, [(keys, what they do)]) for each title given (classes
     under one title share its section): their bindings (keys with the same description share a line; the binding's
     tooltip, when it has one, says more than its footer description), then
-    its `MOUSE_ACTIONS`."""
+    its `TEXTUAL_KEYS` and `MOUSE_ACTIONS`."""
     sections: dict[str, dict[str, list[str]]] = {}
     mouse: dict[str, list[tuple[str, str]]] = {}
     for title, owner in owners:
@@ -44,20 +47,28 @@ def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tu
             what = binding.tooltip or binding.description or binding.action
             keys = lines.setdefault(what, [])
             keys += [key_label(key.strip()) for key in binding.key.split(",") if key_label(key.strip()) not in keys]
-        mouse.setdefault(title, []).extend(getattr(owner, "MOUSE_ACTIONS", ()))
+        mouse.setdefault(title, []).extend((*getattr(owner, "TEXTUAL_KEYS", ()),
+                                            *getattr(owner, "MOUSE_ACTIONS", ())))
     return [(title, [(" ".join(keys), what) for what, keys in lines.items()] + mouse[title])
             for title, lines in sections.items() if lines or mouse[title]]
 
 
-def help_text(owners: Iterable[tuple[str, type]]) -> str:
-    """The sections as plain lines: the title, then keys padded to a column."""
+def help_text(owners: Iterable[tuple[str, type]], width: int | None = None) -> str:
+    """The sections as plain lines: the title, then keys padded to a column;
+    given a width, a longer description wraps under its own column."""
     out = []
     for title, entries in help_sections(owners):
-        width = max(len(keys) for keys, _ in entries)
+        keys_width = max(len(keys) for keys, _ in entries)
+        indent = " " * (keys_width + 4)
         out.append(title)
-        out += [f"  {keys:<{width}}  {what}" for keys, what in entries]
+        for keys, what in entries:
+            line = f"  {keys:<{keys_width}}  {what}"
+            out += [line] if width is None else textwrap.wrap(line, width, subsequent_indent=indent)
         out.append("")
     return "\n".join(out).rstrip() + "\n"
+
+
+HELP_CHROME = 6  # columns of #help's border, padding and scrollbar (app.tcss)
 
 
 class HelpScreen(ModalScreen[None]):
@@ -75,4 +86,10 @@ class HelpScreen(ModalScreen[None]):
         with VerticalScroll(id="help") as scroll:
             scroll.border_title = "Keys and mouse"
             scroll.border_subtitle = "esc closes"
-            yield Static(help_text(self.owners), markup=False)
+            yield Static(self._text(self.app.size.width), markup=False)
+
+    def on_resize(self, event: events.Resize) -> None:
+        self.query_one("#help Static", Static).update(self._text(event.size.width))
+
+    def _text(self, screen_width: int) -> str:
+        return help_text(self.owners, width=screen_width - HELP_CHROME)
