@@ -17,7 +17,7 @@ from app.commands import VerletCommands
 from app.history import CAPACITY
 from app.launch import Launch
 from app.tui import VerletApp
-from app.widgets.convergence import ConvergenceView
+from app.widgets.convergence import ConvergenceView, percent
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
 from app.widgets.slider import LogScale, Slider
@@ -350,6 +350,17 @@ async def test_derived_values_follow_the_sliders():
 # -- the convergence readout ----------------------------------------------------------------
 
 
+@pytest.mark.parametrize("fraction, shown", [
+    (0.141, "14.1%"), (3.12e-4, "0.0312%"), (1.0, "100%"), (12.34, "1.2e3%"),
+    (2.14e-9, "2.1e-7%"), (5e-7, "5.0e-5%"), (1e-10, "1.0e-8%"),
+    (8.88e-17, "0%"), (3.55e-13, "0%"), (0.0, "0%"),
+])
+def test_an_error_is_shown_short_enough_for_the_panel_and_rounding_as_0(fraction, shown):
+    assert percent(fraction) == shown
+    # Both figures of the line fit the panel beside its scrollbar.
+    assert len(f"error  mean {shown}  worst {shown}") <= 34
+
+
 async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
     app = make_app("cloth")
     async with app.run_test(size=SIZE) as pilot:
@@ -362,7 +373,8 @@ async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
         view = app.query_one(ConvergenceView)
         assert view.convergence == expected
         text = str(app.query_one("#error-figures", Label).render())
-        assert text == f"error  mean {expected.mean * 100:.3g}%  worst {expected.worst * 100:.3g}%"
+        assert text == f"error  mean {percent(expected.mean)}  worst {percent(expected.worst)}"
+        assert f"{expected.worst * 100:.3g}%" in text  # the cloth's errors are no rounding
         assert app.query_one("#error-sparkline", Sparkline).data == list(expected.passes)
         assert len(expected.passes) == app.session.params.iterations
         # On screen at 80×24, however long the panel grows (it stays at the panel's foot).

@@ -34,6 +34,19 @@ class ConvergenceView(Vertical):
         self.query_one(Sparkline).data = list(convergence.passes)
 
 
+# A relative error below this is the rounding of floats, not the solver's:
+# a rigid square's sticks come out 8.88e-15% off.
+ROUNDING = 1e-10
+
+
 def percent(fraction: float) -> str:
-    """Three significant digits, however small: 14.1%, 0.0312%, 2.1e-13%."""
-    return f"{fraction * 100:.3g}%"
+    """Three significant digits (14.1%, 0.0312%), or two with a short exponent
+    (2.1e-7%), so that both figures fit the panel beside its scrollbar; 0%
+    for rounding."""
+    if fraction < ROUNDING:
+        return "0%"
+    text = f"{fraction * 100:.3g}"
+    if "e" in text:
+        mantissa, exponent = f"{fraction * 100:.1e}".split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return f"{text}%"
