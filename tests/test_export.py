@@ -288,7 +288,7 @@ def test_world_state_the_exporter_does_not_know_is_refused(monkeypatch):
         world.obstacles = [(20.0, 10.0, 3.0)]
 
     monkeypatch.setitem(SCENES, "square", dataclasses.replace(SCENES["square"], layout=with_obstacles))
-    with pytest.raises(ExportError, match="scene 'square' uses obstacles"):
+    with pytest.raises(ExportError, match="scene 'square' has obstacles, which export cannot express yet"):
         export("square", Params(), "csharp")
 
 
@@ -315,8 +315,9 @@ def test_bad_export_command_exits_2_naming_the_problem(capsys, argv, named):
 
 
 @pytest.mark.parametrize("scene, named", [
-    ("wheel", "areas"), ("ragdoll", "stick_kind"), ("stack", "bodies that collide"),
-    ("pile", "bodies that collide"), ("drape", "circles"), ("ramp", "segments"),
+    ("wheel", "an area held by pressure, which export cannot express yet; set pressure to 0 to export"),
+    ("ragdoll", r"ropes or struts \(sticks that resist one way only\)"), ("stack", "bodies that collide"),
+    ("pile", "bodies that collide"), ("drape", "circle obstacles"), ("ramp", "segment obstacles"),
 ])
 def test_scenes_with_what_export_lacks_are_refused(scene, named):
     assert set(SCENES) == set(EXPORTABLE) | {"ragdoll", "stack", "drape", "ramp", "pile"}

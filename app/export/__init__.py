@@ -57,6 +57,16 @@ _KNOWN_WORLD_STATE = frozenset({
 })
 
 
+# What the world's state that no template carries is, in the user's words,
+# and how to export without it, when a parameter can turn it off.
+_WORLD_FEATURES = {
+    "stick_kind": ("ropes or struts (sticks that resist one way only)", ""),
+    "areas": ("an area held by pressure", "set pressure to 0 to export"),
+    "circles": ("circle obstacles", ""),
+    "segments": ("segment obstacles", ""),
+}
+
+
 @dataclass(frozen=True)
 class Constant:
     name: str           # the parameter's name: wall_bounce
@@ -138,7 +148,8 @@ def _param_refusals(params: Params) -> list[str]:
         return []
     named = ", ".join(f"{spec.name} = {getattr(params, spec.name)!r} (neutral: {spec.default!r})"
                       for spec in refused)
-    return [f"export cannot express {named} yet; set it to its neutral value to export"]
+    them = "it" if len(refused) == 1 else "them"
+    return [f"export cannot express {named} yet; set {them} to the neutral value to export"]
 
 
 def _world_refusals(world: World, scene: str) -> list[str]:
@@ -151,7 +162,10 @@ def _world_refusals(world: World, scene: str) -> list[str]:
     unknown = sorted(name for name, value in state.items()
                      if name not in _KNOWN_WORLD_STATE and value)
     if unknown:
-        refusals.append(f"scene {scene!r} uses {', '.join(unknown)}, which export cannot express yet")
+        features = [_WORLD_FEATURES.get(name, (name, ""))[0] for name in unknown]
+        ways_out = [way for name in unknown if (way := _WORLD_FEATURES.get(name, ("", ""))[1])]
+        refusals.append(f"scene {scene!r} has {' and '.join(features)}, which export cannot express yet"
+                        + "".join(f"; {way}" for way in ways_out))
     if world.params.collisions == 1:
         if world.body_count > 1:
             refusals.append(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
