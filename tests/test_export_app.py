@@ -54,7 +54,11 @@ async def test_escape_leaves_the_chooser_writing_nothing(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     app = make_app("square")
     async with app.run_test(size=SIZE) as pilot:
-        await pilot.press("e", "escape")
+        await pilot.press("e")
+        await pilot.pause()
+        # The chooser says how to leave it, whole: a modal screen has no footer.
+        assert "enter chooses · esc cancels" in app.export_screenshot().replace("&#160;", " ")
+        await pilot.press("escape")
         await pilot.pause()
         assert not isinstance(app.screen, ExportChooser)
         assert list(tmp_path.iterdir()) == []
