@@ -9,7 +9,7 @@ from textual.widgets import Label
 
 from physics.metrics import Convergence
 
-from .line import Line
+from .line import Line, fitted
 from .sparkline import Sparkline
 
 
@@ -43,10 +43,4 @@ def percent(fraction: float) -> str:
     """Three significant digits (14.1%, 0.0312%), or two with a short exponent
     (2.1e-7%), so that both figures fit the panel beside its scrollbar; 0%
     for rounding."""
-    if fraction < ROUNDING:
-        return "0%"
-    text = f"{fraction * 100:.3g}"
-    if "e" in text:
-        mantissa, exponent = f"{fraction * 100:.1e}".split("e")
-        text = f"{mantissa}e{int(exponent)}"
-    return f"{text}%"
+    return "0%" if fraction < ROUNDING else f"{fitted(fraction * 100, 6)}%"

@@ -19,3 +19,14 @@ class Line(Label):
     def show(self, text: str) -> None:
         if self.content != text:
             self.update(text, layout=False)
+
+
+def fitted(value: float, width: int) -> str:
+    """`value` in three significant digits (14.1, 0.0312) or, where that needs
+    an exponent or more than `width` characters, in two with a short exponent
+    (3.3e-4, 1.2e3): a figure for a column of fixed width."""
+    text = f"{value:.3g}"
+    if "e" in text or len(text) > width:
+        mantissa, exponent = f"{value:.1e}".split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return text

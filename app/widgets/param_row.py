@@ -13,11 +13,13 @@ from textual.widgets import Input, Label
 
 from physics import ParamSpec
 
-from .line import Line
+from .line import Line, fitted
 from .slider import Slider
 from .value_input import ValueInput
 
 FOCUS_MARKER = "▸"
+# The other world's value beside its letter, "B 3.3e-4", in a column of 9 (app.tcss).
+OTHER_WIDTH = 6
 
 
 class ParamRow(Horizontal):
@@ -86,7 +88,12 @@ class ParamRow(Horizontal):
         self._show(value, mine)
         differs = other is not None and other[1] != value
         self.set_class(differs, "-differs")
-        self.query_one(".param-other", Line).show(f"{other[0]} {spec.format(other[1])}" if differs else "")
+        self.query_one(".param-other", Line).show(f"{other[0]} {self._other_text(other[1])}" if differs else "")
+
+    def _other_text(self, value: float | int) -> str:
+        """The other world's value, in at most OTHER_WIDTH characters (app.tcss)."""
+        text = self.spec.format(value)
+        return text if len(text) <= OTHER_WIDTH else fitted(value, OTHER_WIDTH)
 
     def _show(self, value: float | int, mine: bool) -> None:
         self.query_one(".param-value", Line).show(self.spec.format(value))  # 8 cells (app.tcss)
