@@ -111,20 +111,22 @@ async def test_the_panel_edits_one_world_and_marks_each_value_that_differs():
         assert rows["damping"].slider.value == 0.99
 
 
-async def test_a_differing_value_as_wide_as_its_column_stands_apart_from_slider_and_other():
-    # 0.00033 fills the value's column: it ran into the slider, and B's
-    # 0.00033 was cut to "B 0.0003", touching A's value.
+@pytest.mark.parametrize("size", [WIDE, compare_sizes((40, 20))[0]])
+async def test_a_differing_value_as_wide_as_its_column_stands_apart_from_slider_and_other(size):
+    # B's 0.00033 was cut to "B 0.0003", touching A's value; in the record's
+    # smallest terminal, beside the scrollbar, the other value was cut off.
     app = make_app("square", compare={"compliance": 0.00033})
-    async with app.run_test(size=WIDE) as pilot:
+    async with app.run_test(size=size) as pilot:
         await pilot.pause()
         row = next(row for row in app.query(ParamRow) if row.spec.name == "compliance")
         assert row.has_class("-differs")
-        for shown in (("0", "B 3.3e-4"), ("0.00033", "A 0")):  # editing A, then B
+        for shown in (("0", "B 3e-4"), ("0.00033", "A 0")):  # editing A, then B
             value, other = row.query_one(".param-value", Label), row.query_one(".param-other", Label)
             assert (str(value.render()), str(other.render())) == shown
             # Each is right-aligned in its column, with a free column before it.
             assert row.slider.region.right < value.region.right - len(shown[0])
             assert value.region.right < other.region.right - len(shown[1])
+            assert other.region.right <= row.region.right  # nothing cut off
             await pilot.press("b")
             await pilot.pause()
 

@@ -24,9 +24,13 @@ class Line(Label):
 def fitted(value: float, width: int) -> str:
     """`value` in three significant digits (14.1, 0.0312) or, where that needs
     an exponent or more than `width` characters, in two with a short exponent
-    (3.3e-4, 1.2e3): a figure for a column of fixed width."""
+    (3.3e-4, 1.2e3), or one (3e-4): a figure for a column of fixed width."""
     text = f"{value:.3g}"
-    if "e" in text or len(text) > width:
-        mantissa, exponent = f"{value:.1e}".split("e")
+    if "e" not in text and len(text) <= width:
+        return text
+    for digits in (1, 0):
+        mantissa, exponent = f"{value:.{digits}e}".split("e")
         text = f"{mantissa}e{int(exponent)}"
+        if len(text) <= width:
+            break
     return text

@@ -18,8 +18,8 @@ from .slider import Slider
 from .value_input import ValueInput
 
 FOCUS_MARKER = "▸"
-# The other world's value beside its letter, "B 3.3e-4", in a column of 9 (app.tcss).
-OTHER_WIDTH = 6
+# The other world's value beside its letter, "B 3e-4", in a column of 8 (app.tcss).
+OTHER_WIDTH = 5
 
 
 class ParamRow(Horizontal):
