@@ -9,6 +9,7 @@ and exit status 2.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from collections.abc import Callable, Sequence
@@ -68,23 +69,27 @@ def _number_parser(spec: ParamSpec):
     return parse
 
 
-def _size_parser(smallest: tuple[int, int], largest: tuple[int, int]):
+def _size_parser(largest: tuple[int, int], example: str, smallest: tuple[int, int] | None = None):
+    """A COLSxROWS type; without `smallest`, a size too small is left to a
+    later check that knows the least it can be."""
     def parse(text: str) -> tuple[int, int]:
         try:
             cols, rows = (int(part) for part in text.lower().split("x"))
         except ValueError:
-            raise argparse.ArgumentTypeError(f"must be COLSxROWS such as 40x20, got {text!r}") from None
-        if not (smallest[0] <= cols <= largest[0] and smallest[1] <= rows <= largest[1]):
-            raise argparse.ArgumentTypeError(
-                f"must be from {smallest[0]}x{smallest[1]} to {largest[0]}x{largest[1]}, got {text!r}")
+            raise argparse.ArgumentTypeError(f"must be COLSxROWS such as {example}, got {text!r}") from None
+        least = smallest or (-math.inf, -math.inf)
+        if not (least[0] <= cols <= largest[0] and least[1] <= rows <= largest[1]):
+            allowed = f"from {least[0]}x{least[1]} to" if smallest else "at most"
+            raise argparse.ArgumentTypeError(f"must be {allowed} {largest[0]}x{largest[1]}, got {text!r}")
         return cols, rows
 
     return parse
 
 
-# The scenes are laid out for at least the original's 40×20 view.
-_world_size = _size_parser((40, 20), (400, 200))
-_terminal_size = _size_parser((10, 5), (1000, 500))
+# The scenes are laid out for at least the original's 40×20 view. A terminal
+# too small for the world is refused with the size that world needs (record).
+_world_size = _size_parser((400, 200), "40x20", smallest=(40, 20))
+_terminal_size = _size_parser((1000, 500), "100x30")
 
 
 # A record of MAX_FRAMES takes a few minutes headless (about 1.2 ms a cloth

@@ -88,6 +88,20 @@ def test_a_value_starting_with_a_dash_gets_its_own_message(capsys, tmp_path, arg
     assert repr(argv[-1]) in spaced
 
 
+@pytest.mark.parametrize("argv, message", [
+    (["record", "--size", "100"], "argument --size: must be COLSxROWS such as 100x30, got '100'"),
+    (["record", "--size", "100000x100000"], "argument --size: must be at most 1000x500, got '100000x100000'"),
+    (["--world", "30x20"], "argument --world: must be from 40x20 to 400x200, got '30x20'"),
+    (["--world", "big"], "argument --world: must be COLSxROWS such as 40x20, got 'big'"),
+])
+def test_a_bad_size_gets_an_example_the_flag_takes_and_the_bound_it_broke(capsys, tmp_path, argv, message):
+    # --size's example was 40x20, a size --size refuses; and its range said
+    # "from 10x5", where a terminal under 80x24 holds no world (a later check
+    # names the least a world needs: test_recorder).
+    argv = [*argv, "--frames", "1", "--out", str(tmp_path / "out")] if argv[0] == "record" else argv
+    assert message in run_main_expecting_usage_error(capsys, argv)
+
+
 def test_a_negative_value_in_range_is_taken():
     args = build_parser().parse_args(["--gravity", "-5"])
     assert args.gravity == -5.0
