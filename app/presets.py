@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, Params, unknown_name
+from physics import PARAM_SPECS, SCENES, SPECS_BY_NAME, ParamSpec, Params, unknown_name
 
 from .render import STYLES
 
@@ -71,9 +71,18 @@ def from_mapping(data: dict[str, Any], source: str) -> Preset:
             raise PresetError(f"{source}: {_unknown_key(key)}")
         problem = spec.problem(value)
         if problem is not None:
-            raise PresetError(f"{source}: {key} {problem}, got {value!r}")
+            raise PresetError(f"{source}: {key} {problem}, got {_as_toml(value, spec)}")
         params[key] = spec.kind(value)
     return Preset(scene, params, style)
+
+
+def _as_toml(value: object, spec: ParamSpec) -> str:
+    """A value as the preset spells it: true, not Python's True; for a switch
+    (collisions), the number meant."""
+    if not isinstance(value, bool):
+        return repr(value)
+    switch = spec.kind is int and (spec.minimum, spec.maximum) == (0, 1)
+    return f"{str(value).lower()}" + (f" (write {int(value)})" if switch else "")
 
 
 def _unknown_key(key: str) -> str:
