@@ -15,8 +15,9 @@ pushed deep by other constraints, or left across a stick when a frame's
 iterations ran out, is pushed back out, never on through. Friction is
 position-based, as in Müller et al. 2007 and Macklin et al. 2014: at a
 contact the tangential part of the substep's motion is undone up to
-`friction` times the depth just corrected (static friction), beyond that
-reduced by it (dynamic friction).
+`friction` times the depth corrected (static friction), beyond that reduced
+by it (dynamic friction): against an obstacle summed over the substep's
+passes (`_grip`), against another body pass by pass.
 """
 
 from __future__ import annotations
@@ -63,6 +64,9 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     bounce = world.params.bounce
     cap = world.MAX_SPEED / world.params.substeps
+    # Each contact's pushes and grip over the substep's passes (`_grip`).
+    circle_grips = _grips(len(circles)) if friction else None
+    segment_grips = _grips(len(segments)) if friction else None
     sqrt = math.sqrt
 
     passes_left = world.params.iterations
@@ -74,9 +78,9 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
             for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
         if circles:
-            _solve_circles(xs, ys, oxs, oys, circles, friction, bounce, cap, sqrt)
+            _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, sqrt)
         if segments:
-            _solve_segments(xs, ys, oxs, oys, segments, radius, friction, bounce, cap, sqrt)
+            _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, sqrt)
 
     return solve
 
@@ -344,6 +348,37 @@ def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float
 # -- the solve, one pass --------------------------------------------------------------------
 
 
+Grips = tuple[list[float], list[float]]  # per contact: the depth pushed out, the slip taken off
+
+
+def _grips(count: int) -> Grips:
+    return [0.0] * count, [0.0] * count
+
+
+def _grip(grips: Grips, k: int, depth: float, slip: float, friction: float) -> float:
+    """The part of `slip` friction takes off at contact k in this pass.
+
+    Coulomb's law over the substep, not pass by pass: all the slip taken off
+    at a contact over the substep's passes is held to `friction` times all
+    the depth it pushed out, and each pass takes off what slip is left, up to
+    what that allows, always against the slip (so friction never pushes).
+    Held pass by pass instead, each to its own pass's push, the slip the
+    sticks bring back after the first pass (their share of a body's weight)
+    was held only to the small pushes of the later ones: a square on a slope
+    of 0.2 crept down it at friction 0.3, and faster the more passes. (A
+    signed total, as Catto's impulses keep, could take slip off the other
+    way once the tangent has turned, round the drape's ball.)
+    """
+    pushed, taken = grips
+    pushed[k] += depth
+    budget = friction * pushed[k] - taken[k]
+    if budget <= 0.0:
+        return 0.0
+    take = slip if -budget <= slip <= budget else budget if slip > 0.0 else -budget
+    taken[k] += take if take > 0.0 else -take
+    return take
+
+
 def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
     for p, a, b, side in pairs:
         ax = xs[a]
@@ -427,7 +462,7 @@ def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
         ys[q] += nx * wq * mu
 
 
-def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, bounce, cap) -> None:
+def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap) -> None:
     """Push point p out of a static surface of normal (nx, ny) by `depth`;
     bounce its normal speed as the floor does (once, while it moves in), and
     take friction off its tangential slip."""
@@ -444,17 +479,15 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, bounce, cap) -> None:
         oxs[p] -= nx * (out - now)
         oys[p] -= ny * (out - now)
     if friction:
-        slip = (x - oxs[p]) * -ny + (y - oys[p]) * nx
-        limit = friction * depth
-        slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
+        slip = _grip(grips, k, depth, (x - oxs[p]) * -ny + (y - oys[p]) * nx, friction)
         x += ny * slip
         y -= nx * slip
     xs[p] = x
     ys[p] = y
 
 
-def _solve_circles(xs, ys, oxs, oys, circles, friction, bounce, cap, sqrt) -> None:
-    for p, cx, cy, reach in circles:
+def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, sqrt) -> None:
+    for k, (p, cx, cy, reach) in enumerate(circles):
         dx = xs[p] - cx
         dy = ys[p] - cy
         d2 = dx * dx + dy * dy
@@ -465,11 +498,11 @@ def _solve_circles(xs, ys, oxs, oys, circles, friction, bounce, cap, sqrt) -> No
             nx, ny = 0.0, -1.0
         else:
             nx, ny = dx / d, dy / d
-        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, bounce, cap)
+        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap)
 
 
-def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, bounce, cap, sqrt) -> None:
-    for p, x1, y1, x2, y2, side in segments:
+def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, sqrt) -> None:
+    for k, (p, x1, y1, x2, y2, side) in enumerate(segments):
         ex = x2 - x1
         ey = y2 - y1
         px = xs[p]
@@ -492,4 +525,4 @@ def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, bounce, cap, s
             nx, ny = dx / d, dy / d
             depth = radius - d
         if depth > 0.0:
-            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, bounce, cap)
+            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap)

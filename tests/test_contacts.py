@@ -319,9 +319,9 @@ def test_a_point_slides_down_a_segment_and_off_its_end():
 # -- friction ----------------------------------------------------------------------------
 
 
-def ramp_square(friction: float) -> tuple[World, list[int]]:
+def ramp_square(friction: float, iterations: int = SETTLED.iterations) -> tuple[World, list[int]]:
     """A square resting on a ramp of slope 0.2."""
-    world = World(40, 20, SETTLED.replace(bounce=0.0, friction=friction))
+    world = World(40, 20, SETTLED.replace(bounce=0.0, friction=friction, iterations=iterations))
     world.add_segment(1, 8, 37, 8 + 0.2 * 36)
     angle = math.atan(0.2)
     side = 4.0
@@ -342,6 +342,23 @@ def test_a_square_on_a_gentle_ramp_stays_put_with_friction_1_and_slides_with_0()
         travelled[friction] = centre(world, square)[0] - x0
     assert abs(travelled[1.0]) < 0.1
     assert travelled[0.0] > 15
+
+
+@pytest.mark.parametrize("iterations", [2, 5, 20])
+def test_on_the_ramp_friction_holds_the_square_above_the_slope_and_lets_it_slide_below(iterations):
+    # Coulomb's law: a body holds still on a slope of 0.2 where friction is
+    # over 0.2, and slides where it is under. Friction held pass by pass to
+    # each pass's push let the square creep down at friction 0.25 to 0.5 (5
+    # to 14 cells in 600 frames), and the more passes, the more it crept.
+    travelled = {}
+    for friction in (0.15, 0.25, 0.3, 0.5):
+        world, square = ramp_square(friction, iterations)
+        x0 = centre(world, square)[0]
+        for _ in range(600):
+            world.step()
+        travelled[friction] = centre(world, square)[0] - x0
+    assert travelled[0.15] > 15, travelled
+    assert all(abs(travelled[friction]) < 0.5 for friction in (0.25, 0.3, 0.5)), travelled
 
 
 def test_a_kicked_square_slides_less_far_on_the_floor_with_friction():
