@@ -17,7 +17,7 @@ position-based, as in Müller et al. 2007 and Macklin et al. 2014: at a
 contact the tangential part of the substep's motion is undone up to
 `friction` times the depth corrected (static friction), beyond that reduced
 by it (dynamic friction): against an obstacle summed over the substep's
-passes (`_grip`), against another body pass by pass.
+passes (`_surface`), against another body pass by pass.
 """
 
 from __future__ import annotations
@@ -64,7 +64,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     bounce = world.params.bounce
     cap = world.MAX_SPEED / world.params.substeps
-    # Each contact's pushes and grip over the substep's passes (`_grip`).
+    # Each contact's pushes and grip over the substep's passes (`_surface`).
     circle_grips = _grips(len(circles)) if friction else None
     segment_grips = _grips(len(segments)) if friction else None
     sqrt = math.sqrt
@@ -355,30 +355,6 @@ def _grips(count: int) -> Grips:
     return [0.0] * count, [0.0] * count
 
 
-def _grip(grips: Grips, k: int, depth: float, slip: float, friction: float) -> float:
-    """The part of `slip` friction takes off at contact k in this pass.
-
-    Coulomb's law over the substep, not pass by pass: all the slip taken off
-    at a contact over the substep's passes is held to `friction` times all
-    the depth it pushed out, and each pass takes off what slip is left, up to
-    what that allows, always against the slip (so friction never pushes).
-    Held pass by pass instead, each to its own pass's push, the slip the
-    sticks bring back after the first pass (their share of a body's weight)
-    was held only to the small pushes of the later ones: a square on a slope
-    of 0.2 crept down it at friction 0.3, and faster the more passes. (A
-    signed total, as Catto's impulses keep, could take slip off the other
-    way once the tangent has turned, round the drape's ball.)
-    """
-    pushed, taken = grips
-    pushed[k] += depth
-    budget = friction * pushed[k] - taken[k]
-    if budget <= 0.0:
-        return 0.0
-    take = slip if -budget <= slip <= budget else budget if slip > 0.0 else -budget
-    taken[k] += take if take > 0.0 else -take
-    return take
-
-
 def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
     for p, a, b, side in pairs:
         ax = xs[a]
@@ -465,7 +441,20 @@ def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
 def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap) -> None:
     """Push point p out of a static surface of normal (nx, ny) by `depth`;
     bounce its normal speed as the floor does (once, while it moves in), and
-    take friction off its tangential slip."""
+    take friction off its tangential slip, contact k's `grips`.
+
+    Friction holds to Coulomb's law over the substep, not pass by pass: all
+    the slip taken off at a contact over the substep's passes is held to
+    `friction` times all the depth it pushed out, and each pass takes off
+    what slip is left, up to what that allows, always against the slip (so
+    friction never pushes). Held pass by pass instead, each to its own
+    pass's push, the slip the sticks bring back after the first pass (their
+    share of a body's weight) was held only to the small pushes of the later
+    ones: a square on a slope of 0.2 crept down it at friction 0.3, and
+    faster the more passes. (A signed total, as Catto's impulses keep, could
+    take slip off the other way once the tangent has turned, round the
+    drape's ball.)
+    """
     x = xs[p]
     y = ys[p]
     vn = (x - oxs[p]) * nx + (y - oys[p]) * ny
@@ -479,9 +468,15 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
         oxs[p] -= nx * (out - now)
         oys[p] -= ny * (out - now)
     if friction:
-        slip = _grip(grips, k, depth, (x - oxs[p]) * -ny + (y - oys[p]) * nx, friction)
-        x += ny * slip
-        y -= nx * slip
+        pushed, taken = grips
+        pushed[k] += depth
+        budget = friction * pushed[k] - taken[k]
+        if budget > 0.0:
+            slip = (x - oxs[p]) * -ny + (y - oys[p]) * nx
+            slip = slip if -budget <= slip <= budget else budget if slip > 0.0 else -budget
+            taken[k] += slip if slip > 0.0 else -slip
+            x += ny * slip
+            y -= nx * slip
     xs[p] = x
     ys[p] = y
 
