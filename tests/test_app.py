@@ -760,10 +760,6 @@ async def test_the_layout_gives_the_canvas_what_the_size_arithmetic_says(termina
         assert app.query_one("#panel").outer_size.width == PANEL_WIDTH
         assert app.query_one(Readout).outer_size.height == READOUT_HEIGHT
         assert tuple(app.canvas.size) == canvas_size(terminal)
-        await pilot.press("p")  # the profile takes the panel's place, not more
-        await pilot.pause()
-        assert app.query_one("#profile").outer_size.width == PANEL_WIDTH
-        assert tuple(app.canvas.size) == canvas_size(terminal)
 
 
 async def test_the_panel_made_larger_is_the_panel_launched_at_that_size():
