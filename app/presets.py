@@ -82,7 +82,7 @@ def _as_toml(value: object, spec: ParamSpec) -> str:
     if not isinstance(value, bool):
         return repr(value)
     switch = spec.kind is int and (spec.minimum, spec.maximum) == (0, 1)
-    return f"{str(value).lower()}" + (f" (write {int(value)})" if switch else "")
+    return str(value).lower() + (f" (write {int(value)})" if switch else "")
 
 
 def _unknown_key(key: str) -> str:

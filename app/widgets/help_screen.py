@@ -39,7 +39,7 @@ def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tu
     tooltip, when it has one, says more than its footer description), then
     its `TEXTUAL_KEYS` and `MOUSE_ACTIONS`."""
     sections: dict[str, dict[str, list[str]]] = {}
-    mouse: dict[str, list[tuple[str, str]]] = {}
+    unbound: dict[str, list[tuple[str, str]]] = {}  # what no binding of ours says
     for title, owner in owners:
         lines = sections.setdefault(title, {})
         for binding in owner.BINDINGS:
@@ -47,10 +47,10 @@ def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tu
             what = binding.tooltip or binding.description or binding.action
             keys = lines.setdefault(what, [])
             keys += [key_label(key.strip()) for key in binding.key.split(",") if key_label(key.strip()) not in keys]
-        mouse.setdefault(title, []).extend((*getattr(owner, "TEXTUAL_KEYS", ()),
-                                            *getattr(owner, "MOUSE_ACTIONS", ())))
-    return [(title, [(" ".join(keys), what) for what, keys in lines.items()] + mouse[title])
-            for title, lines in sections.items() if lines or mouse[title]]
+        unbound.setdefault(title, []).extend((*getattr(owner, "TEXTUAL_KEYS", ()),
+                                              *getattr(owner, "MOUSE_ACTIONS", ())))
+    return [(title, [(" ".join(keys), what) for what, keys in lines.items()] + unbound[title])
+            for title, lines in sections.items() if lines or unbound[title]]
 
 
 def help_text(owners: Iterable[tuple[str, type]], width: int | None = None) -> str:
