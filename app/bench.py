@@ -98,5 +98,6 @@ def main(argv: list[str] | None = None) -> None:
             print(f"{name:<10} {size}: {fps[0]}-{fps[-1]} fps shown, median {fps[len(fps) // 2]}; "
                   f"CPU {shown['cpu']:.0f}% of a core")
 
+
 if __name__ == "__main__":
     main()

@@ -49,20 +49,6 @@ def _cpu_ticks(pid: int) -> int:
     return int(fields[11]) + int(fields[12])  # utime + stime, all threads
 
 
-def _app_pid(socket: str, session: str) -> int:
-    """The Python process of the app: the pane's process or its child."""
-    pane = int(subprocess.run(["tmux", "-L", socket, "display", "-p", "-t", session, "#{pane_pid}"],
-                              check=True, capture_output=True, text=True).stdout)
-    for _ in range(50):
-        children = Path(f"/proc/{pane}/task/{pane}/children").read_text().split()
-        if "verlet-tui" in Path(f"/proc/{pane}/cmdline").read_text() and not children:
-            return pane
-        if children:
-            return int(children[0])
-        time.sleep(0.1)
-    return pane
-
-
 # Run by tmux's pipe-pane: the monotonic time of each read from the app that
 # completes the text argv[2], a line each to the file argv[1].
 _STAMPER = """
@@ -95,6 +81,19 @@ class _Tmux:
 
     def close(self) -> None:
         subprocess.run(["tmux", "-L", self.socket, "kill-server"], capture_output=True)
+
+
+def _app_pid(tmux: _Tmux) -> int:
+    """The Python process of the app: the pane's process or its child."""
+    pane = int(tmux("display", "-p", "-t", tmux.session, "#{pane_pid}"))
+    for _ in range(50):
+        children = Path(f"/proc/{pane}/task/{pane}/children").read_text().split()
+        if "verlet-tui" in Path(f"/proc/{pane}/cmdline").read_text() and not children:
+            return pane
+        if children:
+            return int(children[0])
+        time.sleep(0.1)
+    return pane
 
 
 def _wait_for(tmux: _Tmux, shown: bool, text: str, timeout: float = 10.0) -> float | None:
@@ -157,9 +156,8 @@ def latencies(scene: str, world: str, size: str, warmup: float, pairs: list[tupl
 def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
             keys: list[str], compare: list[str] = ()) -> dict:
     tmux = _Tmux(_command(scene, world, compare), size)
-    socket, session = tmux.socket, tmux.session
     try:
-        pid = _app_pid(socket, session)
+        pid = _app_pid(tmux)
         time.sleep(warmup)
         for key in keys:
             tmux.keys(key)
@@ -227,7 +225,6 @@ def main(argv: list[str] | None = None) -> None:
     print(f"{where}, {args.seconds:.0f} s: CPU {result['cpu']:.1f}% of one core, {shown}  {load_text}")
     if args.series:
         print("fps samples:", " ".join(map(str, fps)))
-
 
 
 def _times(ms: list[float | None]) -> str:

@@ -18,7 +18,7 @@ from collections.abc import Callable
 
 from . import literal
 from .metrics import points_inside_other_bodies
-from .scenes import SCENES, add_cloth, layout_pile
+from .scenes import SCENES, add_cloth
 from .world import World
 
 CLOTH_SIZES = ((20, 10), (40, 20), (80, 40))

@@ -469,7 +469,7 @@ class World:
                    extras: list[Callable[[], None]], on_pass: Callable[[], None] | None) -> tuple[float, float]:
         """Returns the seconds spent in `extras` (contacts, ropes, struts,
         areas: the profile's "contacts") and in bounds."""
-        xs, ys, w = self.xs, self.ys, self.inv_mass
+        xs, ys = self.xs, self.ys
         sqrt = math.sqrt
         bounds = self._bounds_arguments()
         in_extras = in_bounds = 0.0

@@ -162,10 +162,9 @@ def _world_refusals(world: World, scene: str) -> list[str]:
     unknown = sorted(name for name, value in state.items()
                      if name not in _KNOWN_WORLD_STATE and value)
     if unknown:
-        features = [_WORLD_FEATURES.get(name, (name, ""))[0] for name in unknown]
-        ways_out = [way for name in unknown if (way := _WORLD_FEATURES.get(name, ("", ""))[1])]
-        refusals.append(f"scene {scene!r} has {' and '.join(features)}, which export cannot express yet"
-                        + "".join(f"; {way}" for way in ways_out))
+        described = [_WORLD_FEATURES.get(name, (name, "")) for name in unknown]
+        refusals.append(f"scene {scene!r} has {' and '.join(what for what, _ in described)}, "
+                        "which export cannot express yet" + "".join(f"; {way}" for _, way in described if way))
     if world.params.collisions == 1:
         if world.body_count > 1:
             refusals.append(f"scene {scene!r} has bodies that collide, which export cannot express yet; "
