@@ -59,7 +59,7 @@ READOUT_RATE = 4
 # The footer's keys left out where they do not all fit, first to last (the
 # actions): at 80 columns it keeps kick, pause, step, reset, compare, edit
 # A/B, help and quit; the panel's own lines name undo and the palette.
-FOOTER_DROP = ("screenshot", "cycle_style", "undo", "command_palette", "restart", "step_once")
+FOOTER_DROP = ("cycle_style", "screenshot", "undo", "command_palette", "restart", "step_once")
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # Inputs after which the panel shows the session's parameters again.
 PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene, FromWorld, CompareOn, CompareOff,
@@ -154,7 +154,7 @@ class VerletApp(App):
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("space", "toggle_pause", "pause", tooltip="pause / run (paused, nothing ticks)"),
         Binding("full_stop", "step_once", "step", tooltip="step one frame while paused"),
-        Binding("r", "restart", "reset", tooltip="restart the scene with the parameters in force"),
+        Binding("r", "restart", "restart", tooltip="restart the scene with the parameters in force"),
         Binding("c", "toggle_compare", "compare",
                 tooltip="compare mode: world B beside world A, in lockstep (again: back to one world)"),
         Binding("b", "edit_other", "edit A/B",
@@ -688,13 +688,14 @@ class VerletApp(App):
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         # Stepping one frame only makes sense (and is only offered) while
-        # paused; choosing the world to edit, in compare mode.
-        # Dimmed otherwise, not hidden: the footer keeps its keys, and
-        # dimming one is cheaper than composing them anew.
+        # paused: dimmed otherwise, not hidden, as pausing is frequent and
+        # dimming a key is cheaper than composing the footer anew. Choosing
+        # the world to edit exists only in compare mode, and its key would
+        # take the room of others in the footer of one world.
         if action == "step_once":
             return self.paused or None
         if action == "edit_other":
-            return self.comparing or None
+            return self.comparing
         return True
 
     def action_step_once(self) -> None:

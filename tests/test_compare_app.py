@@ -78,7 +78,7 @@ async def test_c_again_leaves_keeping_the_world_being_edited():
 async def test_b_toggles_the_edited_world_only_in_compare_mode():
     app = make_app()
     async with app.run_test(size=WIDE) as pilot:
-        assert app.check_action("edit_other", ()) is None  # offered, dimmed
+        assert app.check_action("edit_other", ()) is False  # hidden: there is one world
         await pilot.press("b")
         assert app.editing == 0
         await pilot.press("c", "b")

@@ -1,5 +1,6 @@
 """The footer (app/widgets/footer.py): every key where they fit, the
-important ones at 80 columns, and keys dimmed or lit without composing anew."""
+important ones at 80 columns, step dimmed or lit without composing anew,
+and compare mode's key only in compare mode."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ from app.launch import Launch
 from app.tui import FOOTER_DROP, VerletApp
 from app.widgets.footer import Footer
 
-IMPORTANT = ("←→ kick", "space pause", "c compare", "b edit A/B", "? help", "q quit")
+IMPORTANT = ("←→ kick", "space pause", "c compare", "? help", "q quit")
 
 
 def make_app(compare: bool = False) -> VerletApp:
@@ -39,35 +40,46 @@ async def test_the_important_keys_are_shown_whole_and_the_rest_where_they_fit(si
         row = footer_row(app)
         for key in IMPORTANT:
             assert key in row, (key, row)
+        assert ("b edit A/B" in row) == compare  # there is a world to choose only in compare mode
         footer = app.query_one(Footer)
         assert footer.max_scroll_x == 0  # nothing runs off the end
         # Every key is there, or only keys of the drop list are left out.
         shown = {key.action for key in shown_keys(app)}
         every = {key.action for key in footer.query(FooterKey)}
         assert every - shown <= {*FOOTER_DROP, "redo"}  # redo: in undo's group
-        if size[0] >= 130:
-            assert shown == every and "s svg" in row and "^p palette" in row
+        if size[0] >= 100:
+            assert shown == every and "v style s svg" in row and "^p palette" in row
         else:
             assert shown != every
 
 
-async def test_pausing_and_compare_mode_light_their_keys_without_a_new_footer():
+async def test_pausing_lights_step_without_a_new_footer():
     app = make_app()
     async with app.run_test(size=(130, 30)) as pilot:
         await pilot.pause()
         keys = list(app.query_one(Footer).query(FooterKey))
-        step, edit = (next(key for key in keys if key.action == action) for action in ("step_once", "edit_other"))
-        assert step.has_class("-disabled") and edit.has_class("-disabled")
+        step = next(key for key in keys if key.action == "step_once")
+        assert step.has_class("-disabled")
         await pilot.press("space")
         await pilot.pause()
         assert not step.has_class("-disabled")
+        await pilot.press("space")
+        await pilot.pause()
+        assert step.has_class("-disabled")
+        assert list(app.query_one(Footer).query(FooterKey)) == keys  # the same widgets
+
+
+async def test_the_key_choosing_the_world_to_edit_is_in_the_footer_only_in_compare_mode():
+    app = make_app()
+    async with app.run_test(size=(130, 30)) as pilot:
+        await pilot.pause()
+        assert "edit A/B" not in footer_row(app)
         await pilot.press("c")
         await pilot.pause()
-        assert app.comparing and not edit.has_class("-disabled")
-        assert list(app.query_one(Footer).query(FooterKey)) == keys  # the same widgets
-        await pilot.press("c", "space")
+        assert app.comparing and "b edit A/B" in footer_row(app)
+        await pilot.press("c")
         await pilot.pause()
-        assert step.has_class("-disabled") and edit.has_class("-disabled")
+        assert not app.comparing and "edit A/B" not in footer_row(app)
 
 
 async def test_other_keys_compose_the_footer_anew():
