@@ -323,7 +323,8 @@ def main(argv: Sequence[str] | None = None) -> None:
             SUBCOMMANDS[args.command](args, launch)
             return
         inputs = _replayed(args, launch)
-        _check_writable(args.record_inputs, "--record-inputs")
+        if args.record_inputs is not None:
+            _make_room(args.record_inputs, "--record-inputs")
     except UsageError as error:
         _fail(parser, str(error))
     _run_app(launch, args.screenshot_dir, inputs, args.record_inputs)
@@ -359,12 +360,8 @@ def _sweep(args: argparse.Namespace, launch: Launch) -> None:
                     key=lambda stamped: stamped.frame)
     plan = sweep.Sweep(launch, tuple(sweep.parse_vary(text) for text in args.vary), args.frames, args.every,
                        tuple(inputs))
-    targets = [(args.out, "--out")] + ([(args.csv, "--csv")] if args.csv else [])
-    for path, name in targets:
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-        except OSError as error:
-            raise UsageError(f"argument {name}: cannot create {path.parent}: {error.strerror or error}") from None
+    for path, name in [(args.out, "--out")] + ([(args.csv, "--csv")] if args.csv else []):
+        _make_room(path, name)
     combinations = len(plan.combinations())
     with LongRun(combinations * plan.frames, f"sweeping {combinations} combinations") as run:
         results = sweep.run(plan, stepped=run.advance)
@@ -378,7 +375,20 @@ def _sweep(args: argparse.Namespace, launch: Launch) -> None:
         print(args.csv)
 
 
+def _make_room(path: Path, name: str) -> None:
+    """Make the folders an output file goes in, as `--screenshot-dir` and
+    record's `--out` are made, so that every command treats a new folder
+    alike; a folder where the file should be is refused."""
+    if path.is_dir():
+        raise UsageError(f"argument {name}: cannot write {path}: it is a folder")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UsageError(f"argument {name}: cannot create {path.parent}: {error.strerror or error}") from None
+
+
 def _write(path: Path, name: str, text: str) -> None:
+    _make_room(path, name)
     try:
         path.write_text(text, encoding="utf-8")
     except OSError as error:
@@ -435,12 +445,6 @@ SUBCOMMANDS = {"record": _record, "sweep": _sweep, "export": _export, "serve": _
 def _serve_command(launch: Launch, screenshot_dir: Path) -> list[str]:
     """The command that runs the app for one browser tab, with this interpreter."""
     return [sys.executable, "-m", "app", *launch_flags(launch, screenshot_dir)]
-
-
-def _check_writable(path: Path | None, name: str) -> None:
-    if path is not None and (path.is_dir() or not path.parent.is_dir()):
-        raise UsageError(f"argument {name}: cannot write {path}: "
-                         f"{'it is a folder' if path.is_dir() else 'no such folder ' + str(path.parent)}")
 
 
 def _run_app(launch: Launch, screenshot_dir: Path, inputs: list[Stamped], record_inputs: Path | None) -> None:

@@ -305,10 +305,13 @@ def run_cli(capsys, argv: list[str]) -> tuple[int, str, str]:
     (["export", "--format", "python", "--scene", "nope"], "--scene"),
     (["export", "--format", "python", "--gravity", "1e9"], "--gravity"),
     (["export", "--format", "python", "--style", "classic"], "--style"),
-    (["export", "--format", "python", "--out", "/nonexistent-folder/sim.py"], "--out"),
+    (["export", "--format", "python", "--out", "FILE/sim.py"], "--out: cannot create"),
+    (["export", "--format", "python", "--out", "FOLDER"], "--out: cannot write"),
 ])
-def test_bad_export_command_exits_2_naming_the_problem(capsys, argv, named):
-    code, out, err = run_cli(capsys, argv)
+def test_bad_export_command_exits_2_naming_the_problem(capsys, tmp_path, argv, named):
+    (tmp_path / "FILE").write_text("a file, where --out wants a folder")
+    code, out, err = run_cli(capsys, [part.replace("FILE", str(tmp_path / "FILE")).replace("FOLDER", str(tmp_path))
+                                      for part in argv])
     assert code == 2
     assert out == ""
     assert err.startswith("verlet-tui: error: ") and named in err and "Traceback" not in err
@@ -386,7 +389,7 @@ def test_export_writes_to_stdout_with_flags_over_the_preset(capsys, tmp_path):
 
 
 def test_export_out_writes_the_file_and_names_it(capsys, tmp_path):
-    out = tmp_path / "sim.cs"
+    out = tmp_path / "new" / "folder" / "sim.cs"  # made, as every command's output folder is
     main(["export", "--format", "csharp", "--scene", "cloth", "--collisions", "0", "--out", str(out)])
     assert capsys.readouterr().out.strip() == str(out)
     assert out.read_text() == export("cloth", params_of("cloth", {"collisions": 0}), "csharp")

@@ -137,7 +137,7 @@ async def test_palette_saves_the_inputs_at_any_time(tmp_path, monkeypatch):
 
 
 def test_record_inputs_is_written_when_the_app_quits(tmp_path, monkeypatch, capsys):
-    path = tmp_path / "session.inputs"
+    path = tmp_path / "new" / "session.inputs"  # its folder made at launch, as every output folder is
 
     def run(self):
         self.loop.push(Kick("right"))
@@ -261,14 +261,16 @@ def test_a_bad_inputs_file_exits_2_naming_the_line(tmp_path, capsys, monkeypatch
     (["--compare", "dampin=0.5"], "--compare: unknown parameter 'dampin' (did you mean 'damping'?); choose from damping"),
     (["--compare", "damping=5"], "--compare: damping must be from 0.00 to 1.00, got '5'"),
     (["--scene", "rope", "--compare-params", "PRESET"], "is for the cloth scene, and world A shows rope"),
-    (["--record-inputs", "/nonexistent/dir/x.inputs"], "--record-inputs: cannot write"),
-], ids=["only-without-file", "missing-file", "no-equals", "unknown", "out-of-range", "other-scene", "no-folder"])
+    (["--record-inputs", "PRESET/x.inputs"], "--record-inputs: cannot create"),
+    (["--record-inputs", "FOLDER"], "--record-inputs: cannot write"),
+], ids=["only-without-file", "missing-file", "no-equals", "unknown", "out-of-range", "other-scene", "file-as-folder",
+        "a-folder"])
 def test_bad_replay_and_compare_flags_exit_2(tmp_path, capsys, monkeypatch, argv, fragment):
     monkeypatch.setattr(VerletApp, "run", lambda self: pytest.fail("the app must not start"))
     preset = tmp_path / "cloth.toml"
     preset.write_text('scene = "cloth"\n')
     with pytest.raises(SystemExit) as exit_info:
-        main([part.replace("PRESET", str(preset)) for part in argv])
+        main([part.replace("PRESET", str(preset)).replace("FOLDER", str(tmp_path)) for part in argv])
     assert exit_info.value.code == 2
     err = capsys.readouterr().err
     assert fragment in err and err.count("\n") == 1
