@@ -98,12 +98,14 @@ def _rewind(world: World, impacts: dict[int, float]) -> None:
     """Move every body that hit something back along its motion to the moment
     of its first impact, all its points alike, so it keeps its shape (a point
     stopped alone would be pulled through by its sticks). Pinned points have
-    no motion to rewind."""
+    no motion to rewind; a held point's is the hand's, kept clear of the
+    obstacles already (`keep_held_out_of_obstacles`), so it is not rewound."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     get = impacts.get
+    held = world.held
     for p, body in enumerate(world.bodies()):
         u = get(body)
-        if u is not None:
+        if u is not None and p != held:
             ox, oy = oxs[p], oys[p]
             xs[p] = ox + (xs[p] - ox) * u
             ys[p] = oy + (ys[p] - oy) * u
@@ -272,16 +274,45 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
     return side
 
 
-def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float]) -> tuple[list, list]:
+def keep_held_out_of_obstacles(world: World, p: int) -> None:
+    """Put the held point p, just placed by the hand, outside every
+    obstacle: stopped where its move from its old position first reached
+    one, pushed out of any it ends in, on the side of each segment it came
+    from. A held point has infinite mass, so no pass of the solve moves it:
+    this is the one place an obstacle can stop it. Only the point itself:
+    its body follows by its sticks and meets the obstacles on its own."""
+    if not (world.circles or world.segments):
+        return
+    impacts: dict[int, float] = {}
+    circles, segments = _obstacle_pairs(world, world.params.radius, impacts, [p])
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    if impacts:
+        u = impacts[world.bodies()[p]]
+        xs[p] = oxs[p] + (xs[p] - oxs[p]) * u
+        ys[p] = oys[p] + (ys[p] - oys[p]) * u
+    # One pass clears one obstacle; where several overlap, each pass pushes
+    # the point out of one into another less deep. No bounce, no friction:
+    # the hand sets its speed.
+    for _ in range(world.params.iterations):
+        if circles:
+            _solve_circles(xs, ys, oxs, oys, circles, 0.0, None, 0.0, 0.0, math.sqrt)
+        if segments:
+            _solve_segments(xs, ys, oxs, oys, segments, world.params.radius, 0.0, None, 0.0, 0.0, math.sqrt)
+
+
+def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
+                    moving: list[int] | None = None) -> tuple[list, list]:
     """(point, cx, cy, reach) for every point that may touch a circle, and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
-    Crossings go into `impacts`."""
+    Crossings go into `impacts`. `moving`: the points to look at, by
+    default every free point."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     circles, segments = [], []
     if not (world.circles or world.segments):
         return circles, segments
     body = world.bodies()
-    moving = [p for p, wp in enumerate(w) if wp != 0.0]
+    if moving is None:
+        moving = [p for p, wp in enumerate(w) if wp != 0.0]
     for cx, cy, r in world.circles:
         reach = r + radius
         x0, x1, y0, y1 = cx - reach, cx + reach, cy - reach, cy + reach

@@ -230,6 +230,7 @@ class World:
     def substep_time(self) -> float:
         return substep_time(self.params)
 
+
     # -- input ------------------------------------------------------------------
 
     def kick(self, direction: int, vertical: bool = False) -> None:
@@ -276,11 +277,13 @@ class World:
         self._target = (min(max(x, 0.0), self.right), min(max(y, self.ceiling), self.floor))
 
     def place_held(self) -> None:
-        """Put the held point on its target at once, at rest: how a drag
-        moves it while time stands still."""
-        if self._held is not None:
-            x, y = self._target
-            self._place_held(self._held, x, y, x, y)
+        """Put the held point on its target at once (or as near as the
+        obstacles let it), at rest: how a drag moves it while time stands
+        still."""
+        held = self._held
+        if held is not None:
+            self._place_held(held, self.xs[held], self.ys[held], *self._target)
+            self.old_xs[held], self.old_ys[held] = self.xs[held], self.ys[held]
 
     def release(self) -> None:
         """Let go of the held point; it keeps the speed of its last frame's move."""
@@ -411,8 +414,15 @@ class World:
         return False
 
     def _place_held(self, i: int, from_x: float, from_y: float, x: float, y: float) -> None:
+        """Move the held point from (from_x, from_y) towards (x, y), as far
+        as the obstacles let it."""
         self.old_xs[i], self.old_ys[i] = from_x, from_y
         self.xs[i], self.ys[i] = x, y
+        if self.circles or self.segments:
+            contacts.keep_held_out_of_obstacles(self, i)
+            # The bounds have the last word, as in every relaxation pass.
+            self.xs[i] = min(max(self.xs[i], 0.0), self.right)
+            self.ys[i] = min(max(self.ys[i], self.ceiling), self.floor)
 
     def _extra_solvers(self, steady: int | None = None) -> list[Callable[[], None]]:
         """What each relaxation pass solves after the sticks, this substep:

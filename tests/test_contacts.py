@@ -300,6 +300,56 @@ def test_a_point_at_max_speed_does_not_tunnel_through_an_obstacle(obstacle: str)
             assert world.xs[glancing] <= 199.5 + 1e-9
 
 
+def clear_of_obstacles(world: World, i: int) -> bool:
+    """Whether point i is outside every circle and segment by its radius
+    (less a hair for the solve's rounding)."""
+    radius = world.params.radius - 1e-9
+    x, y = world.xs[i], world.ys[i]
+    for cx, cy, r in world.circles:
+        if math.dist((x, y), (cx, cy)) < r + radius:
+            return False
+    for x1, y1, x2, y2 in world.segments:
+        ex, ey = x2 - x1, y2 - y1
+        t = min(max(((x - x1) * ex + (y - y1) * ey) / (ex * ex + ey * ey), 0.0), 1.0)
+        if math.dist((x, y), (x1 + t * ex, y1 + t * ey)) < radius:
+            return False
+    return True
+
+
+@pytest.mark.parametrize("paused", [False, True], ids=["running", "paused"])
+@pytest.mark.parametrize("step", [0.3, 2.0, 30.0], ids=["slow", "fast", "jump"])
+def test_a_held_point_cannot_be_dragged_into_an_obstacle(step: float, paused: bool):
+    # A held point has infinite mass, so no pass of the solve moved it:
+    # dragged onto a circle or a segment, it went right in, or through.
+    world = World(40, 20, SETTLED)
+    world.add_circle(20, 8, 3)
+    world.add_segment(2, 13, 36, 13)
+    square = add_square(world, 4, 2, 2)
+    held = square[2]
+    world.grab(held)
+    path = ([(6 + k * step, 8.0) for k in range(int(28 / step) + 1)]      # through the circle
+            + [(34.0, 8 + k * step) for k in range(int(10 / step) + 1)]   # down through the segment
+            + [(20.0, 8.0), (20.0, 17.0), (20.0, 8.0)])                  # jumps into both
+    for x, y in path:
+        world.drag_to(x, y)
+        if paused:
+            world.place_held()
+        else:
+            world.step()
+        assert clear_of_obstacles(world, held)
+        assert world.ys[held] < 13.0                    # still above the segment
+
+
+def test_an_obstacle_does_not_push_a_held_point_out_of_the_box():
+    world = World(40, 20, SETTLED)
+    world.add_circle(30, 17, 2)
+    held = world.add_point(33, 18)
+    world.grab(held)
+    world.drag_to(30.5, 18)     # into the circle, whose way out is down through the floor
+    world.step()
+    assert world.ys[held] <= world.floor
+
+
 def test_a_point_slides_down_a_segment_and_off_its_end():
     world = World(40, 20, SETTLED.replace(bounce=0.0))
     world.add_segment(5, 5, 25, 10)
