@@ -36,6 +36,33 @@ async def test_only_changed_rows_get_new_strips_and_an_unchanged_frame_none():
         assert after[7].text == "x" * 40
 
 
+async def test_the_fps_counts_only_frames_that_reached_the_screen():
+    # The readout's fps is frames painted a second: a frame replaced by a
+    # newer one before the screen painted it was never seen (compare mode's
+    # paints once fell behind, 49 a second shown as 59), a frame that changes
+    # nothing on the screen is seen at once.
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        canvas = app.canvas
+        rows = render_rows(app.session.world, "braille")
+        canvas.show(rows, canvas.view)
+        await pilot.pause()
+        painted = canvas.frames_painted
+        canvas.show([list(row) for row in rows])  # the same picture: shown as it is
+        assert canvas.frames_painted == painted + 1
+        for text in "ab":  # two new frames before the next screen update
+            changed = [list(row) for row in rows]
+            changed[3] = [(text * 40, None)]
+            canvas.show(changed)
+        assert canvas.frames_painted == painted + 1  # neither painted yet
+        await pilot.pause()
+        assert canvas.frames_painted == painted + 2  # only "b" reached the screen
+        assert canvas.render_line(3).text == "b" * 40
+        canvas.show(changed)  # unchanged again
+        assert canvas.frames_painted == painted + 3
+
+
 async def test_a_focus_change_repaints_every_row_in_the_new_background():
     app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
     async with app.run_test(size=(80, 24)) as pilot:

@@ -83,7 +83,8 @@ class Canvas(Widget, can_focus=True):
         self.view = View(*world_size)
         self._rows: list[Row] = []
         self._strips: list[Strip | None] = []
-        self.frames_painted = 0  # frames shown, changed or not: the fps
+        self.frames_painted = 0  # frames that reached the screen, changed or not: the fps
+        self._unpainted = False  # the newest frame has changed rows the screen has yet to show
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._style: Style | None = None  # `rich_style`, which walks the ancestors: once for all rows
         self._waiting: set[int] = set()  # changed rows not yet refreshed
@@ -97,16 +98,18 @@ class Canvas(Widget, can_focus=True):
 
         Only rows unlike the ones on screen are repainted, so a scene at rest
         writes nothing, which matters most in a browser tab, where every
-        repaint crosses the network. Every frame counts as painted, because
-        the screen shows it."""
+        repaint crosses the network. A frame counts as painted once the
+        screen shows it: at once when it changes nothing there, else when its
+        first changed row is painted; one that a newer frame replaces before
+        that never reached the screen, and is not counted."""
         old, self._rows = self._rows, rows
-        self.frames_painted += 1
         if view is not None and view != self.view:
             self.view = view
             old = []        # a new layout: every row again
         if len(old) != len(rows):
             self._strips = [None] * len(rows)
             self._waiting.clear()
+            self._unpainted = True
             self.refresh()
             return
         strips, waiting = self._strips, self._waiting
@@ -114,6 +117,10 @@ class Canvas(Widget, can_focus=True):
             if before != now:
                 strips[y] = None
                 waiting.add(y)
+        if waiting or self._unpainted:
+            self._unpainted = True  # counted when painted
+        else:
+            self.frames_painted += 1
         if not self._slicing:   # else the next slice takes these too
             self._refresh_waiting()
 
@@ -183,6 +190,9 @@ class Canvas(Widget, can_focus=True):
             row = self._rows[y]
             strip = Strip(row_segments(row, self._style), self.view.cols)
             self._strips[y] = strip
+            if self._unpainted:
+                self._unpainted = False
+                self.frames_painted += 1
             seconds = perf_counter() - started
             self.paint_seconds += seconds
             # Of the last rows, mostly: a new scene or style paints at its own cost.
