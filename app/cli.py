@@ -447,12 +447,19 @@ def _serve_command(launch: Launch, screenshot_dir: Path) -> list[str]:
     return [sys.executable, "-m", "app", *launch_flags(launch, screenshot_dir)]
 
 
+SCREEN_UPDATES_PER_FRAME = 4  # Textual's screen updates a second, per frame a second (see _run_app)
+
+
 def _run_app(launch: Launch, screenshot_dir: Path, inputs: list[Stamped], record_inputs: Path | None) -> None:
-    # Textual repaints at most TEXTUAL_FPS times a second, on its own clock; at
-    # the frame rate, two frames landing in one repaint slot lose one (55 fps
-    # measured). Twice the rate paints every frame, and costs nothing extra:
-    # Textual repaints only what changed. Read when Textual is first imported.
-    os.environ.setdefault("TEXTUAL_FPS", str(2 * FRAME_RATE))
+    # Textual repaints at most TEXTUAL_FPS times a second, on its own clock:
+    # its update timer, once a repaint comes late, skips to the tick after
+    # next, so a frame shown just after a repaint can wait two periods for its
+    # own. At twice the frame rate that is a whole frame, and a frame the next
+    # replaced before it was painted never reached the screen (compare mode
+    # painted 40-50 of 60 a second). Four times keeps the wait within half a
+    # frame, and costs nothing extra: Textual repaints only what changed, and
+    # its timer sleeps between repaints. Read when Textual is first imported.
+    os.environ.setdefault("TEXTUAL_FPS", str(SCREEN_UPDATES_PER_FRAME * FRAME_RATE))
     from .tui import VerletApp
 
     app = VerletApp(launch, screenshot_dir=screenshot_dir, inputs_path=record_inputs, replay_inputs=inputs)

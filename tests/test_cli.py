@@ -5,14 +5,16 @@ from __future__ import annotations
 
 import re
 import shutil
+import os
 import subprocess
 import sys
+import textwrap
 from pathlib import Path
 
 import pytest
 
 from app.cli import build_parser, flag, main, resolve
-from app.launch import Launch, UsageError
+from app.launch import FRAME_RATE, Launch, UsageError
 from app.render import STYLES
 from physics import PARAM_SPECS, SCENES
 
@@ -355,3 +357,25 @@ def test_installed_command_bad_preset_exits_2_without_traceback(tmp_path):
     assert "Traceback" not in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
     assert "p.toml" in result.stderr and "line 1" in result.stderr
+
+
+def test_the_app_repaints_a_new_frame_within_half_a_frame_of_the_last_repaint():
+    # Textual's update timer, once a repaint is late, waits for the tick after
+    # next: two update periods. Started as the command starts it (a stand-in
+    # app, so nothing runs), Textual's period must keep that within half a
+    # frame, or a frame can be replaced before the screen shows it.
+    code = textwrap.dedent("""
+        import sys, types
+        stub = types.ModuleType("app.tui")
+        stub.VerletApp = type("VerletApp", (), {"__init__": lambda self, *a, **k: None, "run": lambda self: None})
+        sys.modules["app.tui"] = stub
+        from app import cli
+        from app.launch import Launch
+        cli._run_app(Launch("cloth", {}, "braille", (40, 20)), None, [], None)
+        from textual.screen import UPDATE_PERIOD
+        print(UPDATE_PERIOD)
+    """)
+    env = {key: value for key, value in os.environ.items() if key != "TEXTUAL_FPS"}
+    result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True,
+                            timeout=120, check=True)
+    assert 2 * float(result.stdout) <= 0.5 / FRAME_RATE
