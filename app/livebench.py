@@ -4,13 +4,16 @@ real-time factor its readout showed.
 
     python -m app.livebench [--scene cloth] [--world 40x20] [--size 100x30]
                             [--compare NAME=VALUE ...] [--seconds 20] [--warmup 3]
-                            [--keys KEY ...] [--series] [--busy N]
+                            [--keys KEY ...] [--every S] [--series] [--busy N]
                             [--latency KEY=TEXT ...] [--repeat N]
 
 `--compare` starts the app in compare mode (the command line's own option),
 so the measurement is of compare mode itself and not of the change into it;
 `--keys c` measures the change (`--series` prints every fps sample, the
-first ones after the keys being the change).
+first ones after the keys being the change). A scene at rest paints
+nothing (the canvas repaints only rows that change): `--keys Right Left
+--every 1` presses one of the keys a second, in turn, through the whole
+measurement, so the cloth keeps swinging and every frame is painted.
 
 The CPU share comes from /proc/PID/stat (user + system clock ticks over the
 wall time), so it is meaningful on a shared machine; the load average is
@@ -154,17 +157,25 @@ def latencies(scene: str, world: str, size: str, warmup: float, pairs: list[tupl
 
 
 def measure(scene: str, world: str, size: str, seconds: float, warmup: float,
-            keys: list[str], compare: list[str] = ()) -> dict:
+            keys: list[str], compare: list[str] = (), every: float | None = None) -> dict:
+    """The CPU and the readout's fps over `seconds` after `warmup`; the keys
+    pressed after the warm-up, or with `every`, one every so many seconds in
+    turn from then on."""
     tmux = _Tmux(_command(scene, world, compare), size)
     try:
         pid = _app_pid(tmux)
         time.sleep(warmup)
-        for key in keys:
-            tmux.keys(key)
+        if every is None:
+            for key in keys:
+                tmux.keys(key)
         fps, factors = [], []
         start_ticks, start = _cpu_ticks(pid), time.monotonic()
+        pressed = 0
         while time.monotonic() - start < seconds:
-            time.sleep(0.5)
+            if every is not None and keys and time.monotonic() - start >= pressed * every:
+                tmux.keys(keys[pressed % len(keys)])
+                pressed += 1
+            time.sleep(0.5 if every is None else min(0.5, every))
             screen = tmux.screen()
             shown = re.search(r"(\d+) fps(?: ×(\d\.\d\d))?", screen)
             if shown:
@@ -186,6 +197,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seconds", type=float, default=20.0)
     parser.add_argument("--warmup", type=float, default=3.0)
     parser.add_argument("--keys", nargs="*", default=[], help="tmux keys to send after the warm-up")
+    parser.add_argument("--every", type=float, metavar="S",
+                        help="press one of the --keys every S seconds, in turn, while measuring")
     parser.add_argument("--series", action="store_true", help="print every fps sample (two a second)")
     parser.add_argument("--busy", type=int, default=0, help="processes that spin alongside, for a load")
     parser.add_argument("--latency", action="append", default=[], metavar="KEY=TEXT",
@@ -194,6 +207,8 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     if shutil.which("tmux") is None:
         parser.error("needs tmux")
+    if args.every is not None and (args.every <= 0 or not args.keys):
+        parser.error("--every takes a number of seconds above 0, and --keys to press")
     pairs = [tuple(pair.split("=", 1)) for pair in args.latency]
     if any(len(pair) != 2 or not all(pair) for pair in pairs):
         parser.error("--latency takes KEY=TEXT, a tmux key name and the text it shows, e.g. space=PAUSED")
@@ -203,13 +218,15 @@ def main(argv: list[str] | None = None) -> None:
             result = latencies(args.scene, args.world, args.size, args.warmup, pairs, args.repeat, args.compare)
         else:
             result = measure(args.scene, args.world, args.size, args.seconds, args.warmup, args.keys,
-                             args.compare)
+                             args.compare, args.every)
         load = os.getloadavg()
     finally:
         for spinner in spinners:
             spinner.kill()
             spinner.wait()
     mode = "".join(f" --compare {change}" for change in args.compare)
+    if args.every is not None:
+        mode += f", {' '.join(args.keys)} every {args.every:g} s"
     where = f"{args.scene} --world {args.world}{mode} in tmux {args.size}"
     load_text = (f"(load average {load[0]:.2f} {load[1]:.2f}, {os.cpu_count()} cores"
                  f"{f', {args.busy} busy' if args.busy else ''})")
