@@ -359,7 +359,9 @@ class VerletApp(App):
             # could leave the screen laid out for the old size.
             self.call_after_refresh(self.screen.refresh, layout=True)
         if was_small and not small:
-            before = self._focus_before_small
+            # A focus given while small (the launch's own, which lands after
+            # Textual's auto focus) is the newer one.
+            before = self.focused or self._focus_before_small
             (before if before is not None and before.is_attached else self.canvas).focus()
         if small:
             self.query_one("#too-small", Static).update(self._too_small_text(size))

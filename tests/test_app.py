@@ -1134,6 +1134,22 @@ async def test_a_focused_slider_keeps_focus_through_the_too_small_message():
         assert app.focused is gravity
 
 
+async def test_a_focus_given_while_too_small_is_the_one_kept():
+    """Launched too small (compare mode at 100×30), Textual's auto focus lands
+    on the first slider and the launch's own focus on the canvas after it;
+    leaving compare mode then kicked nothing: the arrows moved damping."""
+    app = make_app()
+    async with app.run_test(size=(100, 30)) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.resize_terminal(60, 20)
+        await pilot.pause()
+        app.canvas.focus()
+        await pilot.pause()
+        await pilot.resize_terminal(100, 30)
+        await pilot.pause()
+        assert isinstance(app.focused, Canvas)
+
+
 async def test_scene_keys_pressed_quickly_show_one_toast_replaced_by_the_next():
     app = make_app()
     async with app.run_test(size=SIZE, notifications=True) as pilot:
