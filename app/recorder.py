@@ -52,14 +52,10 @@ def record(launch: Launch, frames: int, every: int, out: Path,
     """
     # Compare mode, from the launch or from an inputs file's 'compare on', needs room for two worlds.
     comparing = launch.compare is not None or any(isinstance(stamped.input, CompareOn) for stamped in inputs)
-    smallest = compare_sizes(launch.world_size)[0] if comparing else needed_size(launch.world_size)
     if size is None:
-        size = smallest
-    elif size[0] < smallest[0] or size[1] < smallest[1]:
-        width, height = launch.world_size
-        worlds = f"two {width}x{height} worlds" if comparing else f"a {width}x{height} world"
-        raise UsageError(f"argument --size: must be at least {smallest[0]}x{smallest[1]} to show "
-                         f"{worlds} beside the panel, got {size[0]}x{size[1]}")
+        size = compare_sizes(launch.world_size)[0] if comparing else needed_size(launch.world_size)
+    else:
+        _check_size(size, launch.world_size, comparing)
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
@@ -67,6 +63,22 @@ def record(launch: Launch, frames: int, every: int, out: Path,
     written = [] if written is None else written
     asyncio.run(_record(launch, frames, every, out, keys, size, written, stepped or (lambda: None), inputs))
     return written
+
+
+def _check_size(size: tuple[int, int], world_size: tuple[int, int], comparing: bool) -> None:
+    """The terminal must show the world, or in compare mode both worlds, side
+    by side or one above the other, as the app would at that size."""
+    layouts = compare_sizes(world_size) if comparing else (needed_size(world_size),)
+    if any(size[0] >= width and size[1] >= height for width, height in layouts):
+        return
+    width, height = world_size
+    if comparing:
+        (side_w, side_h), (stacked_w, stacked_h) = layouts
+        needs = (f"at least {side_w}x{side_h} to show two {width}x{height} worlds side by side beside the panel, "
+                 f"or {stacked_w}x{stacked_h} to show them one above the other")
+    else:
+        needs = f"at least {layouts[0][0]}x{layouts[0][1]} to show a {width}x{height} world beside the panel"
+    raise UsageError(f"argument --size: must be {needs}, got {size[0]}x{size[1]}")
 
 
 async def _record(launch: Launch, frames: int, every: int, out: Path, keys: dict[int, list[str]],

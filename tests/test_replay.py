@@ -226,6 +226,20 @@ def test_record_in_compare_mode_shows_both_worlds(tmp_path, capsys):
     assert "B 5" in text and "B 0.50" in text  # the panel shows B's differing values
 
 
+def test_record_in_compare_mode_takes_the_stacked_size_the_app_takes(tmp_path, capsys):
+    # 80x50 was refused, naming only the side-by-side 124x27.
+    main(["record", "--scene", "square", "--frames", "2", "--every", "2", "--size", "80x50", "--out", str(tmp_path),
+          "--compare", "damping=0.5"])
+    (shot,) = tmp_path.glob("*.svg")
+    text = svg_text(shot)
+    assert "divergence" in text and "too small" not in text and "at least" not in text
+    with pytest.raises(SystemExit) as exit_info:
+        main(["record", "--frames", "2", "--size", "100x40", "--out", str(tmp_path / "x"), "--compare", "damping=0.5"])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert "at least 124x27" in err and "or 80x50" in err and "got 100x40" in err
+
+
 @pytest.mark.parametrize(("text", "fragments"), [
     ("3 kick right\n4 jump\n", ["line 2", "unknown input 'jump'", "kick left|right|up"]),
     ("x kick right\n", ["line 1", "bad frame number 'x'"]),
