@@ -86,6 +86,15 @@ def _size_parser(largest: tuple[int, int], example: str, smallest: tuple[int, in
     return parse
 
 
+def _folder(text: str) -> Path:
+    """A folder to write into, made when missing; a file of that name is
+    refused up front rather than when the first file is written."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text} is a file, not a folder")
+    return path
+
+
 # The scenes are laid out for at least the original's 40×20 view. A terminal
 # too small for the world is refused with the size that world needs (record).
 _world_size = _size_parser((400, 200), "40x20", smallest=(40, 20))
@@ -196,7 +205,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help=f"frames to step, at most {MAX_FRAMES}")
     record.add_argument("--every", type=_frame_count, default=1, metavar="K",
                         help="write every K-th frame (default 1), at most --frames")
-    record.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder for the SVGs")
+    record.add_argument("--out", type=_folder, required=True, metavar="DIR", help="folder for the SVGs")
     record.add_argument("--keys", default="", metavar="FRAME:KEY,...",
                         help="keys to press before given frames, e.g. '10:right,40:space'")
     record.add_argument("--flipbook", action="store_true",
@@ -242,7 +251,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_screenshot_dir(parser: argparse.ArgumentParser, default: Any) -> None:
-    parser.add_argument("--screenshot-dir", type=Path, default=default, metavar="DIR",
+    parser.add_argument("--screenshot-dir", type=_folder, default=default, metavar="DIR",
                         help="where 's' saves SVG screenshots (default ./screenshots)")
 
 

@@ -16,6 +16,7 @@ import pytest
 from app.cli import build_parser, flag, main, resolve
 from app.launch import FRAME_RATE, Launch, UsageError
 from app.render import STYLES
+from app.tui import VerletApp
 from physics import PARAM_SPECS, SCENES
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -102,6 +103,18 @@ def test_a_bad_size_gets_an_example_the_flag_takes_and_the_bound_it_broke(capsys
     # names the least a world needs: test_recorder).
     argv = [*argv, "--frames", "1", "--out", str(tmp_path / "out")] if argv[0] == "record" else argv
     assert message in run_main_expecting_usage_error(capsys, argv)
+
+
+@pytest.mark.parametrize("argv", [["--screenshot-dir", "FILE"], ["serve", "--screenshot-dir", "FILE"],
+                                  ["record", "--frames", "1", "--out", "FILE"]],
+                         ids=["app", "serve", "record"])
+def test_a_file_given_as_an_output_folder_is_refused_at_once(capsys, tmp_path, monkeypatch, argv):
+    # The app started, and only `s` said "File exists" in a toast.
+    monkeypatch.setattr(VerletApp, "run", lambda self: pytest.fail("the app must not start"))
+    file = tmp_path / "notes.txt"
+    file.write_text("a file")
+    line = run_main_expecting_usage_error(capsys, [str(file) if arg == "FILE" else arg for arg in argv])
+    assert f"{'--out' if 'record' in argv else '--screenshot-dir'}: {file} is a file, not a folder" in line
 
 
 def test_a_negative_value_in_range_is_taken():
