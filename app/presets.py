@@ -66,6 +66,9 @@ def from_mapping(data: dict[str, Any], source: str) -> Preset:
     for key, value in data.items():
         if key in ("scene", "style"):
             continue
+        if isinstance(value, dict):
+            raise PresetError(f"{source}: [{key}] is a table; a preset has none, only lines such as "
+                              f"'damping = 0.98' (and scene, style) at the top level")
         spec = SPECS_BY_NAME.get(key)
         if spec is None:
             raise PresetError(f"{source}: {_unknown_key(key)}")
@@ -95,6 +98,8 @@ def load(path: str | Path) -> Preset:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise PresetError(f"{path}: no such preset file") from None
+    except IsADirectoryError:
+        raise PresetError(f"{path}: is a folder, not a preset file") from None
     except (OSError, UnicodeDecodeError) as error:
         raise PresetError(f"{path}: cannot read preset: {error}") from None
     return parse(text, str(path))

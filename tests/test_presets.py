@@ -139,7 +139,7 @@ def test_range_ends_accepted(spec):
         ("gravty = 3\n", ["'gravty'", "did you mean 'gravity'"]),
         ("wall-bounce = 1\n", ["'wall-bounce'", "did you mean 'wall_bounce'"]),
         ("scnee = \"rope\"\n", ["'scnee'", "did you mean 'scene'"]),
-        ("[physics]\ngravity = 3\n", ["'physics'"]),
+        ("[physics]\ngravity = 3\n", ["[physics] is a table"]),
         ('scene = "nope"\n', ["'nope'", *SCENES]),
         ("scene = 3\n", ["scene", *SCENES]),
         ("gravity = = 3\n", ["TOML", "line 1"]),
@@ -182,7 +182,7 @@ def test_load_names_the_file_for_every_problem(tmp_path):
     folder.mkdir()
     with pytest.raises(PresetError) as error:
         load(folder)
-    assert str(folder) in str(error.value)
+    assert str(error.value) == f"{folder}: is a folder, not a preset file"  # not "[Errno 21] ..."
     binary = tmp_path / "binary.toml"
     binary.write_bytes(b"\xff\xfe\x00gravity")
     with pytest.raises(PresetError) as error:
