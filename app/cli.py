@@ -295,7 +295,11 @@ def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | N
             raise UsageError(f"argument --compare-params: {args.compare_params} is for the {preset.scene} "
                              f"scene, and world A shows {scene}: A and B show one scene")
         changes.update(preset.params)
-    changes.update(args.compare)
+    names = [name for name, _ in args.compare or ()]
+    for name in names:
+        if names.count(name) > 1:
+            raise UsageError(f"argument --compare: {name} is given twice; B takes one value of each parameter")
+    changes.update(args.compare or ())
     return changes
 
 

@@ -274,11 +274,12 @@ def test_a_bad_inputs_file_exits_2_naming_the_line(tmp_path, capsys, monkeypatch
     (["--compare", "damping"], "--compare: must be NAME=VALUE"),
     (["--compare", "dampin=0.5"], "--compare: unknown parameter 'dampin' (did you mean 'damping'?); choose from damping"),
     (["--compare", "damping=5"], "--compare: damping must be from 0.00 to 1.00, got '5'"),
+    (["--compare", "damping=0.5", "--compare", "damping=0.6"], "--compare: damping is given twice"),
     (["--scene", "rope", "--compare-params", "PRESET"], "is for the cloth scene, and world A shows rope"),
     (["--record-inputs", "PRESET/x.inputs"], "--record-inputs: cannot create"),
     (["--record-inputs", "FOLDER"], "--record-inputs: cannot write"),
-], ids=["only-without-file", "missing-file", "no-equals", "unknown", "out-of-range", "other-scene", "file-as-folder",
-        "a-folder"])
+], ids=["only-without-file", "missing-file", "no-equals", "unknown", "out-of-range", "twice", "other-scene",
+        "file-as-folder", "a-folder"])
 def test_bad_replay_and_compare_flags_exit_2(tmp_path, capsys, monkeypatch, argv, fragment):
     monkeypatch.setattr(VerletApp, "run", lambda self: pytest.fail("the app must not start"))
     preset = tmp_path / "cloth.toml"
