@@ -14,6 +14,10 @@ from .export import FORMATS
 from .render import STYLES
 
 
+_NO_PRESETS = ("No *.toml preset in {}: `e` saves one here, and `verlet-tui --params FILE` "
+               "starts with one from anywhere.")
+
+
 class VerletCommands(Provider):
     """Everything the keys do that benefits from a name, plus loading presets
     (the `*.toml` files in the current folder)."""
@@ -28,9 +32,13 @@ class VerletCommands(Provider):
         for key, language in FORMATS.items():
             yield (f"Export as {language.LABEL} program", partial(app.export_program, key),
                    f"Write the scene with these parameters as a standalone {language.LABEL} program")
-        for path in sorted(Path.cwd().glob("*.toml")):
-            if path.name != "pyproject.toml":
-                yield f"Load preset: {path.name}", partial(app.load_preset, path), str(path)
+        found = [path for path in sorted(Path.cwd().glob("*.toml")) if path.name != "pyproject.toml"]
+        for path in found:
+            yield f"Load preset: {path.name}", partial(app.load_preset, path), str(path)
+        if not found:
+            # Else a search for "load" finds nothing and does not say why.
+            yield ("Load preset: none here", partial(app.notify, _NO_PRESETS.format(Path.cwd()), title="No presets"),
+                   f"No *.toml preset in {Path.cwd()}")
         yield "Reset all parameters", app.action_reset_all, "Back to the scene's defaults"
         yield "Undo parameter change", app.action_undo, "Take back the last parameter change (ctrl+z)"
         yield "Redo parameter change", app.action_redo, "Make the undone change again (ctrl+y)"

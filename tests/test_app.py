@@ -837,6 +837,19 @@ async def test_palette_offers_presets_in_cwd(tmp_path, monkeypatch):
         assert app.session.params.gravity == 5.0
 
 
+async def test_palette_says_when_there_is_no_preset_to_load(tmp_path, monkeypatch):
+    # A search for "load" said only "No matches found".
+    monkeypatch.chdir(tmp_path)
+    app = make_app()
+    async with app.run_test(size=SIZE, notifications=True) as pilot:
+        best = max(await search(app, "load"), key=lambda hit: hit.score)
+        assert best.text == "Load preset: none here"
+        best.command()
+        await pilot.pause()
+        (note,) = app._notifications
+        assert str(tmp_path) in note.message and "--params FILE" in note.message
+
+
 async def test_command_palette_ui_switches_scene():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
