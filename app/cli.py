@@ -139,7 +139,7 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
         return value if defaults else argparse.SUPPRESS
 
     parser.add_argument("--scene", choices=list(SCENES), default=default(None),
-                        help="scene to start with: " + ", ".join(f"{n} ({s.description})" for n, s in SCENES.items()))
+                        help="the scene. " + " ".join(f"{n}: {s.description}." for n, s in SCENES.items()))
     if style:
         parser.add_argument("--style", choices=STYLES, default=default(None),
                             help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")

@@ -148,8 +148,8 @@ def _param_refusals(params: Params) -> list[str]:
         return []
     named = ", ".join(f"{spec.name} = {getattr(params, spec.name)!r} (neutral: {spec.default!r})"
                       for spec in refused)
-    them = "it" if len(refused) == 1 else "them"
-    return [f"export cannot express {named} yet; set {them} to the neutral value to export"]
+    them = "it to its neutral value" if len(refused) == 1 else "them to their neutral values"
+    return [f"export cannot express {named} yet; set {them} to export"]
 
 
 def _world_refusals(world: World, scene: str) -> list[str]:

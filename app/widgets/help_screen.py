@@ -84,7 +84,7 @@ class HelpScreen(ModalScreen[None]):
 
     def compose(self) -> ComposeResult:
         with VerticalScroll(id="help") as scroll:
-            scroll.border_title = "Keys and mouse"
+            scroll.border_title = "Help: keys and mouse"
             scroll.border_subtitle = "esc closes"
             yield Static(self._text(self.app.size.width), markup=False)
 

@@ -24,7 +24,7 @@ from .param_row import ParamRow
 KEYS_HELP = (
     "tab ↑↓ sliders  ←→ adjust  esc back\n"
     "enter type value  d default  D all\n"
-    "^z undo  ^y redo  ^p palette  ? keys\n"
+    "^z undo  ^y redo  ^p palette  ? help\n"
     f"{SCENE_KEYS_TEXT} scenes  e export  drag pulls\n"
     "right-click pins"
 )
