@@ -57,8 +57,9 @@ from .widgets.slider import Slider
 
 READOUT_RATE = 4
 # The footer's keys left out where they do not all fit, first to last (the
-# actions): at 80 columns it keeps kick, pause, step, reset, compare, edit
-# A/B, help and quit; the panel's own lines name undo and the palette.
+# actions): at 80 columns it keeps kick, pause, step, restart, compare (and
+# in compare mode edit A/B), help and quit; the panel's own lines name undo
+# and the palette.
 FOOTER_DROP = ("cycle_style", "screenshot", "undo", "command_palette", "restart", "step_once")
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # Inputs after which the panel shows the session's parameters again.

@@ -1082,6 +1082,18 @@ async def test_the_energy_sparkline_shows_its_max():
         assert str(app.query_one("#energy-max", Static).render()).startswith("max")
 
 
+async def test_the_energy_label_stays_when_a_world_at_rest_starts_its_sparkline_anew():
+    # Leaving compare mode blanked "max …" until the world moved again.
+    app = make_app("stack")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("space", "c")
+        await pilot.pause()
+        await pilot.press("c")
+        await pilot.pause()
+        assert not app.comparing and app.paused
+        assert str(app.query_one("#energy-max", Static).render()).startswith("max ")
+
+
 # -- the palette's own entries (issue 8) ------------------------------------------------
 
 

@@ -1,5 +1,6 @@
 """The readout's sparkline (app/widgets/sparkline.py): Textual's picture,
-drawn once per picture and repainted only when the picture changes."""
+drawn once per picture and repainted only when the picture changes, or
+scaled from zero."""
 
 from __future__ import annotations
 
@@ -21,6 +22,7 @@ class Sparklines(App):
     def compose(self) -> ComposeResult:
         yield Sparkline([], id="ours")
         yield TextualSparkline([], id="textual")
+        yield Sparkline([], zero_based=True, id="zero")
 
 
 def picture(widget) -> list[tuple[str, object]]:
@@ -73,3 +75,21 @@ async def test_a_new_width_or_style_draws_it_again():
         await pilot.pause()
         assert picture(ours) == picture(textual)
         assert (0, 0, 255) in {color.triplet for _, color in picture(ours) if color is not None}
+
+
+async def test_scaled_from_zero_a_small_wobble_is_a_flat_row_and_a_fall_its_height():
+    # Stretched from least to greatest, 723 to 725 drew full-height waves.
+    app = Sparklines()
+    async with app.run_test(size=(40, 4)) as pilot:
+        zero = app.query_one("#zero", Sparkline)
+        zero.data = [723.0, 725.0, 724.0, 723.0] * 6
+        await pilot.pause()
+        assert {char for char, _ in picture(zero)} <= {"▇", "█"}  # a level at most, not the full height
+        zero.data = [800.0] * 12 + [400.0] * 12  # lost half its energy: bars half as high
+        await pilot.pause()
+        chars = [char for char, _ in picture(zero)]
+        assert set(chars[:12]) == {"█"} and set(chars[12:]) == {"▄"}
+        zero.data = [-200.0, 0.0, 0.0, 200.0]  # below zero too: the scale takes it in
+        await pilot.pause()
+        chars = [char for char, _ in picture(zero)]
+        assert chars[0] == "▁" and chars[-1] == "█"

@@ -36,24 +36,26 @@ class Readout(Vertical):
     def compose(self) -> ComposeResult:
         yield Line(id="readout-speed")
         with Horizontal(id="energy-row"):
-            yield Sparkline([], id="energy")
-            # The sparkline stretches its data to full height: its top is this
-            # (as wide as its widest text, so a new value is no new layout).
+            # From zero: at rest, the energy's rounding wobble is no wave.
+            yield Sparkline([], zero_based=True, id="energy")
+            # The sparkline's top (as wide as its widest text, so a new value
+            # is no new layout).
             yield Line(id="energy-max")
         yield Line(id="readout-counts")
 
     def watch_metrics(self, metrics: Metrics | None) -> None:
         if metrics is None:
             return
-        # Three significant digits: the sparkline stretches its data to full
-        # height, and a body at rest must not show its rounding noise as waves.
+        # Three significant digits: what the eye can tell apart in the bars.
         self._energy.append(float(f"{metrics.energy:.3g}"))
         self.query_one(Sparkline).data = list(self._energy)
         self.query_one("#energy-max", Line).show(f"max {_compact(max(self._energy))}")
 
     def clear_history(self) -> None:
+        """Start the sparkline anew with the next metrics, even a world at
+        rest's, equal to the last: a blank left here waited for a change."""
         self._energy.clear()
-        self.query_one("#energy-max", Line).show("")
+        self.set_reactive(Readout.metrics, None)
 
     def _speed_text(self) -> str:
         if self.paused:
