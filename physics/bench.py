@@ -11,13 +11,16 @@ from __future__ import annotations
 
 import argparse
 import math
+import random
 import statistics
 import time
-from copy import deepcopy
 from collections.abc import Callable
+from copy import deepcopy
+from dataclasses import dataclass
 
 from . import literal
 from .metrics import points_inside_other_bodies
+from .params import Params
 from .scenes import SCENES, add_cloth
 from .world import World
 
@@ -79,33 +82,95 @@ def piles_us_per_point(frames: int) -> list[tuple[World, float]]:
     return [(world, seconds * 1e6 / world.point_count) for world, seconds in zip(worlds, best)]
 
 
-# A drag no body can get out of the way of: a point of the landed pile
-# scene pulled half a cell a frame along the floor, through the whole heap,
-# to the far wall and back, then up out of the heap to stand above it.
-DRAG_LANDING_FRAMES = 100
-DRAG_PATH = ([(3.0 + k * 0.5, 16.5) for k in range(60)] + [(33.0 - k * 0.5, 17.5) for k in range(50)]
-             + [(8.0, 17.5 - k * 0.5) for k in range(20)] + [(8.0, 8.0)] * 60)
+# Drags no body can get out of the way of, through the landed pile scene
+# (`DRAGS`): the first point within reach of the first target is held,
+# pulled along the path a target a frame, then let go to settle.
+DRAG_REACH = 6.0
 DRAG_SETTLE_FRAMES = 300
+# Frames after the grab before the held point's distance from the cursor
+# counts: the point grabbed may start a few cells from the first target.
+DRAG_GRAB_FRAMES = 20
+# Out of the heap at x = 8, to stand above it.
+_UP_AND_OUT = [(8.0, 17.5 - k * 0.5) for k in range(20)] + [(8.0, 8.0)] * 60
 
 
-def drag_through_pile() -> tuple[int, int, float, float]:
-    """DRAG_PATH through the pile scene: (points inside another body at the
-    path's end, still held; points inside one once let go and settled; how
-    far the held point ended from the cursor; the worst strain settled)."""
-    world = SCENES["pile"]()
-    for _ in range(DRAG_LANDING_FRAMES):
+def _third_of_a_cell_a_frame() -> list[tuple[float, float]]:
+    """Along the floor to the bodies jammed against the right wall, back, and
+    up out of the heap, a third of a cell a frame (three frames a cell, as a
+    slow mouse drag in the app moves it)."""
+    path: list[tuple[float, float]] = []
+    for c in range(2, 35):
+        path += [(c + 0.5, 16.5)] * 3
+    for c in range(34, 7, -1):
+        path += [(c + 0.5, 17.5)] * 3
+    for r in range(17, 7, -1):
+        path += [(8.5, r + 0.5)] * 3
+    return path + [(8.5, 8.5)] * 120
+
+
+def _jumps(count: int, seed: int) -> list[tuple[float, float]]:
+    rng = random.Random(seed)
+    return [(rng.uniform(0.0, 38.0), rng.uniform(10.0, 18.0)) for _ in range(count)]
+
+
+@dataclass(frozen=True)
+class Drag:
+    """A path the cursor takes, a target a frame, after `landing` frames;
+    `steady`: whether it moves a short way each frame (so how far the held
+    point trails the cursor says how hard the heap holds it back)."""
+
+    path: list[tuple[float, float]]
+    landing: int = 100
+    steady: bool = True
+
+
+DRAGS: dict[str, Drag] = {
+    # Half a cell a frame along the floor through the whole heap to the far
+    # wall and back, then up out of the heap.
+    "floor": Drag([(3.0 + k * 0.5, 16.5) for k in range(60)] + [(33.0 - k * 0.5, 17.5) for k in range(50)]
+                  + _UP_AND_OUT),
+    # Slowly into the bodies jammed against the right wall, once landed and
+    # once long settled.
+    "slow": Drag(_third_of_a_cell_a_frame()),
+    "slow-settled": Drag(_third_of_a_cell_a_frame(), landing=300),
+    "right-to-left": Drag([(36.0 - k * 0.4, 16.8) for k in range(80)] + [(4.0, 16.8 - k * 0.4) for k in range(25)]
+                          + [(4.0, 6.0)] * 100, landing=150),
+    # Through the middle of the heap, then a jump to the way out.
+    "middle": Drag([(3.0 + k * 0.3, 15.0) for k in range(60)] + _UP_AND_OUT, steady=False),
+    "zigzag": Drag([(3 + (k % 20) * 1.7 if (k // 20) % 2 == 0 else 37 - (k % 20) * 1.7, 17.0 - k % 7)
+                    for k in range(80)] + _UP_AND_OUT, steady=False),
+    "jumps": Drag(_jumps(40, 1) + _UP_AND_OUT + [(8.0, 8.0)] * 60, steady=False),
+}
+
+
+@dataclass(frozen=True)
+class DragResult:
+    held_inside: int        # points inside another body at the path's end, still held
+    let_go_inside: int      # the same once let go and settled
+    trail: float            # the farthest the held point was from the cursor, after the grab
+    miss: float             # how far from the cursor it ended
+    strain: float           # the worst strain, settled
+
+
+def drag_through_pile(drag: Drag = DRAGS["floor"], params: Params | None = None) -> DragResult:
+    """`drag` through the pile scene (with `params`, by default its own)."""
+    world = SCENES["pile"](params)
+    for _ in range(drag.landing):
         world.step()
-    held = world.nearest_point(*DRAG_PATH[0], 3.0)
+    held = world.nearest_point(*drag.path[0], DRAG_REACH)
     world.grab(held)
-    for x, y in DRAG_PATH:
+    trail = 0.0
+    for frame, (x, y) in enumerate(drag.path):
         world.drag_to(x, y)
         world.step()
+        if frame >= DRAG_GRAB_FRAMES:
+            trail = max(trail, math.dist((world.xs[held], world.ys[held]), (x, y)))
     held_inside = points_inside_other_bodies(world)
-    miss = math.dist((world.xs[held], world.ys[held]), DRAG_PATH[-1])
+    miss = math.dist((world.xs[held], world.ys[held]), drag.path[-1])
     world.release()
     for _ in range(DRAG_SETTLE_FRAMES):
         world.step()
-    return held_inside, points_inside_other_bodies(world), miss, max(world.strains())
+    return DragResult(held_inside, points_inside_other_bodies(world), trail, miss, max(world.strains()))
 
 
 Lists = list[float]
@@ -275,11 +340,14 @@ def main(argv: list[str] | None = None) -> None:
     print(f"Per point, the pile of {big.point_count} costs {big_cost / small_cost:.2f}x what the pile of "
           f"{small.point_count} does: contact cost grows with the points, not their square.")
 
-    held_inside, let_go_inside, miss, strain = drag_through_pile()
     print()
-    print(f"A point of the pile dragged along the floor through the heap and out: {held_inside} points inside")
-    print(f"another body while held, {let_go_inside} once let go; the held point ends {miss:.3f} cells from the")
-    print(f"cursor; worst strain settled {strain:.1%}.")
+    print("A point of the pile dragged through the heap and out (physics.bench.DRAGS):")
+    print(f"{'drag':<15}{'inside held':>12}{'let go':>8}{'trails':>8}{'ends off':>10}{'strain':>8}")
+    for name, drag in DRAGS.items():
+        result = drag_through_pile(drag)
+        trail = f"{result.trail:.2f}" if drag.steady else "jumps"
+        print(f"{name:<15}{result.held_inside:>12}{result.let_go_inside:>8}{trail:>8}{result.miss:>10.3f}"
+              f"{result.strain:>8.1%}")
 
     world, (median, fastest, slowest) = largest_cloth_at(60, max(frames // 2, 10))
     print()

@@ -64,6 +64,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     bounce = world.params.bounce
     cap = world.MAX_SPEED / world.params.substeps
+    rest = world.resting_speed
     # Each contact's pushes and grip over the substep's passes (`_surface`).
     circle_grips = _grips(len(circles)) if friction else None
     segment_grips = _grips(len(segments)) if friction else None
@@ -78,9 +79,10 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
             for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
         if circles:
-            _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, sqrt)
+            _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, rest, sqrt)
         if segments:
-            _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, sqrt)
+            _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, rest,
+                            sqrt)
 
     return solve
 
@@ -295,9 +297,10 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
     # the hand sets its speed.
     for _ in range(world.params.iterations):
         if circles:
-            _solve_circles(xs, ys, oxs, oys, circles, 0.0, None, 0.0, 0.0, math.sqrt)
+            _solve_circles(xs, ys, oxs, oys, circles, 0.0, None, 0.0, 0.0, 0.0, math.sqrt)
         if segments:
-            _solve_segments(xs, ys, oxs, oys, segments, world.params.radius, 0.0, None, 0.0, 0.0, math.sqrt)
+            _solve_segments(xs, ys, oxs, oys, segments, world.params.radius, 0.0, None, 0.0, 0.0, 0.0,
+                            math.sqrt)
 
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
@@ -469,9 +472,10 @@ def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
         ys[q] += nx * wq * mu
 
 
-def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap) -> None:
+def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest) -> None:
     """Push point p out of a static surface of normal (nx, ny) by `depth`;
-    bounce its normal speed as the floor does (once, while it moves in), and
+    bounce its normal speed as the floor does (once, while it moves in
+    faster than `rest`; slower, it stops), and
     take friction off its tangential slip, contact k's `grips`.
 
     Friction holds to Coulomb's law over the substep, not pass by pass: all
@@ -491,8 +495,9 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
     vn = (x - oxs[p]) * nx + (y - oys[p]) * ny
     x += nx * depth
     y += ny * depth
-    if vn < 0.0:
+    if vn < -rest:
         # Next substep's normal speed is -bounce * vn: move the old position.
+        # (Slower, the push alone stops it: PBD's inelastic contact.)
         out = -vn * bounce
         out = cap if out > cap else out
         now = (x - oxs[p]) * nx + (y - oys[p]) * ny
@@ -512,7 +517,7 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
     ys[p] = y
 
 
-def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, sqrt) -> None:
+def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest, sqrt) -> None:
     for k, (p, cx, cy, reach) in enumerate(circles):
         dx = xs[p] - cx
         dy = ys[p] - cy
@@ -524,10 +529,10 @@ def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, sqrt
             nx, ny = 0.0, -1.0
         else:
             nx, ny = dx / d, dy / d
-        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap)
+        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
 
 
-def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, sqrt) -> None:
+def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, rest, sqrt) -> None:
     for k, (p, x1, y1, x2, y2, side) in enumerate(segments):
         ex = x2 - x1
         ey = y2 - y1
@@ -551,4 +556,4 @@ def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce,
             nx, ny = dx / d, dy / d
             depth = radius - d
         if depth > 0.0:
-            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap)
+            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest)

@@ -249,7 +249,7 @@ SCENES: dict[str, Scene] = {
         Scene("wheel", "A soft tyre: XPBD compliance squashes it, its air (an area constraint) springs it back", layout_wheel,
               {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.0005, "iterations": 5, "substeps": 4}),
         Scene("ragdoll", "A stick figure whose joints bend within limits", layout_ragdoll,
-              {"classic_bounce": 0, "bounce": 0.6}),
+              {"classic_bounce": 0, "bounce": 0.6, "iterations": 10}),
         Scene("stack", "Three squares dropped on each other settle into a stack", layout_stack,
               {"classic_bounce": 0, "bounce": 0.1, "friction": 0.6, "iterations": 10}),
         Scene("drape", "A cloth falls over a ball and drapes", layout_drape,
@@ -257,6 +257,6 @@ SCENES: dict[str, Scene] = {
         Scene("ramp", "A square on a slope of 0.2: friction decides whether it slides", layout_ramp,
               {"classic_bounce": 0, "bounce": 0.0, "friction": 0.5}),
         Scene("pile", "Small bodies falling into a heap", layout_pile,
-              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.4, "iterations": 20, "radius": 0.3}),
+              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.4, "iterations": 10, "substeps": 2, "radius": 0.3}),
     )
 }

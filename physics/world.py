@@ -35,6 +35,27 @@ class World:
     # kicking sends the classic square 30 heights up) so that nothing flung up,
     # or falling up under negative gravity, is lost for ever.
     CEILING_HEIGHTS = 50
+    # Box2D's restitution threshold: an impact slower than the speed gravity
+    # gives in this many frames (g·timestep each; 2 is a fall of about a
+    # cell at the defaults) does not bounce. A point resting on the floor
+    # sinks into it every substep, by g·h² and by what the body's weight on
+    # it adds; bounced back, that kept every resting body jittering for ever
+    # (the ragdoll lying still showed a kinetic energy of 7.87, the wheel,
+    # whose rim's lowest point bears its weight, 0.79). Not in the
+    # original's every-pass bounce.
+    RESTING_SPEED = 2.0
+    # What a held point weighs, in points, while the hand holds it to the
+    # cursor (a pinned one stays rigid): heavy enough to push the bodies in
+    # its way aside, light enough that a jam it is pushed into pushes back.
+    # (Rigid, it crushed bodies jammed against a wall, 77% strain, and left
+    # points inside them; at 1, the heap held it back up to 20 cells from
+    # the cursor; at 10, it crushed the heap into the wall again.)
+    HELD_MASS = 3.0
+    # The farthest, in cells, a held point moves in a substep near another
+    # body (and never more than a radius): with points of radius 0.6, moved
+    # a radius a substep, it crushed the heap again (189 to 303 points
+    # inside other bodies in three of seven drags through the pile).
+    HELD_STEP = 0.3
 
     def __init__(self, width: int = 40, height: int = 20, params: Params | None = None) -> None:
         if width < 3 or height < 3:
@@ -230,11 +251,18 @@ class World:
     def substep_time(self) -> float:
         return substep_time(self.params)
 
+    @property
+    def resting_speed(self) -> float:
+        """The impact speed, in cells a substep, at or below which a contact
+        does not bounce (`RESTING_SPEED`)."""
+        params = self.params
+        return self.RESTING_SPEED * abs(params.gravity) * params.timestep * substep_time(params)
 
     # -- input ------------------------------------------------------------------
 
     def kick(self, direction: int, vertical: bool = False) -> None:
-        """Give every free point `params.kick` cells per frame of velocity.
+        """Give every free point but a held one `params.kick` cells per
+        frame of velocity.
 
         `direction` +1 is right (or down when vertical), -1 left (or up): as the
         original, the old position moves back so the next step sees the speed.
@@ -242,8 +270,9 @@ class World:
         self._match_velocity_substeps()
         amount = direction * self.params.kick / self.params.substeps
         old = self.old_ys if vertical else self.old_xs
+        held = self._held
         for i, w in enumerate(self.inv_mass):
-            if w != 0.0:
+            if w != 0.0 and i != held:
                 old[i] -= amount
 
     def nearest_point(self, x: float, y: float, radius: float) -> int | None:
@@ -264,12 +293,14 @@ class World:
         self._solver_sticks = None
 
     def grab(self, i: int) -> None:
-        """Hold point i: it follows `drag_to` targets and the sticks cannot pull it."""
+        """Hold point i: it follows `drag_to` targets, held to each on a
+        stiff attachment that contacts can push it off (a pinned point is
+        moved as it is, rigidly)."""
         self.release()
         self._held = i
         self._held_mass = self.inv_mass[i]
         self._target = (self.xs[i], self.ys[i])
-        self.inv_mass[i] = 0.0
+        self.inv_mass[i] /= self.HELD_MASS
         self._solver_sticks = None
 
     def drag_to(self, x: float, y: float) -> None:
@@ -319,15 +350,17 @@ class World:
             start_x, start_y = self.xs[held], self.ys[held]
             target_x, target_y = self._target
         integrate = relax = extra = bounds = 0.0
-        # A held point has infinite mass: moved far in one substep near
-        # another body, it wedges that body into the rest (a drag through a
-        # heap left most of its points inside other bodies), and the swept
-        # test, made for straight motion, misjudges the sides of the sticks
-        # its body swings through. Near other bodies it moves at most a
-        # radius a substep, so each substep's contacts push them aside before
-        # it moves on, and the swept test does not stop its body: a move that
-        # short goes through nothing, and stopping it would freeze a drag for
-        # good under a body resting on the held point.
+        # A held point is put on the hand's path each substep and held there
+        # (`_attachment`) in every pass before the contacts, which may push
+        # it back. Moved far in one substep near another body, it wedged
+        # that body into the rest (a drag through a heap left most of its
+        # points inside other bodies), and the swept test, made for straight
+        # motion, misjudges the sides of the sticks its body swings through.
+        # Near other bodies it moves at most a radius (and HELD_STEP) a
+        # substep, so each substep's contacts push them aside before it moves
+        # on, and the swept test does not stop its body: a move that short
+        # goes through nothing, and stopping it would freeze a drag for good
+        # under a body resting on the held point.
         wary = held is not None and params.collisions == 1 and self.body_count > 1
         steady = None
         for sub in range(1, n + 1):
@@ -344,13 +377,15 @@ class World:
                 else:
                     to_x, to_y = target_x, target_y
                 if wary and self._passes_another_body(held, from_x, from_y, to_x, to_y):
-                    to_x, to_y = _toward(from_x, from_y, to_x, to_y, params.radius)
+                    to_x, to_y = _toward(from_x, from_y, to_x, to_y, min(params.radius, self.HELD_STEP))
                     steady = self.bodies()[held]
                 else:
                     steady = None
                 self._place_held(held, from_x, from_y, to_x, to_y)
             integrated = perf_counter()
             extras = self._extra_solvers(steady)
+            if held is not None and self.inv_mass[held] != 0.0:
+                extras.insert(0, self._attachment(held, self.xs[held], self.ys[held]))
             if params.compliance > 0.0:
                 in_extras, in_bounds = self._relax_xpbd(sticks, params.iterations, alpha_tilde(params), extras,
                                                         on_pass)
@@ -423,6 +458,19 @@ class World:
             # The bounds have the last word, as in every relaxation pass.
             self.xs[i] = min(max(self.xs[i], 0.0), self.right)
             self.ys[i] = min(max(self.ys[i], self.ceiling), self.floor)
+
+    def _attachment(self, i: int, x: float, y: float) -> Callable[[], None]:
+        """The hand's hold on point i this substep, solved every pass before
+        the contacts: the point is put back on (x, y), and then the contacts
+        may push it off, so a jam it is pushed into resists it rather than
+        being crushed."""
+        xs, ys = self.xs, self.ys
+
+        def attach() -> None:
+            xs[i] = x
+            ys[i] = y
+
+        return attach
 
     def _extra_solvers(self, steady: int | None = None) -> list[Callable[[], None]]:
         """What each relaxation pass solves after the sticks, this substep:
@@ -554,7 +602,7 @@ class World:
         """`_bounds`'s arguments, read once a (sub)step rather than every pass."""
         params = self.params
         return (self.inv_mass, self.right, self.floor, self.ceiling, params.bounce, params.wall_bounce,
-                self.MAX_SPEED / params.substeps, params.friction)
+                self.MAX_SPEED / params.substeps, params.friction, self.resting_speed)
 
     def _end_pass(self, extras: list[Callable[[], None]], bounds: tuple,
                   on_pass: Callable[[], None] | None) -> tuple[float, float]:
@@ -572,13 +620,17 @@ class World:
         return solved - started, ended - solved
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
-                bounce: float, wall_bounce: float, cap: float, friction: float) -> None:
+                bounce: float, wall_bounce: float, cap: float, friction: float, rest: float) -> None:
         """The original's history-rewriting bounces: floor first, then one wall.
 
         The original rewrites the old position on every relaxation pass that
         finds a point outside, so a point the sticks push back out bounces
         again, compounding `bounce` per pass. `classic_bounce=0` bounces only
-        a point still moving outwards, so a contact bounces once. Friction
+        a point still moving outwards, so a contact bounces once, and not at
+        all at `rest` cells a substep or slower (`RESTING_SPEED`): that one
+        is only put back, its history left alone, so that its speed is
+        where the pass leaves it less where the substep began (PBD's
+        inelastic contact). Friction
         (position-based, as at every contact) takes up to `friction` times
         the depth put right off the point's slip along the bound.
         """
@@ -592,26 +644,34 @@ class World:
                 continue
             y = ys[i]
             if y > floor:
-                if every_pass or y > oys[i]:
+                if every_pass:
+                    oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
+                elif y > oys[i] + rest:
                     oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
                 ys[i] = floor
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
             elif y < ceiling:
-                if every_pass or y < oys[i]:
+                if every_pass:
+                    oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
+                elif y < oys[i] - rest:
                     oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
                 ys[i] = ceiling
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
             x = xs[i]
             if x > right:
-                if every_pass or x > oxs[i]:
+                if every_pass:
+                    oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
+                elif x > oxs[i] + rest:
                     oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = right
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
             elif x < 0.0:
-                if every_pass or x < oxs[i]:
+                if every_pass:
+                    oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
+                elif x < oxs[i] - rest:
                     oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = 0.0
                 if friction:

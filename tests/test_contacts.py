@@ -7,7 +7,7 @@ import math
 import pytest
 
 from physics import SCENES, Params, World
-from physics.bench import drag_through_pile
+from physics.bench import DRAGS, drag_through_pile
 
 SETTLED = Params(bounce=0.2, classic_bounce=0)
 
@@ -186,15 +186,21 @@ def test_dragging_one_body_into_another_pushes_it():
     assert min(world.xs[i] for i in pushed) >= max(world.xs[i] for i in pusher) + world.params.radius - 0.05
 
 
-def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body():
-    # The held point has infinite mass: pulled half a cell a frame through
-    # the pile, it used to wedge bodies into each other and stick in the heap
-    # (241 points inside while held, 265 once let go, the held point 8.7
-    # cells from the cursor, bodies strained 189%).
-    held_inside, let_go_inside, miss, strain = drag_through_pile()
-    assert (held_inside, let_go_inside) == (0, 0)
-    assert miss == 0.0              # out of the heap, it is on the cursor again
-    assert strain < 0.2
+@pytest.mark.parametrize("name", DRAGS)
+def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body(name: str):
+    # Held rigidly, pulled through the pile, the held point used to wedge
+    # bodies into each other and stick in the heap (along the floor: 241
+    # points inside while held, 265 once let go, the held point 8.7 cells
+    # from the cursor, bodies strained 189%); moved a radius a substep, it
+    # still crushed the bodies jammed against the right wall when pushed
+    # slowly into them ("slow": one point 0.3 inside) and trailed the cursor
+    # by up to 12.5 cells.
+    result = drag_through_pile(DRAGS[name])
+    assert (result.held_inside, result.let_go_inside) == (0, 0)
+    assert result.miss == 0.0       # out of the heap, it is on the cursor again
+    assert result.strain < 0.2
+    if DRAGS[name].steady:
+        assert result.trail < 8.5
 
 
 def test_a_held_point_follows_the_cursor_exactly_where_nothing_is_near():
@@ -213,15 +219,17 @@ def test_a_held_point_follows_the_cursor_exactly_where_nothing_is_near():
         assert world.positions()[held] == (x, 2.0)
 
 
-def test_near_another_body_a_held_point_moves_at_most_a_radius_a_substep():
-    world = World(40, 20, SETTLED.replace(substeps=2, gravity=0.0))
+@pytest.mark.parametrize("radius", [0.2, 0.5])
+def test_near_another_body_a_held_point_moves_at_most_a_radius_and_held_step_a_substep(radius: float):
+    world = World(40, 20, SETTLED.replace(substeps=2, gravity=0.0, radius=radius))
     pusher = add_square(world, 4, 14, 4)
     add_square(world, 12, 14, 4)
     world.grab(pusher[1])
     world.drag_to(20, 14)
     world.step()
-    assert world.xs[pusher[1]] == pytest.approx(8 + 2 * world.params.radius)
-    assert world.old_xs[pusher[1]] == pytest.approx(8 + world.params.radius)
+    step = min(radius, World.HELD_STEP)
+    assert world.xs[pusher[1]] == pytest.approx(8 + 2 * step)
+    assert world.old_xs[pusher[1]] == pytest.approx(8 + step)
 
 
 def test_self_collision_keeps_a_body_off_its_own_sticks():

@@ -226,11 +226,13 @@ def test_a_square_dropped_on_another_never_ends_inside_it(radius, friction, boun
 # crushes a square (alone on the floor it is strained 17%) and may turn it
 # inside out; bounces over 1 pump energy in until squares of 5 and 6 cells
 # with points of radius 2 or 3 hit hard enough to turn each other inside out
-# (7 of 12 drops at radius 2, bounce 1.5, 3 iterations). A body turned inside
-# out has no inside to keep a point out of.
+# (7 of 12 drops at radius 2, bounce 1.5, 3 iterations, while every slow
+# contact bounced too; 1 of 17 offsets from -4 to 4 since contacts slower
+# than the resting speed do not). A body turned inside out has no inside to
+# keep a point out of.
 @DROP_SETTINGS
 @example(radius=1.5, friction=0.0, bounce=0.0, iterations=1, substeps=1, self_collision=0, offset=-0.5)
-@example(radius=2.0, friction=0.0, bounce=1.5, iterations=3, substeps=1, self_collision=0, offset=-2.0)
+@example(radius=2.0, friction=0.0, bounce=1.5, iterations=3, substeps=1, self_collision=0, offset=4.0)
 @given(radius=st.floats(0.1, 3.0), friction=st.floats(0.0, 1.0), bounce=st.floats(0.0, 2.0),
        iterations=st.integers(1, 50), substeps=st.integers(1, 20), self_collision=st.integers(0, 1),
        offset=st.floats(-4.0, 4.0))
@@ -241,7 +243,7 @@ def test_a_dropped_square_ends_inside_another_only_if_one_lost_its_shape(radius,
     assert not (inside and kept_shape)
 
 
-@pytest.mark.parametrize("radius, bounce, iterations, offset", [(1.5, 0.0, 1, -0.5), (2.0, 1.5, 3, -2.0)])
+@pytest.mark.parametrize("radius, bounce, iterations, offset", [(1.5, 0.0, 1, -0.5), (2.0, 1.5, 3, 4.0)])
 def test_where_a_point_ends_inside_a_square_was_turned_inside_out(radius, bounce, iterations, offset):
     # The two corners above, as measured: and one more pass a frame, or a
     # bounce of 1, and the same drop keeps its shape and ends outside.

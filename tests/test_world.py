@@ -195,7 +195,10 @@ def test_classic_bounce_rebounces_every_pass_and_mode_0_once(classic: int):
 
 
 def test_bounce_modes_agree_for_a_lone_point():
-    worlds = [lone_point(10, 2, params=Params(classic_bounce=c), vx=4.0) for c in (0, 1)]
+    # Undamped and walls that keep its speed, so that every impact stays
+    # faster than the resting speed, below which only mode 0 stops bouncing.
+    worlds = [lone_point(10, 2, params=Params(classic_bounce=c, damping=1.0, wall_bounce=1.0), vx=4.0)
+              for c in (0, 1)]
     for _ in range(300):
         for w in worlds:
             w.step()
@@ -816,6 +819,41 @@ def test_energy_of_a_damped_dead_bounce_square_only_decreases():
     assert kinetic_energy(world) < 1e-6  # come to rest
     # At rest on the floor: two corners on it, two ten cells above.
     assert energies[-1] == pytest.approx(20 * (10 + 10), rel=0.02)
+
+
+@pytest.mark.parametrize("name, params", [
+    ("ragdoll", None),                                           # 7.87 for ever, before
+    ("stack", None),                                             # 0.011
+    ("wheel", None),                                             # 0.79
+    ("square", Params(classic_bounce=0, bounce=0.5)),            # 0.93
+], ids=["ragdoll", "stack", "wheel", "square"])
+def test_a_body_lying_still_on_the_floor_settles_to_no_kinetic_energy(name: str, params: Params | None):
+    # A resting point sinks g·h² into the floor every substep; bounced back
+    # out at `bounce` times that, it kept the body jittering for ever.
+    world = SCENES[name](params)
+    for _ in range(600):
+        world.step()
+    assert kinetic_energy(world) < 1e-6
+
+
+@pytest.mark.parametrize("height, rises", [(16.0, True), (2.0, True), (1.0, False)])
+def test_a_dropped_point_bounces_unless_it_falls_slower_than_the_resting_speed(height: float, rises: bool):
+    world = World(40, 20, Params(classic_bounce=0, bounce=0.5))
+    world.add_point(10, world.floor - height)
+    heights = []
+    for _ in range(40):
+        world.step()
+        heights.append(world.ys[0])
+    landed = heights.index(world.floor)
+    assert (min(heights[landed:]) < world.floor - 0.2) == rises
+
+
+def test_the_classic_square_keeps_popping_on_the_floor_as_the_original():
+    world = SCENES["square"]()
+    for _ in range(600):
+        world.step()
+    # The original's 1.25 rebound on every pass, however slow: never at rest.
+    assert kinetic_energy(world) > 1.0
 
 
 def test_energy_in_undamped_free_fall_follows_verlets_exact_budget():
