@@ -89,6 +89,7 @@ class Blueprint:
     pinned: tuple[int, ...]
     sticks: tuple[tuple[int, int, float], ...]
     substep_damping: float  # damping ** (1 / substeps), as World computes it with C's pow
+    resting_speed: float    # World.resting_speed: a contact slower than this does not bounce
 
     def fields(self, literal: Callable[[float], str]) -> dict[str, object]:
         """The template fields every language fills the same way, numbers
@@ -99,6 +100,7 @@ class Blueprint:
             "max_speed": literal(self.max_speed), "ceiling_heights": self.ceiling_heights,
             "damping": literal(self.params.damping), "substeps": self.params.substeps,
             "substep_damping": literal(self.substep_damping),
+            "resting_speed": literal(self.resting_speed),
         }
 
 
@@ -132,6 +134,7 @@ def blueprint(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)
         pinned=tuple(i for i, w in enumerate(world.inv_mass) if w == 0.0),
         sticks=tuple(zip(world.stick_a, world.stick_b, world.rest)),
         substep_damping=params.damping if n == 1 else params.damping ** (1.0 / n),
+        resting_speed=world.resting_speed,
     )
 
 

@@ -267,30 +267,32 @@ public class Point
 
     // Floor (or ceiling), then one wall: a bounce rewrites the old position.
     // everyPass (Program.ClassicBounce 1) bounces on every pass that finds the
-    // point outside, as the original; otherwise only while it moves outwards.
+    // point outside, as the original; otherwise only while it moves outwards
+    // faster than Program.RestingSpeed.
     public void Constraints(double right, double floor, double ceiling, bool everyPass, double cap)
     {
         if (IsPinned) return;
+        double rest = Program.RestingSpeed;
         double y = Y;
         if (y > floor)
         {
-            if (everyPass || y > OldY) OldY = floor + Capped((y - OldY) * Program.Bounce, cap);
+            if (everyPass || y > OldY + rest) OldY = floor + Capped((y - OldY) * Program.Bounce, cap);
             Y = floor;
         }
         else if (y < ceiling)
         {
-            if (everyPass || y < OldY) OldY = ceiling + Capped((y - OldY) * Program.WallBounce, cap);
+            if (everyPass || y < OldY - rest) OldY = ceiling + Capped((y - OldY) * Program.WallBounce, cap);
             Y = ceiling;
         }
         double x = X;
         if (x > right)
         {
-            if (everyPass || x > OldX) OldX = right + Capped((x - OldX) * Program.WallBounce, cap);
+            if (everyPass || x > OldX + rest) OldX = right + Capped((x - OldX) * Program.WallBounce, cap);
             X = right;
         }
         else if (x < 0.0)
         {
-            if (everyPass || x < OldX) OldX = Capped((x - OldX) * Program.WallBounce, cap);
+            if (everyPass || x < OldX - rest) OldX = Capped((x - OldX) * Program.WallBounce, cap);
             X = 0.0;
         }
     }
@@ -385,6 +387,7 @@ $constants
 
     const int Width = $width, Height = $height;  // the view in cells; y grows downwards
     static readonly double MaxSpeed = $max_speed;  // no bounce sends a point off faster, in cells a frame
+    public static readonly double RestingSpeed = $resting_speed;  // with ClassicBounce 0, a contact this slow (cells a substep) does not bounce
     const int CeilingHeights = $ceiling_heights;  // a ceiling stands this many view heights up
 
     static readonly double Right = Width - 2, Floor = Height - 2, Ceiling = -(double)(Height * CeilingHeights);

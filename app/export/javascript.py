@@ -113,6 +113,7 @@ const SUBSTEP_DAMPING = SUBSTEPS === 1 ? DAMPING
 
 const WIDTH = $width, HEIGHT = $height; // the view in cells; y grows downwards
 const MAX_SPEED = $max_speed; // no bounce sends a point off faster, in cells a frame
+const RESTING_SPEED = $resting_speed; // with CLASSIC_BOUNCE 0, a contact this slow (cells a substep) does not bounce
 const CEILING_HEIGHTS = $ceiling_heights; // a ceiling stands this many view heights up
 
 const POINTS = [ // x, y
@@ -237,27 +238,28 @@ class Sim {
 
   // Floor (or ceiling), then one wall: a bounce rewrites the old position.
   // CLASSIC_BOUNCE 1 bounces on every pass that finds a point outside, as the
-  // original; 0 only a point still moving outwards.
+  // original; 0 only a point still moving outwards faster than RESTING_SPEED.
   bounds() {
     const { xs, ys, oldXs, oldYs, right, floor, ceiling } = this;
     const everyPass = CLASSIC_BOUNCE === 1;
     const cap = MAX_SPEED / SUBSTEPS;
+    const rest = RESTING_SPEED;
     this.invMass.forEach((w, i) => {
       if (w === 0.0) return;
       const y = ys[i];
       if (y > floor) {
-        if (everyPass || y > oldYs[i]) oldYs[i] = floor + capped((y - oldYs[i]) * BOUNCE, cap);
+        if (everyPass || y > oldYs[i] + rest) oldYs[i] = floor + capped((y - oldYs[i]) * BOUNCE, cap);
         ys[i] = floor;
       } else if (y < ceiling) {
-        if (everyPass || y < oldYs[i]) oldYs[i] = ceiling + capped((y - oldYs[i]) * WALL_BOUNCE, cap);
+        if (everyPass || y < oldYs[i] - rest) oldYs[i] = ceiling + capped((y - oldYs[i]) * WALL_BOUNCE, cap);
         ys[i] = ceiling;
       }
       const x = xs[i];
       if (x > right) {
-        if (everyPass || x > oldXs[i]) oldXs[i] = right + capped((x - oldXs[i]) * WALL_BOUNCE, cap);
+        if (everyPass || x > oldXs[i] + rest) oldXs[i] = right + capped((x - oldXs[i]) * WALL_BOUNCE, cap);
         xs[i] = right;
       } else if (x < 0.0) {
-        if (everyPass || x < oldXs[i]) oldXs[i] = capped((x - oldXs[i]) * WALL_BOUNCE, cap);
+        if (everyPass || x < oldXs[i] - rest) oldXs[i] = capped((x - oldXs[i]) * WALL_BOUNCE, cap);
         xs[i] = 0.0;
       }
     });

@@ -50,6 +50,7 @@ $constants
 
 WIDTH, HEIGHT = $width, $height  # the view in cells; y grows downwards
 MAX_SPEED = $max_speed  # no bounce sends a point off faster, in cells a frame
+RESTING_SPEED = $resting_speed  # with CLASSIC_BOUNCE 0, a contact this slow (cells a substep) does not bounce
 CEILING_HEIGHTS = $ceiling_heights  # a ceiling stands this many view heights up
 
 POINTS = [  # x, y
@@ -163,30 +164,32 @@ class Sim:
     def bounds(self):
         """Floor (or ceiling), then one wall: a bounce rewrites the old position.
         CLASSIC_BOUNCE 1 bounces on every pass that finds a point outside, as
-        the original; 0 only a point still moving outwards."""
+        the original; 0 only a point still moving outwards faster than
+        RESTING_SPEED."""
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
         every_pass = CLASSIC_BOUNCE == 1
         cap = MAX_SPEED / SUBSTEPS
+        rest = RESTING_SPEED
         right, floor, ceiling = self.right, self.floor, self.ceiling
         for i, w in enumerate(self.inv_mass):
             if w == 0.0:
                 continue
             y = ys[i]
             if y > floor:
-                if every_pass or y > oys[i]:
+                if every_pass or y > oys[i] + rest:
                     oys[i] = floor + capped((y - oys[i]) * BOUNCE, cap)
                 ys[i] = floor
             elif y < ceiling:
-                if every_pass or y < oys[i]:
+                if every_pass or y < oys[i] - rest:
                     oys[i] = ceiling + capped((y - oys[i]) * WALL_BOUNCE, cap)
                 ys[i] = ceiling
             x = xs[i]
             if x > right:
-                if every_pass or x > oxs[i]:
+                if every_pass or x > oxs[i] + rest:
                     oxs[i] = right + capped((x - oxs[i]) * WALL_BOUNCE, cap)
                 xs[i] = right
             elif x < 0.0:
-                if every_pass or x < oxs[i]:
+                if every_pass or x < oxs[i] - rest:
                     oxs[i] = capped((x - oxs[i]) * WALL_BOUNCE, cap)
                 xs[i] = 0.0
 
