@@ -644,34 +644,26 @@ class World:
                 continue
             y = ys[i]
             if y > floor:
-                if every_pass:
-                    oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
-                elif y > oys[i] + rest:
+                if every_pass or y > oys[i] + rest:
                     oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
                 ys[i] = floor
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
             elif y < ceiling:
-                if every_pass:
-                    oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
-                elif y < oys[i] - rest:
+                if every_pass or y < oys[i] - rest:
                     oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
                 ys[i] = ceiling
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
             x = xs[i]
             if x > right:
-                if every_pass:
-                    oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
-                elif x > oxs[i] + rest:
+                if every_pass or x > oxs[i] + rest:
                     oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = right
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
             elif x < 0.0:
-                if every_pass:
-                    oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
-                elif x < oxs[i] - rest:
+                if every_pass or x < oxs[i] - rest:
                     oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
                 xs[i] = 0.0
                 if friction:
