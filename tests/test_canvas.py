@@ -17,8 +17,19 @@ from app.tui import VerletApp
 from app.widgets import canvas as canvas_module
 
 
+def square_app() -> VerletApp:
+    return VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+
+
+def with_row(rows: list, y: int, text: str) -> list:
+    """A copy of the rows (new lists) with row y replaced by one run of text."""
+    changed = [list(row) for row in rows]
+    changed[y] = [(text, None)]
+    return changed
+
+
 async def test_only_changed_rows_get_new_strips_and_an_unchanged_frame_none():
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    app = square_app()
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
         canvas = app.canvas
@@ -28,8 +39,7 @@ async def test_only_changed_rows_get_new_strips_and_an_unchanged_frame_none():
         canvas.show([list(row) for row in rows])  # equal rows, new lists
         assert [canvas.render_line(y) for y in range(len(rows))] == before
         assert all(a is b for a, b in zip(before, (canvas.render_line(y) for y in range(len(rows)))))
-        changed = [list(row) for row in rows]
-        changed[7] = [("x" * 40, None)]
+        changed = with_row(rows, 7, "x" * 40)
         canvas.show(changed)
         after = [canvas.render_line(y) for y in range(len(rows))]
         assert [y for y in range(len(rows)) if after[y] is not before[y]] == [7]
@@ -41,7 +51,7 @@ async def test_the_fps_counts_only_frames_that_reached_the_screen():
     # newer one before the screen painted it was never seen (compare mode's
     # paints once fell behind, 49 a second shown as 59), a frame that changes
     # nothing on the screen is seen at once.
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    app = square_app()
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
         canvas = app.canvas
@@ -52,8 +62,7 @@ async def test_the_fps_counts_only_frames_that_reached_the_screen():
         canvas.show([list(row) for row in rows])  # the same picture: shown as it is
         assert canvas.frames_painted == painted + 1
         for text in "ab":  # two new frames before the next screen update
-            changed = [list(row) for row in rows]
-            changed[3] = [(text * 40, None)]
+            changed = with_row(rows, 3, text * 40)
             canvas.show(changed)
         assert canvas.frames_painted == painted + 1  # neither painted yet
         await pilot.pause()
@@ -64,7 +73,7 @@ async def test_the_fps_counts_only_frames_that_reached_the_screen():
 
 
 async def test_a_focus_change_repaints_every_row_in_the_new_background():
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    app = square_app()
     async with app.run_test(size=(80, 24)) as pilot:
         canvas = app.canvas
         focused = canvas.render_line(0)
@@ -93,7 +102,7 @@ async def test_a_row_is_painted_in_its_colours_over_the_canvas_style_as_apply_st
 
 async def test_the_canvas_skips_only_the_ansi_to_truecolor_filter(monkeypatch):
     # Its colours are all truecolor already; NO_COLOR and dim still apply.
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    app = square_app()
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
         dim = DimFilter()
@@ -125,7 +134,7 @@ async def test_a_slow_picture_is_painted_whole_when_stepped_by_hand_and_in_slice
         return row_segments(row, base)
 
     monkeypatch.setattr(canvas_module, "row_segments", slow_row_segments)
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    app = square_app()
     updates = record_updates(app, monkeypatch)
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
@@ -149,7 +158,7 @@ async def test_a_big_picture_is_painted_a_bounded_slice_at_a_time_as_the_termina
     # write), and the next waits until the terminal has begun to take the
     # one before: a key's repaint never queues behind a whole big picture.
     monkeypatch.setattr(canvas_module, "SLICE_RUNS", 100)  # 3 rows of 40 runs
-    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    app = square_app()
     updates = record_updates(app, monkeypatch)
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
