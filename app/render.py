@@ -261,11 +261,13 @@ def _classic_line(grid: list[str], W: int, H: int, x1: float, y1: float, x2: flo
             grid[y * W + x] = char
 
 
-def _obstacle_lines(world) -> list[tuple[float, float, float, float, bool]]:
-    """The world's circles (as polygons) and segments, as lines in world units."""
+def _obstacle_lines(world, inset_x: float = 0.0, inset_y: float = 0.0) -> list[tuple[float, float, float, float, bool]]:
+    """The world's circles (as polygons, `inset` in from their edge) and
+    segments, as lines in world units."""
     lines = [(x1, y1, x2, y2, False) for x1, y1, x2, y2 in world.segments]
     for cx, cy, r in world.circles:
-        ring = [(cx + r * math.cos(2 * math.pi * k / CIRCLE_SIDES), cy + r * math.sin(2 * math.pi * k / CIRCLE_SIDES))
+        rx, ry = r - inset_x, r - inset_y
+        ring = [(cx + rx * math.cos(2 * math.pi * k / CIRCLE_SIDES), cy + ry * math.sin(2 * math.pi * k / CIRCLE_SIDES))
                 for k in range(CIRCLE_SIDES + 1)]
         lines += [(x1, y1, x2, y2, False) for (x1, y1), (x2, y2) in zip(ring, ring[1:])]
     return lines
@@ -470,7 +472,11 @@ def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[l
         colours = [STICK_COLOUR if v else None for v in bits]
     if view.box:
         _draw_box(world, view, bits, colours)
-    for lines, colour in ((_obstacle_lines(world), OBSTACLE_COLOUR), (_one_sided_lines(world), STICK_COLOUR)):
+    # A dot covers [i, i + 1): a ring through a circle's extreme edges would
+    # light one dot past its right and bottom ends (a lopsided ball). Half a
+    # dot in, it lights the dots that cover the circle, alike on every side.
+    obstacles = _obstacle_lines(world, 0.5 / kx, 0.5 / ky)
+    for lines, colour in ((obstacles, OBSTACLE_COLOUR), (_one_sided_lines(world), STICK_COLOUR)):
         for x1, y1, x2, y2, dashed in lines:
             _dot_line(bits, colours, colour, G, x1 * kx + ox, y1 * ky + oy, x2 * kx + ox, y2 * ky + oy,
                       dashed, (x_lo, x_hi, y_lo, y_hi))

@@ -657,3 +657,33 @@ def test_a_big_picture_gives_way_every_so_many_sticks_and_rows_and_is_the_same_p
     assert rows == render_rows(world, style, view)
     sticks = math.ceil(len(world.stick_a) / render.GIVE_WAY_STICKS)
     assert len(calls) == sticks + math.ceil(60 / render.GIVE_WAY_ROWS)
+
+
+def lit_dots(rows) -> set[tuple[int, int]]:
+    """Every dot a braille picture lights, as (x, y) in dots."""
+    dots = set()
+    for row_y, row in enumerate(rows):
+        for col, ch in enumerate(row_text(row)):
+            bits = ord(ch) - 0x2800 if ch != " " else 0
+            for i, bit in enumerate((0x01, 0x08, 0x02, 0x10, 0x04, 0x20, 0x40, 0x80)):
+                if bits & bit:
+                    dots.add((2 * col + (i & 1), 4 * row_y + (i >> 1)))
+    return dots
+
+
+@pytest.mark.parametrize("circle", [(19, 13, 4), (10, 8, 2.5), (20.25, 9.75, 3)])
+def test_a_circle_lights_the_dots_it_covers_alike_on_every_side(circle):
+    cx, cy, r = circle
+    world = World(40, 20)
+    world.add_circle(cx, cy, r)
+    dots = lit_dots(bare(world, "braille"))
+    xs = [x for x, _ in dots]
+    ys = [y for _, y in dots]
+    # Dot x covers [x, x + 1): the ring lights, at each extreme, the dot whose
+    # centre lies within the circle, not the next one its edge just touches.
+    assert min(xs) == math.floor(2 * (cx - r) + 0.5) and max(xs) == math.floor(2 * (cx + r) - 0.5)
+    assert min(ys) == math.floor(4 * (cy - r) + 0.5) and max(ys) == math.floor(4 * (cy + r) - 0.5)
+    if 2 * cx == int(2 * cx) and 4 * cy == int(4 * cy):    # centred on a dot corner: a mirror image
+        mx, my = int(2 * cx), int(4 * cy)
+        assert dots == {(2 * mx - 1 - x, y) for x, y in dots}
+        assert dots == {(x, 2 * my - 1 - y) for x, y in dots}
