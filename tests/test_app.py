@@ -1065,6 +1065,19 @@ def test_dash_dash_help_lists_the_keys(capsys):
         assert what in out and key in out
 
 
+def test_every_section_of_the_help_starts_its_descriptions_in_one_column():
+    from app.tui import help_owners
+    from app.widgets.help_screen import help_sections, help_text
+
+    lines = help_text(help_owners()).splitlines()
+    starts = set()
+    for _, entries in help_sections(help_owners()):
+        for keys, what in entries:
+            line = next(line for line in lines if line.startswith(f"  {keys} ") and line.endswith(what))
+            starts.add(line.index(what, 2 + len(keys)))
+    assert len(starts) == 1
+
+
 async def test_the_energy_sparkline_shows_its_max():
     from app.widgets.readout import _compact
 

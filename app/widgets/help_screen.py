@@ -54,12 +54,13 @@ def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tu
 
 
 def help_text(owners: Iterable[tuple[str, type]], width: int | None = None) -> str:
-    """The sections as plain lines: the title, then keys padded to a column;
-    given a width, a longer description wraps under its own column."""
+    """The sections as plain lines: the title, then keys padded to one column
+    for all sections; given a width, a longer description wraps under it."""
     out = []
-    for title, entries in help_sections(owners):
-        keys_width = max(len(keys) for keys, _ in entries)
-        indent = " " * (keys_width + 4)
+    sections = help_sections(owners)
+    keys_width = max(len(keys) for _, entries in sections for keys, _ in entries)
+    indent = " " * (keys_width + 4)
+    for title, entries in sections:
         out.append(title)
         for keys, what in entries:
             line = f"  {keys:<{keys_width}}  {what}"
