@@ -231,7 +231,12 @@ class Loop:
                 for session in self.sessions]
 
     def _step(self, frame: Frame) -> None:
-        for index, session in enumerate(self.sessions):
+        # The world stepped first after the worker's sleep pays for cold caches
+        # (the square 0.09 ms against 0.03, measured): in compare mode the
+        # worlds take turns to go first, so A's time is not B's plus that.
+        n = len(self.sessions)
+        for index in ((self.frame + k) % n for k in range(n)):
+            session = self.sessions[index]
             if not session.step(self._give_way):
                 frame.reset.append(index)
             for name, seconds in zip(WORLD_PHASES, session.world.phase_seconds):

@@ -119,6 +119,27 @@ def test_every_phase_is_timed():
     assert all(ms >= 0 for ms in frame.phases_ms.values())
 
 
+def test_the_sessions_take_turns_to_step_first(monkeypatch):
+    loop = Loop([Session("square"), Session("square")])
+    order = []
+    for index, session in enumerate(loop.sessions):
+        monkeypatch.setattr(session, "step", lambda give_way=None, real=session.step, index=index:
+                            order.append(index) or real(give_way))
+    for _ in range(4):
+        loop.tick()
+    assert order == [0, 1, 1, 0, 0, 1, 1, 0]
+    assert loop.sessions[0].world.xs == loop.sessions[1].world.xs
+
+
+def test_a_world_gone_non_finite_in_compare_mode_is_reported_by_its_own_index():
+    loop = Loop([Session("square"), Session("square")])
+    loop.tick()
+    loop.sessions[0].world.xs[0] = float("nan")
+    frame = loop.tick()     # the second frame steps B first
+    assert frame.reset == [0]
+    assert loop.sessions[0].world.is_finite()
+
+
 def test_a_world_gone_non_finite_is_reported_and_restarted():
     loop = Loop([Session("square")])
     loop.sessions[0].world.xs[0] = float("nan")
