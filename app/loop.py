@@ -22,6 +22,7 @@ screenshot of its state, an export) takes the lock for that read.
 from __future__ import annotations
 
 import itertools
+import math
 import threading
 import time
 from collections import deque
@@ -187,7 +188,9 @@ class Loop:
     def tick(self, *, step: bool = True, measure: bool = False, render: bool = True) -> Frame:
         """One frame: the due inputs, a step of every session (unless paused, or
         `step` is False), their rows (unless `render` is False: a sweep draws only
-        the frames it shows). `measure` adds each session's metrics."""
+        the frames it shows). `measure` adds each session's metrics, as does a
+        frame that leaves the loop paused: the figures shown while paused are
+        of the world shown."""
         frame = Frame(self.frame, [], [], 0, dict.fromkeys(PHASES, 0.0))
         phases = frame.phases_ms
         with self.lock:
@@ -203,7 +206,7 @@ class Loop:
             frame.rows = self._render(frame.views, self._render_give_way) if render else []
             # Less the time given way to the UI, as the sticks' phase is.
             phases["render"] = (time.perf_counter() - started - self._gave_way) * 1000.0
-            if measure:
+            if measure or self.paused:
                 frame.metrics = [session.metrics() for session in self.sessions]
         frame.frame, frame.taken = self.frame, self._taken
         return frame
@@ -249,7 +252,7 @@ class Loop:
     # -- real time ------------------------------------------------------------------
 
     def run(self, frame_rate: float, show: Callable[[Frame], None], stop: threading.Event,
-            measure_every: int = 1) -> None:
+            measure_period: float = 0.0) -> None:
         """Tick at `frame_rate` until `stop` is set, handing each frame to `show`.
 
         Frames keep to a fixed schedule: one that starts late (the process
@@ -261,12 +264,14 @@ class Loop:
         than its time), the schedule starts again from now: the simulation
         runs slower than real time (the frame's `realtime_factor` says how
         much) and the inputs keep flowing. Paused, it sleeps until an input
-        arrives. `measure_every` ticks, a frame carries metrics.
+        arrives. A frame carries metrics once `measure_period` seconds have
+        passed since the last that did: by time, not frames, so a slow world's
+        figures are no older than a fast one's.
         """
         period = 1.0 / frame_rate
         recent: deque[tuple[float, int]] = deque(maxlen=int(frame_rate))  # (time, frame), the last second
         deadline = time.monotonic()
-        ticks = 0
+        measured = -math.inf
         cost = period  # of the frame before: what the next is likely to cost
         while not stop.is_set():
             self._wake.clear()
@@ -277,8 +282,9 @@ class Loop:
                 deadline = time.monotonic()
                 continue
             started = time.monotonic()
-            frame = self.tick(measure=ticks % measure_every == 0 or self.paused)
-            ticks += 1
+            frame = self.tick(measure=started - measured >= measure_period)
+            if frame.metrics is not None:
+                measured = started
             now = time.monotonic()
             recent.append((now, self.frame))
             if not self.paused and len(recent) > 1 and now > recent[0][0]:

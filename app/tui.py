@@ -395,7 +395,7 @@ class VerletApp(App):
         sys.setswitchinterval(GIL_SWITCH_INTERVAL)
         try:
             self.loop.run(FRAME_RATE, self._hand_over, get_current_worker().cancelled_event,
-                          measure_every=FRAME_RATE // READOUT_RATE)
+                          measure_period=1 / READOUT_RATE)
         finally:
             sys.setswitchinterval(interval)
 

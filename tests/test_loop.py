@@ -148,6 +148,57 @@ def test_a_world_gone_non_finite_is_reported_and_restarted():
     assert loop.sessions[0].world.is_finite()
 
 
+def test_the_frame_that_pauses_carries_the_metrics_of_the_world_it_leaves():
+    loop = Loop([Session("square")])
+    loop.push(Kick("right"))
+    loop.tick()
+    loop.push(Pause(True))
+    frame = loop.tick(measure=False)
+    assert frame.metrics is not None
+    assert frame.metrics[0].kinetic == loop.sessions[0].metrics().kinetic > 0
+
+
+def test_run_measures_by_time_so_a_slow_worlds_figures_stay_fresh(monkeypatch):
+    session = Session("square")
+    real_step = session.step
+
+    def slow_step(give_way=None) -> bool:
+        time.sleep(0.06)  # a frame takes longer than the measure period
+        return real_step(give_way)
+
+    monkeypatch.setattr(session, "step", slow_step)
+    loop = Loop([session])
+    frames, stop = [], threading.Event()
+
+    def show(frame) -> None:
+        frames.append(frame)
+        if len(frames) >= 8:
+            stop.set()
+
+    worker = threading.Thread(target=loop.run, args=(60, show, stop), kwargs={"measure_period": 0.05})
+    worker.start()
+    worker.join(timeout=10)
+    assert not worker.is_alive()
+    assert all(frame.metrics is not None for frame in frames)
+
+
+def test_run_measures_a_fast_world_at_the_measure_period_only():
+    loop = Loop([Session("square")])
+    frames, stop = [], threading.Event()
+
+    def show(frame) -> None:
+        frames.append(frame)
+        if len(frames) >= 30:
+            stop.set()
+
+    worker = threading.Thread(target=loop.run, args=(60, show, stop), kwargs={"measure_period": 0.2})
+    started = time.monotonic()
+    worker.start()
+    worker.join(timeout=10)
+    measured = sum(frame.metrics is not None for frame in frames)
+    assert 1 <= measured <= (time.monotonic() - started) / 0.2 + 1 < len(frames)
+
+
 def test_run_slows_down_instead_of_stalling(monkeypatch):
     """A step slower than the frame time: frames keep coming at the step's
     pace, the factor says how slow, and inputs are still applied."""
