@@ -44,11 +44,12 @@ def divergence(a: World, b: World) -> Divergence:
 
 def divergence_text(apart: Divergence, width: int) -> str:
     """The divergence line for `width` columns: in full where it fits, else
-    shorter (two decimals, no arrow) rather than cut before `max`."""
+    without the arrow and the dot rather than cut before `max`: the figures
+    keep their three decimals, so both layouts read alike."""
     full = f"divergence A↔B: mean {apart.mean:.3f} · max {apart.max:.3f} cells"
     if len(full) <= width:
         return full
-    return f"divergence mean {apart.mean:.2f} max {apart.max:.2f} cells"
+    return f"divergence mean {apart.mean:.3f} max {apart.max:.3f} cells"
 
 
 def twin(session: Session) -> Session:

@@ -181,7 +181,7 @@ async def test_the_divergence_line_fits_a_narrow_stacked_layout_whole():
         apart = divergence(*(session.world for session in app.loop.sessions))
         line = app.query_one("#divergence")
         assert apart.max > 10.0  # two digits before the point: the widest it gets here
-        assert text_of(app, "#divergence") == f"divergence mean {apart.mean:.2f} max {apart.max:.2f} cells"
+        assert text_of(app, "#divergence") == f"divergence mean {apart.mean:.3f} max {apart.max:.3f} cells"
         assert len(text_of(app, "#divergence")) <= line.content_size.width
 
 
