@@ -544,7 +544,8 @@ class VerletApp(App):
         edited = self.edited
         self.query_one(ConvergenceView).convergence = edited.convergence
         edited.watch_next_frame()
-        subtitle, panel = f"{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
+        replaying = "▶ replay · " if self.replaying else ""
+        subtitle, panel = f"{replaying}{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
         if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel
             panel.border_subtitle = subtitle
 

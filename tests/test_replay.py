@@ -19,6 +19,7 @@ from app.launch import Launch
 from app.loop import Loop
 from app.session import Session
 from app.tui import VerletApp
+from app.widgets.param_panel import ParamPanel
 
 SIZE = (80, 24)
 
@@ -104,8 +105,13 @@ async def test_a_live_replay_ends_at_the_users_first_input():
         for _ in range(10):
             app.advance()
         assert app.loop.pending == 2
+        await pilot.pause()
+        assert str(app.query_one(ParamPanel).border_subtitle) == "▶ replay · square · braille"
         await pilot.press("up")
         assert not app.replaying and app.loop.pending == 0
+        app.advance()
+        await pilot.pause()
+        assert str(app.query_one(ParamPanel).border_subtitle) == "square · braille"
         for _ in range(50):
             app.advance()
         assert app.session.params.gravity == 20.0
