@@ -139,14 +139,19 @@ class Canvas(Widget, can_focus=True):
             budget = min(PAINT_SLICE / self._seconds_per_run, SLICE_RUNS)
         else:
             budget = SLICE_RUNS
+        regions = []
         for y in sorted(waiting):
             if budget <= 0:
                 self._slicing = True  # the next slice once this one is painted
-                return
+                break
             waiting.discard(y)
             if y < len(rows):
                 budget -= len(rows[y])
-                self.refresh(Region(0, y, width, 1))
+                regions.append(Region(0, y, width, 1))
+        if regions:
+            # One refresh for them all: each call also clears the widget's
+            # caches and asks for an idle check.
+            self.refresh(*regions)
 
     def notify_style_update(self) -> None:
         # Focus changes the background: every Strip has it baked in.
@@ -163,7 +168,25 @@ class Canvas(Widget, can_focus=True):
                 if not isinstance(line_filter, ANSIToTruecolor)]
 
     def render_lines(self, crop: Region) -> list[Strip]:
-        lines = super().render_lines(crop)
+        """The rows' own Strips. Textual's styles cache would copy every
+        changed line into a Strip of its own (borders, padding, tint, opacity
+        on top of the content) and look each unchanged one up again: the
+        canvas has none of those (app.tcss), so its lines are the Strips
+        `render_line` built, filtered. A quarter of compare mode's screen
+        update went there."""
+        width = self.size.width
+        background = self.background_colors[1]
+        filters = self.get_line_filters()
+        lines = []
+        for y in crop.line_range:
+            strip = self.render_line(y)
+            if strip.cell_length != width:     # a frame drawn for the size before a resize
+                strip = strip.adjust_cell_length(width, self.rich_style)
+            for line_filter in filters:
+                strip = strip.apply_filter(line_filter, background)
+            lines.append(strip)
+        if crop.column_span != (0, width):
+            lines = [strip.crop(*crop.column_span) for strip in lines]
         if self._slicing:
             # This slice is being painted: the next after this screen update,
             # and any input that came meanwhile between the two.
