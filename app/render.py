@@ -367,22 +367,26 @@ _ONE = 1 << _FIX
 
 @lru_cache(maxsize=16)
 def _dot_tables(cols: int, rows: int, x_lo: int, x_hi: int, y_lo: int,
-                y_hi: int) -> tuple[list[int], list[int], list[int], list[int]]:
-    """Per dot row and column of a cols×rows canvas, shifted by one: index k is dot k - 1.
+                y_hi: int) -> tuple[list[int], list[int], list[int]]:
+    """Where each dot of a cols×rows canvas goes, the dots padded by one all
+    round: dot (ix, iy) is entry k = row_start[iy + 1] + ix + 1 of `cell` (its
+    cell's index) and `bit` (its bit in that cell). One table lookup a dot
+    rather than four is most of what a line's dot costs.
 
-    Row tables give the cell row's first cell index and the dot's row within
-    the cell (as r * 2); column tables the cell column and the dot's column.
     Dots outside the picture (x_lo <= x < x_hi, y_lo <= y < y_hi), including
-    the padding entries (dot -1 and dot 2·cols or 4·rows), send a sample that
-    the clip or float rounding left just off the picture to a spare cell,
-    index >= cols * rows.
+    the padding (dot -1 and dot 2·cols or 4·rows), send a sample that the clip
+    or float rounding left just off the picture to a spare cell, index
+    cols * rows.
     """
     spare = cols * rows
-    row_base = [spare] + [(iy >> 2) * cols if y_lo <= iy < y_hi else spare for iy in range(4 * rows)] + [spare]
-    row_sel = [0] + [(iy & 3) << 1 for iy in range(4 * rows)] + [0]
-    col_cell = [spare] + [ix >> 1 if x_lo <= ix < x_hi else spare for ix in range(2 * cols)] + [spare]
-    col_sel = [0] + [ix & 1 for ix in range(2 * cols)] + [0]
-    return row_base, row_sel, col_cell, col_sel
+    stride = 2 * cols + 2
+    cell, bit = [], []
+    for iy in range(-1, 4 * rows + 1):
+        for ix in range(-1, 2 * cols + 1):
+            inside = y_lo <= iy < y_hi and x_lo <= ix < x_hi
+            cell.append((iy >> 2) * cols + (ix >> 1) if inside else spare)
+            bit.append(_DOT_BIT[((iy & 3) << 1) | (ix & 1)] if inside else 0)
+    return [iy * stride for iy in range(4 * rows + 2)], cell, bit
 
 
 def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[list[str], list[str | None]]:
@@ -395,11 +399,14 @@ def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[l
     y_hi = min(math.ceil(oy + ky * world.height), 4 * view.rows)
     xmin, ymin = float(x_lo), float(y_lo)
     xmax, ymax = ox + kx * world.width, oy + ky * world.height
-    bits = [0] * (2 * n + 1)    # cells n and up are spares (see _dot_tables)
-    level = [-1] * (2 * n + 1)
-    row_base, row_sel, col_cell, col_sel = _dot_tables(G, view.rows, x_lo, x_hi, y_lo, y_hi)
+    bits = [0] * (n + 1)        # cell n is the spare (see _dot_tables)
+    level = [-1] * (n + 1)
+    row_start, cell, bit = _dot_tables(G, view.rows, x_lo, x_hi, y_lo, y_hi)
     xs, ys = world.xs, world.ys
-    dot_bit = _DOT_BIT
+    # Every point in dots, once, rather than both ends of each of its sticks.
+    dot_xs = [x * kx + ox for x in xs]
+    dot_ys = [y * ky + oy for y in ys]
+    inside = [xmin <= x < xmax and ymin <= y < ymax for x, y in zip(dot_xs, dot_ys)]
     sqrt, isfinite, ceil = math.sqrt, math.isfinite, math.ceil
     fix, one = _FIX, float(_ONE)
     if strain:
@@ -412,10 +419,10 @@ def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[l
     for k, (a, b) in sticks:
         if kinds is not None and kinds[k]:
             continue        # ropes and struts: drawn below
-        x0 = xs[a] * kx + ox
-        y0 = ys[a] * ky + oy
-        x1 = xs[b] * kx + ox
-        y1 = ys[b] * ky + oy
+        x0 = dot_xs[a]
+        y0 = dot_ys[a]
+        ddx = dot_xs[b] - x0
+        ddy = dot_ys[b] - y0
         if strain:
             r = rests[k]
             ex = xs[b] - xs[a]
@@ -423,9 +430,9 @@ def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[l
             s = abs(sqrt(ex * ex + ey * ey) - r) / r if r > 0.0 else 0.0
             s = s * to_level + 0.5
             lv = top if s >= top else (int(s) if s > 0.0 else 0)     # NaN -> 0
-        ddx = x1 - x0
-        ddy = y1 - y0
-        if not (xmin <= x0 < xmax and ymin <= y0 < ymax and xmin <= x1 < xmax and ymin <= y1 < ymax):
+        if not (inside[a] and inside[b]):
+            x1 = dot_xs[b]
+            y1 = dot_ys[b]
             if not (isfinite(x0) and isfinite(y0) and isfinite(x1) and isfinite(y1)):
                 continue
             span = _clip(x0, y0, ddx, ddy, xmin, xmax, ymin, ymax)
@@ -449,22 +456,20 @@ def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[l
         y = int((y0 + 1.0) * one)
         if strain:
             for _ in range(steps + 1):
-                ix = x >> fix
-                iy = y >> fix
-                c = row_base[iy] + col_cell[ix]
-                bits[c] |= dot_bit[row_sel[iy] | col_sel[ix]]
+                d = row_start[y >> fix] + (x >> fix)
+                c = cell[d]
+                bits[c] |= bit[d]
                 if lv > level[c]:
                     level[c] = lv
                 x += sx
                 y += sy
         else:
             for _ in range(steps + 1):
-                ix = x >> fix
-                iy = y >> fix
-                bits[row_base[iy] + col_cell[ix]] |= dot_bit[row_sel[iy] | col_sel[ix]]
+                d = row_start[y >> fix] + (x >> fix)
+                bits[cell[d]] |= bit[d]
                 x += sx
                 y += sy
-    del bits[n:], level[n:]
+    del bits[n], level[n]
     if strain:
         palette = STRAIN_PALETTE
         colours = [palette[v] if v >= 0 else None for v in level]
@@ -496,7 +501,7 @@ def _braille_grid(world, strain: bool, view: View, give_way: GiveWay) -> tuple[l
             if blobs:
                 bits[c] |= _BLOB_TOP if (iy & 3) < 2 else _BLOB_BOTTOM
             else:
-                bits[c] |= dot_bit[((iy & 3) << 1) | (ix & 1)]
+                bits[c] |= _DOT_BIT[((iy & 3) << 1) | (ix & 1)]
             # In the strain style a free point keeps its sticks' tint: white
             # points would hide the very strain the style is there to show.
             if not strain or colours[c] is None:
