@@ -8,7 +8,8 @@ import queue
 import time
 from types import SimpleNamespace
 
-from textual.filter import ANSIToTruecolor, DimFilter
+from textual.filter import ANSIToTruecolor, DimFilter, Monochrome
+from textual.geometry import Region
 from textual.strip import Strip
 
 from app.launch import Launch
@@ -110,6 +111,32 @@ async def test_the_canvas_skips_only_the_ansi_to_truecolor_filter(monkeypatch):
         assert any(isinstance(f, ANSIToTruecolor) for f in app.get_line_filters())
         assert list(app.canvas.get_line_filters()) == [dim]
         assert any(isinstance(f, ANSIToTruecolor) for f in app.readout.get_line_filters())
+
+
+async def test_the_screen_gets_the_rows_own_strips_and_one_refresh_a_frame(monkeypatch):
+    # Textual's styles cache would copy each changed row into a new Strip and
+    # look every other up again; the canvas has no border or padding for it to
+    # add. A filter (here NO_COLOR's monochrome) still applies to every row.
+    app = square_app()
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.pause()
+        canvas = app.canvas
+        width, height = canvas.size
+        rows = render_rows(app.session.world, "braille", canvas.view)
+        canvas.show(rows, canvas.view)
+        lines = canvas.render_lines(Region(0, 0, width, height))
+        assert all(line is canvas.render_line(y) for y, line in enumerate(lines))
+        assert lines[3].crop(5, 9).text == canvas.render_lines(Region(5, 3, 4, 1))[0].text
+        refreshes = []
+        monkeypatch.setattr(canvas, "refresh", lambda *regions: refreshes.append(regions))
+        canvas.show(with_row(with_row(rows, 2, "a" * width), 9, "b" * width), canvas.view)
+        assert [[region.y for region in regions] for regions in refreshes] == [[2, 9]]
+        monkeypatch.undo()
+        grey = Monochrome()
+        monkeypatch.setattr(app, "_filters", [grey])
+        filtered = canvas.render_lines(Region(0, 0, width, height))
+        assert filtered[2] == canvas.render_line(2).apply_filter(grey, canvas.background_colors[1])
+        assert filtered[2] != canvas.render_line(2)
 
 
 def record_updates(app: VerletApp, monkeypatch) -> list[str]:
