@@ -4,6 +4,7 @@ ANSI filter); focus rebuilds them all."""
 
 from __future__ import annotations
 
+import gc
 import queue
 import time
 from types import SimpleNamespace
@@ -137,6 +138,29 @@ async def test_the_screen_gets_the_rows_own_strips_and_one_refresh_a_frame(monke
         filtered = canvas.render_lines(Region(0, 0, width, height))
         assert filtered[2] == canvas.render_line(2).apply_filter(grey, canvas.background_colors[1])
         assert filtered[2] != canvas.render_line(2)
+
+
+async def test_a_row_replaced_after_the_screen_painted_it_is_freed_without_the_garbage_collector():
+    # The screen divides a row's Strip at the canvas's edges, and a Strip
+    # divided into itself caches itself: without the canvas letting go of that
+    # cache, every changed row left a reference cycle for the collector
+    # (18,000 objects a second in compare mode).
+    app = square_app()
+    async with app.run_test(size=(80, 24)) as pilot:
+        canvas = app.canvas
+        rows = render_rows(app.session.world, "braille", canvas.view)
+        canvas.show(with_row(rows, 4, "a" * canvas.view.cols), canvas.view)
+        await pilot.pause()
+        painted = canvas.render_line(4)
+        assert painted.divide([canvas.view.cols]) == [painted]  # as the screen divides it
+        del painted
+        gc.disable()
+        try:
+            gc.collect()
+            canvas.show(with_row(rows, 4, "b" * canvas.view.cols), canvas.view)
+            assert gc.collect() == 0  # the old row's Strip went at once, by reference counting
+        finally:
+            gc.enable()
 
 
 def record_updates(app: VerletApp, monkeypatch) -> list[str]:

@@ -87,7 +87,8 @@ class Canvas(Widget, can_focus=True):
         self._unpainted = False  # the newest frame has changed rows the screen has yet to show
         self.paint_seconds = 0.0  # spent building Strips, ever: the profile's paint
         self._style: Style | None = None  # `rich_style`, which walks the ancestors: once for all rows
-        self._waiting: set[int] = set()  # changed rows not yet refreshed
+        self._waiting: set[int] = set()  # changed rows not yet refreshed: the screen shows their old Strips
+        self._due: set[int] = set()  # rows refreshed: their Strips are built anew when next painted
         self._slicing = False  # a refresh of the next slice of them is due
         self._seconds_per_run = 0.0  # building a Strip, per run of its row
         self._dragging = False
@@ -109,13 +110,13 @@ class Canvas(Widget, can_focus=True):
         if len(old) != len(rows):
             self._strips = [None] * len(rows)
             self._waiting.clear()
+            self._due.clear()
             self._unpainted = True
             self.refresh()
             return
-        strips, waiting = self._strips, self._waiting
+        waiting = self._waiting
         for y, (before, now) in enumerate(zip(old, rows)):
             if before != now:
-                strips[y] = None
                 waiting.add(y)
         if waiting or self._unpainted:
             self._unpainted = True  # counted when painted
@@ -147,6 +148,7 @@ class Canvas(Widget, can_focus=True):
             waiting.discard(y)
             if y < len(rows):
                 budget -= len(rows[y])
+                self._due.add(y)
                 regions.append(Region(0, y, width, 1))
         if regions:
             # One refresh for them all: each call also clears the widget's
@@ -157,6 +159,7 @@ class Canvas(Widget, can_focus=True):
         # Focus changes the background: every Strip has it baked in.
         super().notify_style_update()
         self._strips = [None] * len(self._rows)
+        self._due.clear()
         self._style = None
 
     def get_line_filters(self) -> Sequence[LineFilter]:
@@ -173,7 +176,8 @@ class Canvas(Widget, can_focus=True):
         on top of the content) and look each unchanged one up again: the
         canvas has none of those (app.tcss), so its lines are the Strips
         `render_line` built, filtered. A quarter of compare mode's screen
-        update went there."""
+        update went there. A changed row not yet refreshed (the next
+        slice's) keeps the Strip on screen."""
         width = self.size.width
         background = self.background_colors[1]
         filters = self.get_line_filters()
@@ -206,7 +210,9 @@ class Canvas(Widget, can_focus=True):
         if y >= len(self._rows):
             return Strip.blank(self.size.width, self.rich_style)
         strip = self._strips[y]
-        if strip is None:
+        if strip is None or y in self._due:
+            self._due.discard(y)
+            _release(strip)
             started = perf_counter()
             if self._style is None:
                 self._style = self.rich_style
@@ -253,3 +259,14 @@ def _output_waiting(app) -> bool:
     public way to ask); other drivers (headless, the web's) write at once."""
     queue = getattr(getattr(app._driver, "_writer_thread", None), "_queue", None)
     return queue is not None and queue.qsize() > 0
+
+
+def _release(strip: Strip | None) -> None:
+    """Let a Strip the canvas no longer shows be freed at once. The screen
+    divides each row's Strip at the canvas's edges, and a Strip divided into
+    itself keeps itself in its own cache: a reference cycle, which only the
+    garbage collector frees (15,600 objects a second in compare mode).
+    Textual has no public way to drop that cache."""
+    cache = getattr(strip, "_divide_cache", None)
+    if cache is not None:
+        cache.clear()
