@@ -42,6 +42,10 @@ LAST_PASS_SWEEPS = 3
 # world (the ceiling is 50 view heights up; a cell is at least one unit).
 _ROW = 1 << 32
 
+# How many times a substep looks again for bodies crossing ones the swept
+# test stopped: a row of bodies kicked into a wall stops one body a round.
+IMPACT_ROUNDS = 8
+
 
 def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | None:
     """The contact pass for this substep, or None when nothing can touch.
@@ -54,13 +58,33 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     radius = world.params.radius
     friction = world.params.friction
     impacts: dict[int, float] = {}
-    pairs = _stick_pairs(world, radius, impacts) if bodies else []
+    kept = world.contact_sides
+    pairs = _stick_pairs(world, radius, impacts, kept) if bodies else []
     circles, segments = _obstacle_pairs(world, radius, impacts)
-    if not (pairs or circles or segments):
+    ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
+    walls = _bound_impacts(world, radius) if bodies else None
+    if not (pairs or circles or segments or ends or walls):
         return None
     impacts.pop(steady, None)
-    if impacts:
+    rebounds = _rebounds(world, impacts, walls, steady) if walls else []
+    # A closed body stopped short may now be run into by one that was
+    # following it (a heap kicked into a wall), and that one by the next:
+    # look again, a round for each body in the row. An open body is
+    # stopped once a substep: rewound round after round, a torn cloth froze
+    # where its pieces met.
+    loops = world.loops()
+    rounds = IMPACT_ROUNDS
+    while impacts:
         _rewind(world, impacts)
+        rounds -= 1
+        if not (pairs and rounds and any(loops[b] is not None for b in impacts)):
+            break
+        impacts = {}
+        pairs = _stick_pairs(world, radius, impacts, kept)
+        impacts.pop(steady, None)
+        impacts = {b: u for b, u in impacts.items() if loops[b] is not None}
+    if rebounds:
+        _rebound(world, rebounds)
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     bounce = world.params.bounce
     cap = world.MAX_SPEED / world.params.substeps
@@ -83,6 +107,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         if segments:
             _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, rest,
                             sqrt)
+        if ends:
+            _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt)
 
     return solve
 
@@ -113,6 +139,120 @@ def _rewind(world: World, impacts: dict[int, float]) -> None:
             ys[p] = oy + (ys[p] - oy) * u
 
 
+# The bounds a point crossed, as bits (`_bound_impacts`).
+_RIGHT, _LEFT, _FLOOR, _CEILING = 1, 2, 4, 8
+
+
+def _bound_impacts(world: World, radius: float) -> dict[int, tuple[float, int]]:
+    """The swept test against the walls, floor and ceiling: for every closed
+    body (`World.loops`) one of whose points would end deeper past a bound
+    than a resting point sinks in a substep, where its first such point
+    reaches the bound (the fraction of its motion) and which bounds its
+    points cross.
+
+    The bounds put each point back on its own, last in every pass: a body
+    kicked far past a wall was flattened onto it, every body behind it too,
+    and the contacts cannot sort out bodies lying on one line (a kicked
+    heap ended crushed, 85% strain, a point inside another body). An open
+    body (a cloth, a rope) has no inside to lose and gives point by point:
+    stopped whole when one point reaches a wall, a swinging cloth bounced
+    off it as one."""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    h = world.substep_time
+    slack = radius + abs(world.params.gravity) * h * h
+    right, floor, ceiling = world.right + slack, world.floor + slack, world.ceiling - slack
+    # Most substeps find every point within: min and max run in C.
+    if max(xs) <= right and min(xs) >= -slack and max(ys) <= floor and min(ys) >= ceiling:
+        return {}
+    right, floor, ceiling = world.right, world.floor, world.ceiling
+    body = world.bodies()
+    loops = world.loops()
+    held = world.held
+    walls: dict[int, tuple[float, int]] = {}
+    for p, wp in enumerate(w):
+        if wp == 0.0 or p == held or loops[body[p]] is None:
+            continue
+        x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
+        u = 1.0
+        crossed = 0
+        if x > right + slack:
+            u = (right - ox) / (x - ox) if ox < right else 0.0
+            crossed = _RIGHT
+        elif x < -slack:
+            u = ox / (ox - x) if ox > 0.0 else 0.0
+            crossed = _LEFT
+        if y > floor + slack:
+            u = min(u, (floor - oy) / (y - oy) if oy < floor else 0.0)
+            crossed |= _FLOOR
+        elif y < ceiling - slack:
+            u = min(u, (oy - ceiling) / (oy - y) if oy > ceiling else 0.0)
+            crossed |= _CEILING
+        if crossed:
+            first, bounds = walls.get(body[p], (1.0, 0))
+            walls[body[p]] = (min(first, u), bounds | crossed)
+    return walls
+
+
+def _rebounds(world: World, impacts: dict[int, float], walls: dict[int, tuple[float, int]],
+              steady: int | None) -> list[tuple[int, float, float, int]]:
+    """Stop each body that reaches a bound before anything else at the
+    bound (into `impacts`), and return the motion of each of its points as
+    it hit, with the bounds its points crossed, for `_rebound`. `steady`:
+    a body not to stop (`prepare`)."""
+    hit: dict[int, int] = {}
+    for b, (u, bounds) in walls.items():
+        if b != steady and u <= impacts.get(b, 1.0):
+            impacts[b] = u
+            hit[b] = bounds
+    if not hit:
+        return []
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    held = world.held
+    get = hit.get
+    return [
+        (p, xs[p] - oxs[p], ys[p] - oys[p], bounds)
+        for p, b in enumerate(world.bodies())
+        if (bounds := get(b)) is not None and w[p] != 0.0 and p != held
+    ]
+
+
+def _rebound(world: World, rebounds: list[tuple[int, float, float, int]]) -> None:
+    """Give each point of a body stopped at a bound its motion as it hit,
+    bounced as the bound bounces a point (`World._bounds`): what goes into
+    a bound faster than the resting speed comes out `bounce` (the floor)
+    or `wall_bounce` (walls, ceiling) times as fast, slower it stops, and
+    friction takes up to `friction` times the speed stopped off the slip
+    along it. Rewound and no more, a body lost its speed at the impact: a
+    fast one hit a wall near dead, a body landing while sliding lost its
+    slide."""
+    params = world.params
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    cap = world.MAX_SPEED / params.substeps
+    rest = world.resting_speed
+    friction = params.friction
+    for p, vx, vy, bounds in rebounds:
+        if bounds & (_RIGHT | _LEFT):
+            speed = vx if bounds & _RIGHT else -vx
+            if speed > 0.0:
+                out = min(speed * params.wall_bounce, cap) if speed > rest else 0.0
+                vx = -out if bounds & _RIGHT else out
+                vy = _slowed(vy, friction * speed)
+        if bounds & (_FLOOR | _CEILING):
+            speed = vy if bounds & _FLOOR else -vy
+            if speed > 0.0:
+                bounce = params.bounce if bounds & _FLOOR else params.wall_bounce
+                out = min(speed * bounce, cap) if speed > rest else 0.0
+                vy = -out if bounds & _FLOOR else out
+                vx = _slowed(vx, friction * speed)
+        oxs[p] = xs[p] - vx
+        oys[p] = ys[p] - vy
+
+
+def _slowed(slip: float, limit: float) -> float:
+    """`slip` less up to `limit` towards 0: Coulomb's friction."""
+    return 0.0 if -limit <= slip <= limit else slip - limit if slip > 0.0 else slip + limit
+
+
 def _stop(start: float, end: float, length: float, radius: float) -> float | None:
     """Where a point that crossed a line stops, as a fraction of its motion:
     `radius` short of the line. `start` and `end` are its cross products with
@@ -129,10 +269,12 @@ def _stop(start: float, end: float, length: float, radius: float) -> float | Non
 # -- broad phase: a uniform grid of sticks ------------------------------------------------
 
 
-def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[tuple[int, int, int, float]]:
+def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
+                 kept: dict[int, float]) -> list[tuple[int, int, int, float]]:
     """(point, a, b, side) for every point that may touch the stick a–b this
     substep: a stick of another body (or of its own, not its own stick, with
-    self_collision). Crossings go into `impacts`."""
+    self_collision). Crossings go into `impacts`. `kept`: the sides the last
+    substep kept (`_side_and_sweep`)."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     body = world.bodies()
     self_collision = world.params.self_collision == 1
@@ -175,7 +317,6 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float]) -> list
     pairs = []
     get = grid.get
     n = len(xs)
-    kept = world.contact_sides
     sides: dict[int, float] = {}
     joined = world.joined()
     for p in range(n):
@@ -352,6 +493,94 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                         _impact(impacts, body[p], stop)
             segments.append((p, sx1, sy1, sx2, sy2, 1.0 if start > 0.0 else -1.0))
     return circles, segments
+
+
+def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[tuple[int, int, float, float, float]]:
+    """(a, b, x, y, side) for every stick a–b that may touch the end (x, y)
+    of a segment, `side` the side of the stick the end was on as the
+    substep began. A segment keeps points off it, and its end must keep
+    sticks off it too: without, a body slid off a segment's end past it,
+    its sticks straddling the end (the ramp's square, through the cell
+    between the ramp's lower end and the wall, on under the ramp). A stick
+    whose motion carried it across an end stops short, its body with it."""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    body = world.bodies()
+    ends = [(x, y) for x1, y1, x2, y2 in world.segments for x, y in ((x1, y1), (x2, y2))]
+    pairs = []
+    for a, b in zip(world.stick_a, world.stick_b):
+        if w[a] == 0.0 and w[b] == 0.0:
+            continue
+        xa, xb, oxa, oxb = xs[a], xs[b], oxs[a], oxs[b]
+        ya, yb, oya, oyb = ys[a], ys[b], oys[a], oys[b]
+        x0 = min(xa, xb, oxa, oxb) - radius
+        x1 = max(xa, xb, oxa, oxb) + radius
+        y0 = min(ya, yb, oya, oyb) - radius
+        y1 = max(ya, yb, oya, oyb) + radius
+        for qx, qy in ends:
+            if qx < x0 or qx > x1 or qy < y0 or qy > y1:
+                continue
+            ex, ey = oxb - oxa, oyb - oya
+            start = ex * (qy - oya) - ey * (qx - oxa)
+            if start == 0.0:
+                continue
+            fx, fy = xb - xa, yb - ya
+            end = fx * (qy - ya) - fy * (qx - xa)
+            if (end > 0.0) != (start > 0.0):
+                length2 = fx * fx + fy * fy
+                s = ((qx - xa) * fx + (qy - ya) * fy) / length2 if length2 > 0.0 else -1.0
+                if 0.0 <= s <= 1.0:
+                    stop = _stop(start, end, math.sqrt(length2), radius)
+                    if stop is not None:
+                        _impact(impacts, body[a], stop)
+            pairs.append((a, b, qx, qy, 1.0 if start > 0.0 else -1.0))
+    return pairs
+
+
+def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
+    """Keep each stick `radius` clear of a segment's end, on its side, and
+    take friction off its slip over the end: a static point against a
+    stick, as `_solve_sticks` solves a point of another body against one
+    (beyond the stick's ends, its points meet the segment)."""
+    for a, b, qx, qy, side in ends:
+        ax = xs[a]
+        ay = ys[a]
+        ex = xs[b] - ax
+        ey = ys[b] - ay
+        length2 = ex * ex + ey * ey
+        if length2 == 0.0:
+            continue
+        t = ((qx - ax) * ex + (qy - ay) * ey) / length2
+        if t <= 0.0 or t >= 1.0:
+            continue
+        length = sqrt(length2)
+        nx = -ey / length * side
+        ny = ex / length * side
+        depth = radius - ((qx - ax) * nx + (qy - ay) * ny)
+        if depth <= 0.0:
+            continue
+        wa = w[a] * (1.0 - t)
+        wb = w[b] * t
+        denom = wa * (1.0 - t) + wb * t
+        if denom == 0.0:
+            continue
+        lam = depth / denom
+        xs[a] -= nx * wa * lam
+        ys[a] -= ny * wa * lam
+        xs[b] -= nx * wb * lam
+        ys[b] -= ny * wb * lam
+        if friction:
+            # The stick's slip over the end this substep, at the contact.
+            tx = ex / length
+            ty = ey / length
+            slip = -((1.0 - t) * (xs[a] - oxs[a]) + t * (xs[b] - oxs[b])) * tx \
+                - ((1.0 - t) * (ys[a] - oys[a]) + t * (ys[b] - oys[b])) * ty
+            limit = friction * depth
+            slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
+            mu = slip / denom
+            xs[a] += tx * wa * mu
+            ys[a] += ty * wa * mu
+            xs[b] += tx * wb * mu
+            ys[b] += ty * wb * mu
 
 
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,

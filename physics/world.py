@@ -89,6 +89,7 @@ class World:
         self._bodies: list[int] | None = None
         self._body_count = 0
         self._joined: list[bool] | None = None
+        self._loops: list[list[int] | None] | None = None
         # The side of a stick each point near it is kept on, by
         # physics.contacts: carried from substep to substep while the pair
         # lasts, so a contact still unresolved at a frame's end is pushed
@@ -167,6 +168,7 @@ class World:
         self._one_sided = None
         self._bodies = None
         self._joined = None
+        self._loops = None
         self.contact_sides = {}
 
     # -- reading ----------------------------------------------------------------
@@ -237,6 +239,28 @@ class World:
                 count[b] += 1
             self._joined = [c > 1 for c in count]
         return self._joined
+
+    def loops(self) -> list[list[int] | None]:
+        """For every body, its outline if it is closed, else None. A body is
+        closed when a stick joins each two corners next to each other on
+        its convex hull, as it stands when the sticks last changed (a
+        square, a triangle, the tyre's rim): it has an inside, which no
+        point of another body may be in. The outline goes round the hull
+        with the inside on the left of each edge (y grows down: clockwise
+        on the screen: the cross product of an edge with the way to a point
+        inside is positive). A cloth, a rope or a figure is open."""
+        if self._loops is None:
+            members: dict[int, list[int]] = {}
+            for i, body in enumerate(self.bodies()):
+                members.setdefault(body, []).append(i)
+            joined = set(zip(self.stick_a, self.stick_b))
+            joined |= {(b, a) for a, b in joined}
+            self._loops = [None] * self._body_count
+            for body, points in members.items():
+                hull = _hull(self.xs, self.ys, points) if len(points) >= 3 else []
+                if len(hull) >= 3 and all((a, b) in joined for a, b in zip(hull, hull[1:] + hull[:1])):
+                    self._loops[body] = hull
+        return self._loops
 
     @property
     def body_count(self) -> int:
@@ -697,6 +721,26 @@ def _toward(x: float, y: float, to_x: float, to_y: float, limit: float) -> tuple
     if d <= limit:
         return to_x, to_y
     return x + dx * limit / d, y + dy * limit / d
+
+
+def _hull(xs: list[float], ys: list[float], points: list[int]) -> list[int]:
+    """The corners of the convex hull of `points` (Andrew's monotone chain),
+    in the order `World.loops` gives; no point on an edge between two
+    corners. Fewer than 3 when they are in line."""
+    order = sorted(points, key=lambda i: (xs[i], ys[i]))
+
+    def cross(o: int, a: int, b: int) -> float:
+        return (xs[a] - xs[o]) * (ys[b] - ys[o]) - (ys[a] - ys[o]) * (xs[b] - xs[o])
+
+    def half(run: list[int]) -> list[int]:
+        chain: list[int] = []
+        for i in run:
+            while len(chain) >= 2 and cross(chain[-2], chain[-1], i) <= 0.0:
+                chain.pop()
+            chain.append(i)
+        return chain[:-1]
+
+    return half(order) + half(order[::-1])
 
 
 def _capped(speed: float, cap: float) -> float:

@@ -8,6 +8,7 @@ import pytest
 
 from physics import SCENES, Params, World
 from physics.bench import DRAGS, drag_through_pile
+from physics.metrics import points_inside_other_bodies
 
 SETTLED = Params(bounce=0.2, classic_bounce=0)
 
@@ -86,6 +87,89 @@ def test_without_collisions_bodies_pass_through_each_other():
         world.step()
     assert max(world.ys[i] for i in high) == world.floor
     assert max(world.ys[i] for i in low) == world.floor
+
+
+# -- bodies against the bounds ----------------------------------------------------------
+
+
+@pytest.mark.parametrize("kick", [2.0, 5.0])
+def test_a_heap_kicked_into_the_wall_stops_against_it_uncrushed(kick: float):
+    # The bounds put each point back on its own, and the swept test between
+    # bodies saw no crossing, all of them having moved alike: one kick at
+    # the defaults flattened the heap's right side onto the wall, 85% strain,
+    # a point left inside another body for good.
+    world = SCENES["pile"](SCENES["pile"].params().replace(kick=kick))
+    for _ in range(200):
+        world.step()
+    world.kick(1)
+    worst = 0.0
+    for _ in range(400):
+        world.step()
+        worst = max(worst, max(world.strains()))
+    assert worst < 0.25
+    assert max(world.strains()) < 0.1
+    assert points_inside_other_bodies(world) == 0
+
+
+def test_a_stack_kicked_twice_into_the_wall_keeps_its_squares_apart():
+    # Before the swept test against the bounds: 72% strain after the kicks.
+    world = SCENES["stack"]()
+    worst = 0.0
+    for frame in range(400):
+        if frame in (99, 100):
+            world.kick(1)
+        world.step()
+        worst = max(worst, max(world.strains()))
+        assert points_inside_other_bodies(world) == 0
+    assert worst < 0.25
+
+
+def wall_rebound(company: str, kick: float, vertical: bool, bounce: float = 0.5) -> tuple[float, float]:
+    """A square of side 4 kicked at the right wall (or, `vertical`, the
+    floor) with no gravity, alone or in `company`: "beside" (a second
+    square kicked with it, half a cell off its side), "far" (a body at rest
+    far away). Its rebound speed over impact speed, and the worst strain."""
+    world = World(80, 60, Params(classic_bounce=0, bounce=bounce, wall_bounce=bounce, gravity=0.0, kick=kick,
+                                 substeps=2, iterations=10, radius=0.3))
+    x, y = (30.0, world.floor - 14) if vertical else (world.right - 14, 30.0)
+    square = add_square(world, x, y, 4)
+    if company == "beside":
+        add_square(world, x + 4.5, y, 4) if vertical else add_square(world, x, y + 4.5, 4)
+    world.kick(1, vertical)
+    if company == "far":
+        place(world, add_square(world, 2, 2, 2)[0], 2, 2)
+    position = world.ys if vertical else world.xs
+    bound = world.floor if vertical else world.right
+    worst = 0.0
+    while max(position[i] for i in square) < bound - 0.5:
+        world.step()
+    for _ in range(3):
+        world.step()
+    before = centre(world, square)[vertical]
+    for _ in range(5):
+        world.step()
+        worst = max(worst, max(world.strains()))
+    after = centre(world, square)[vertical]
+    return (before - after) / 5 / kick, worst
+
+
+@pytest.mark.parametrize("vertical", [False, True], ids=["wall", "floor"])
+@pytest.mark.parametrize("kick", [5.0, 10.0])
+@pytest.mark.parametrize("bounce", [0.5, 1.0])
+def test_a_body_near_others_rebounds_off_a_bound_as_its_bounce_says(bounce: float, kick: float, vertical: bool):
+    # The swept test stops a body at the bound it would have crossed; its
+    # speed as it hit is kept and bounced, so that it rebounds as a lone
+    # point does (`bounce` times its speed, less damping), not dead: stopped
+    # and no more, it rebounded at a tenth of that. Alone, with only the
+    # bounds, a square rebounds slower still at low speeds, and at kick 10
+    # is turned inside out (the bounds flatten it, 78% strain).
+    alone, _ = wall_rebound("alone", kick, vertical, bounce)
+    lone_point = bounce * Params().damping ** 8
+    for company in ("beside", "far"):
+        rebound, worst = wall_rebound(company, kick, vertical, bounce)
+        assert rebound == pytest.approx(lone_point, rel=0.05), company
+        assert rebound >= alone - 0.01, company
+        assert worst < 0.05, company
 
 
 @pytest.mark.parametrize("speed", [20.0, 60.0, World.MAX_SPEED])
@@ -194,13 +278,15 @@ def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body(name:
     # from the cursor, bodies strained 189%); moved a radius a substep, it
     # still crushed the bodies jammed against the right wall when pushed
     # slowly into them ("slow": one point 0.3 inside) and trailed the cursor
-    # by up to 12.5 cells.
+    # by up to 12.5 cells. (Right to left it trails by 8.0 to 8.8 cells, as
+    # the heap it pushes lies: bodies landing fast on the floor, bounced as
+    # they hit (`contacts._rebound`), heap a little differently.)
     result = drag_through_pile(DRAGS[name])
     assert (result.held_inside, result.let_go_inside) == (0, 0)
     assert result.miss == 0.0       # out of the heap, it is on the cursor again
     assert result.strain < 0.2
     if DRAGS[name].steady:
-        assert result.trail < 8.5
+        assert result.trail < 9.0
 
 
 def test_a_held_point_follows_the_cursor_exactly_where_nothing_is_near():
@@ -356,6 +442,37 @@ def test_an_obstacle_does_not_push_a_held_point_out_of_the_box():
     world.drag_to(30.5, 18)     # into the circle, whose way out is down through the floor
     world.step()
     assert world.ys[held] <= world.floor
+
+
+@pytest.mark.parametrize("iterations", [2, 5, 20])     # 5: the scene's own
+def test_the_ramps_square_stops_at_its_lower_end_not_under_it(iterations: int):
+    # Only 1 cell between the ramp's lower end and the wall: the square slid
+    # into it, its sticks straddling the end, and went on under the ramp.
+    world = SCENES["ramp"](SCENES["ramp"].params().replace(iterations=iterations, friction=0.1))
+    x1, y1, x2, y2 = world.segments[0]
+    for _ in range(300):
+        world.step()
+        assert all((x2 - x1) * (y - y1) - (y2 - y1) * (x - x1) < 0.0 for x, y in world.positions())
+    assert max(world.xs) > x2                       # it got to the end
+
+
+@pytest.mark.parametrize("friction", [0.0, 1.0])
+def test_a_segments_end_keeps_a_stick_off_it(friction: float):
+    # A bar falling onto a segment, one end over it, the other beyond its
+    # end: it comes to lie across the end, which holds it up; with friction
+    # it stays there, without it slides off, and never through it.
+    world = World(40, 20, SETTLED.replace(friction=friction))
+    world.add_segment(20, 10, 30, 10)
+    a, b = world.add_point(14, 4), world.add_point(28, 8)
+    world.add_stick(a, b)
+    for _ in range(200):
+        world.step()
+        if world.xs[b] > 20.0:
+            # Beside the end, the bar is above it.
+            t = (20.0 - world.xs[a]) / (world.xs[b] - world.xs[a])
+            assert world.ys[a] + t * (world.ys[b] - world.ys[a]) < 10.0 - 0.45
+    resting = world.ys[a] < 10.0
+    assert resting == (friction == 1.0)
 
 
 def test_a_point_slides_down_a_segment_and_off_its_end():

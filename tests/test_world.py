@@ -829,9 +829,12 @@ def test_energy_of_a_damped_dead_bounce_square_only_decreases():
 ], ids=["ragdoll", "stack", "wheel", "square"])
 def test_a_body_lying_still_on_the_floor_settles_to_no_kinetic_energy(name: str, params: Params | None):
     # A resting point sinks g·h² into the floor every substep; bounced back
-    # out at `bounce` times that, it kept the body jittering for ever.
+    # out at `bounce` times that, it kept the body jittering for ever. (The
+    # stack, its squares bounced off the floor whole as they land since the
+    # swept test against the bounds, rocks a little longer: 1.2e-6 at frame
+    # 600, 3e-8 at 800.)
     world = SCENES[name](params)
-    for _ in range(600):
+    for _ in range(900):
         world.step()
     assert kinetic_energy(world) < 1e-6
 
