@@ -59,11 +59,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     friction = world.params.friction
     impacts: dict[int, float] = {}
     kept = world.contact_sides
-    pairs = _stick_pairs(world, radius, impacts, kept) if bodies else []
+    pairs, outs = _stick_pairs(world, radius, impacts, kept) if bodies else ([], [])
     circles, segments = _obstacle_pairs(world, radius, impacts)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
-    if not (pairs or circles or segments or ends or walls):
+    if not (pairs or outs or circles or segments or ends or walls):
         return None
     impacts.pop(steady, None)
     rebounds = _rebounds(world, impacts, walls, steady) if walls else []
@@ -80,7 +80,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         if not (pairs and rounds and any(loops[b] is not None for b in impacts)):
             break
         impacts = {}
-        pairs = _stick_pairs(world, radius, impacts, kept)
+        pairs, outs = _stick_pairs(world, radius, impacts, kept)
         impacts.pop(steady, None)
         impacts = {b: u for b, u in impacts.items() if loops[b] is not None}
     if rebounds:
@@ -99,6 +99,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     def solve() -> None:
         nonlocal passes_left
         passes_left -= 1
+        if outs:
+            _push_out(xs, ys, oxs, oys, w, outs, radius, sqrt)
         if pairs:
             for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
@@ -270,17 +272,18 @@ def _stop(start: float, end: float, length: float, radius: float) -> float | Non
 
 
 def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
-                 kept: dict[int, float]) -> list[tuple[int, int, int, float]]:
+                 kept: dict[int, float]) -> tuple[list[tuple[int, int, int, float]], list[tuple[int, int, int, float]]]:
     """(point, a, b, side) for every point that may touch the stick a–b this
     substep: a stick of another body (or of its own, not its own stick, with
     self_collision). Crossings go into `impacts`. `kept`: the sides the last
-    substep kept (`_side_and_sweep`)."""
+    substep kept (`_side_and_sweep`). And, apart, the same for every point
+    inside another body, with the edge it is to leave it by (`_way_out`)."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     body = world.bodies()
     self_collision = world.params.self_collision == 1
     stick_a, stick_b = world.stick_a, world.stick_b
     if not stick_a:
-        return []
+        return [], []
     cell = max(2.0 * radius, sum(world.rest) / len(world.rest), 0.5)
     inv = 1.0 / cell
     floor = math.floor
@@ -319,6 +322,14 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
     n = len(xs)
     sides: dict[int, float] = {}
     joined = world.joined()
+    loops = world.loops()
+    closed = [loop is not None for loop in loops]
+    # For each point and closed body near it (key body * n + point): the
+    # pair that pushes it out, if it is inside (`_way_out`), else None.
+    insides: dict[int, tuple[int, int, int, float] | None] = {}
+    outs = []
+    # Each stick's index by its ends, both ways round (`_way_out`).
+    edges = _Edges(stick_a, stick_b)
     for p in range(n):
         x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
         px0 = (x if x < ox else ox) - margin
@@ -350,12 +361,110 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                         if k in seen:
                             continue
                         seen.add(k)
+                    if closed[body[a]] and body[a] != mine:
+                        # A point inside another closed body is pushed out of
+                        # it, and no stick of that body holds it in.
+                        key = body[a] * n + p
+                        if key in insides:
+                            out = insides[key]
+                        else:
+                            out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[body[a]], kept, n, edges)
+                            if out is not None:
+                                outs.append(out)
+                        if out is not None:
+                            continue
                     side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
                                            kept, sides, k * n + p)
                     if side:
                         pairs.append((p, a, b, side))
     world.contact_sides = sides
-    return pairs
+    return pairs, outs
+
+
+class _Edges(dict):
+    """Stick indices by (a, b), both ways round: built on the first look,
+    which only a point inside a body takes."""
+
+    def __init__(self, stick_a: list[int], stick_b: list[int]) -> None:
+        super().__init__()
+        self.sticks = stick_a, stick_b
+
+    def __missing__(self, ends: tuple[int, int]) -> int:
+        stick_a, stick_b = self.sticks
+        for k, (a, b) in enumerate(zip(stick_a, stick_b)):
+            self[a, b] = self[b, a] = k
+        return self[ends]
+
+
+def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float], p: int, loop: list[int],
+             kept: dict[int, float], n: int, edges: _Edges) -> tuple[int, int, int, float] | None:
+    """If point p was inside the closed outline `loop` as the substep began,
+    the contact (p, a, b, side) that pushes it out through an edge a–b of
+    the loop: the one it would leave by going back the way it moved
+    relative to the loop's points this substep, or if it did not move
+    relative to them, the nearest. Else None; and None for a point the
+    last substep kept outside one of the edges (`kept`, keys stick * n +
+    point): one that has just crossed it, which the sides kept push back
+    out the way it came.
+
+    The side of a stick a point is kept on is the side it came from: one
+    that was inside a body as the substep began (dropped there, left there
+    while collisions were off, or pushed in by a crush) was kept inside it
+    for good. (By the nearest edge alone, a square sunk into another
+    deeper than it was from the sides came out by the sides, splayed
+    round the other's top, 90% strain.)"""
+    px, py = oxs[p], oys[p]
+    area = 0.0
+    inside = outside = 0
+    nearest = -1
+    depth = 0.0
+    mx = my = 0.0
+    a = loop[-1]
+    for k, b in enumerate(loop):
+        ax, ay, bx, by = oxs[a], oys[a], oxs[b], oys[b]
+        area += ax * by - bx * ay
+        ex, ey = bx - ax, by - ay
+        cross = ex * (py - ay) - ey * (px - ax)
+        if cross > 0.0:
+            inside += 1
+        elif cross < 0.0:
+            outside += 1
+        else:
+            return None
+        if inside and outside:
+            return None
+        length = math.sqrt(ex * ex + ey * ey)
+        d = abs(cross) / length if length > 0.0 else math.inf
+        if nearest < 0 or d < depth:
+            nearest, depth = k, d
+        mx += xs[b] - bx
+        my += ys[b] - by
+        a = b
+    # Inside when on the inside of every edge, as the loop turns now (a
+    # body turned inside out turns the other way).
+    if (inside > 0) != (area > 0.0):
+        return None
+    out = -1.0 if area > 0.0 else 1.0        # the outside of an edge taken in the loop's order
+    stick_a = edges.sticks[0]
+    # Back along its motion relative to the loop: from p along (dx, dy).
+    dx = mx / len(loop) - (xs[p] - px)
+    dy = my / len(loop) - (ys[p] - py)
+    back = math.inf
+    a = loop[-1]
+    for k, b in enumerate(loop):
+        j = edges[a, b]
+        if kept.get(j * n + p) == (out if stick_a[j] == a else -out):
+            return None
+        ax, ay = oxs[a], oys[a]
+        ex, ey = oxs[b] - ax, oys[b] - ay
+        turn = dx * ey - dy * ex
+        if turn != 0.0:
+            reach = ((ax - px) * ey - (ay - py) * ex) / turn
+            along = ((ax - px) * dy - (ay - py) * dx) / turn
+            if 0.0 < reach < back and 0.0 <= along <= 1.0:
+                back, nearest = reach, k
+        a = b
+    return p, loop[nearest - 1], loop[nearest], out
 
 
 def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
@@ -667,6 +776,44 @@ def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
             ys[a] += ty * wa * mu
             xs[b] += tx * wb * mu
             ys[b] += ty * wb * mu
+
+
+def _push_out(xs, ys, oxs, oys, w, outs, radius, sqrt) -> None:
+    """Push each point inside another body out through the edge a–b, to
+    `radius` beyond it, the push shared as `_solve_sticks` shares it, and
+    moved, not thrown: the old positions move with it, so a point found
+    deep inside (a body's width, after collisions were off) is not shot
+    out at the speed of that push."""
+    for p, a, b, side in outs:
+        ax = xs[a]
+        ay = ys[a]
+        ex = xs[b] - ax
+        ey = ys[b] - ay
+        length2 = ex * ex + ey * ey
+        if length2 == 0.0:
+            continue
+        px = xs[p]
+        py = ys[p]
+        t = ((px - ax) * ex + (py - ay) * ey) / length2
+        t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+        length = sqrt(length2)
+        nx = -ey / length * side
+        ny = ex / length * side
+        depth = radius - ((px - ax) * nx + (py - ay) * ny)
+        if depth <= 0.0:
+            continue
+        wp = w[p]
+        wa = w[a] * (1.0 - t)
+        wb = w[b] * t
+        denom = wp + wa * (1.0 - t) + wb * t
+        if denom == 0.0:
+            continue
+        lam = depth / denom
+        for q, share in ((p, wp * lam), (a, -wa * lam), (b, -wb * lam)):
+            xs[q] += nx * share
+            ys[q] += ny * share
+            oxs[q] += nx * share
+            oys[q] += ny * share
 
 
 def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:

@@ -8,7 +8,7 @@ import pytest
 
 from physics import SCENES, Params, World
 from physics.bench import DRAGS, drag_through_pile
-from physics.metrics import points_inside_other_bodies
+from physics.metrics import inside_convex, points_inside_other_bodies
 
 SETTLED = Params(bounce=0.2, classic_bounce=0)
 
@@ -216,6 +216,44 @@ def bar_and_point(x: float, y: float) -> World:
     world.add_stick(world.add_point(10, 10, pinned=True), world.add_point(20, 10, pinned=True))
     world.add_point(x, y)
     return world
+
+
+@pytest.mark.parametrize("dx, dy", [(2.0, 2.0), (0.5, 2.0), (2.0, 0.4), (3.7, 3.7)],
+                         ids=["centre", "near-left", "near-top", "corner"])
+def test_a_point_placed_inside_a_square_is_pushed_out_by_its_nearest_side(dx: float, dy: float):
+    # Its side of each of the square's sticks was the side it started on,
+    # inside: it stayed in for good.
+    world = World(40, 20, SETTLED.replace(friction=0.5))
+    square = add_square(world, 10, world.floor - 4, 4)
+    point = world.add_point(10 + dx, world.floor - 4 + dy)
+    for _ in range(100):
+        world.step()
+    corners = [world.positions()[i] for i in square]
+    assert not inside_convex(world.positions()[point], corners)
+    x, y = world.positions()[point]
+    # Moved out, not thrown out (pushed out at once, it was thrown across
+    # the box): it lies by the square.
+    assert min(world.xs[i] for i in square) - 1.0 < x < max(world.xs[i] for i in square) + 1.0
+    assert y > min(world.ys[i] for i in square) - 1.0
+    assert max(world.strains()) < 0.1
+
+
+def test_bodies_left_inside_each_other_while_collisions_were_off_come_apart():
+    # Each point comes out by the edge nearest it: here the top edge of
+    # the one below. (Sunk deeper than it is from a side, it comes out by
+    # the side, and the two end side by side.)
+    world = World(40, 20, SETTLED.replace(collisions=0))
+    low = add_square(world, 15, 12, 6)
+    high = add_square(world, 16.5, 6, 3)
+    while max(world.ys[i] for i in high) < 13.0:        # a cell into the other
+        world.step()
+    assert points_inside_other_bodies(world) == 2
+    world.params = world.params.replace(collisions=1)
+    for _ in range(300):
+        world.step()
+    assert points_inside_other_bodies(world) == 0
+    assert max(world.ys[i] for i in high) < min(world.ys[i] for i in low)     # on top of it
+    assert max(world.strains()) < 0.1
 
 
 def test_a_point_left_across_a_stick_is_pushed_back_out_the_way_it_came():

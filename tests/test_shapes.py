@@ -245,12 +245,11 @@ def test_a_dropped_square_ends_inside_another_only_if_one_lost_its_shape(radius,
 
 @pytest.mark.parametrize("radius, bounce, iterations, offset", [(1.5, 0.0, 1, -0.5), (2.0, 1.5, 3, 4.0)])
 def test_where_a_point_ends_inside_a_square_was_turned_inside_out(radius, bounce, iterations, offset):
-    # The two corners above, as measured: a square loses its shape (in the
-    # second, since the swept test against the floor, with no point left
-    # inside); and one more pass a frame, or a bounce of 1, and the same
-    # drop keeps its shape and ends outside.
-    inside, kept_shape = drop_square_on_square(radius, 0.0, bounce, iterations, 1, 0, offset)
-    assert not kept_shape
+    # The two corners above, as measured: a square loses its shape, though
+    # no point is left inside (pushed out of a body it ends in, since
+    # `contacts._way_out`); and one more pass a frame, or a bounce of 1, and
+    # the same drop keeps its shape.
+    assert drop_square_on_square(radius, 0.0, bounce, iterations, 1, 0, offset) == (False, False)
     fixed = (radius, 0.0, bounce, 2, 1, 0, offset) if iterations == 1 else (radius, 0.0, 1.0, iterations, 1, 0, offset)
     assert drop_square_on_square(*fixed) == (False, True)
 
