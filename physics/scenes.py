@@ -139,42 +139,66 @@ def layout_wheel(world: World) -> None:
     world.add_area(rim)
 
 
+# The ragdoll's joints, in the order of its points, where they stand in a
+# figure 12 cells tall whose head is at (0, 0).
+RAGDOLL_JOINTS = {
+    "head": (0.0, 0.0), "neck": (0.0, 2.0), "hip": (0.0, 7.0),
+    "left_hand": (-5.0, 5.0), "left_elbow": (-2.5, 3.5),
+    "right_hand": (5.0, 5.0), "right_elbow": (2.5, 3.5),
+    "left_knee": (-1.5, 9.5), "left_foot": (-2.0, 12.0),
+    "right_knee": (1.5, 9.5), "right_foot": (2.0, 12.0),
+}
+RAGDOLL_BONES = (
+    ("head", "neck"), ("neck", "hip"),
+    ("neck", "left_elbow"), ("left_elbow", "left_hand"),
+    ("neck", "right_elbow"), ("right_elbow", "right_hand"),
+    ("hip", "left_knee"), ("left_knee", "left_foot"),
+    ("hip", "right_knee"), ("right_knee", "right_foot"),
+)
+# The smallest angle, in degrees, each joint opens to: (one end, the joint,
+# the other end, degrees), held by a strut between the ends. Each keeps a
+# limb on its own side of the bone it turns against. The shoulders' is
+# narrow: a figure lying on its side presses its lower arm in line with its
+# body, where a strut cannot push the arm round, only squash the bones (at
+# 20 degrees, necks squashed 14%); an arm may swing over the head.
+RAGDOLL_LIMITS = (
+    ("left_hand", "left_elbow", "neck", 50.0), ("right_hand", "right_elbow", "neck", 50.0),
+    ("left_elbow", "neck", "hip", 10.0), ("right_elbow", "neck", "hip", 10.0),
+    ("left_foot", "left_knee", "hip", 90.0), ("right_foot", "right_knee", "hip", 90.0),
+    ("left_knee", "hip", "neck", 95.0), ("right_knee", "hip", "neck", 95.0),
+    ("head", "neck", "hip", 130.0),
+    ("left_knee", "hip", "right_knee", 30.0),
+)
+# The widest the legs open, in degrees (a rope between the knees): wider,
+# they sat the figure upright on the splits, propped there by its hips.
+RAGDOLL_STRIDE = 90.0
+# How far the figure leans as it is dropped, in radians, so that it falls over.
+RAGDOLL_LEAN = 0.1
+
+
 def layout_ragdoll(world: World) -> None:
-    """A stick figure whose joints bend within limits: struts (they only
-    resist squashing) keep each joint from folding shut, and a rope with a
-    strut keeps the knees within a range."""
-    x, y = world.right * 0.5, 2.0
-    joints = {
-        "head": (x, y), "neck": (x, y + 2), "hip": (x, y + 7),
-        "left_hand": (x - 5, y + 5), "left_elbow": (x - 2.5, y + 3.5),
-        "right_hand": (x + 5, y + 5), "right_elbow": (x + 2.5, y + 3.5),
-        "left_knee": (x - 1.5, y + 9.5), "left_foot": (x - 2, y + 12),
-        "right_knee": (x + 1.5, y + 9.5), "right_foot": (x + 2, y + 12),
-    }
-    index = {name: world.add_point(px, py) for name, (px, py) in joints.items()}
-    bones = (
-        ("head", "neck"), ("neck", "hip"),
-        ("neck", "left_elbow"), ("left_elbow", "left_hand"),
-        ("neck", "right_elbow"), ("right_elbow", "right_hand"),
-        ("hip", "left_knee"), ("left_knee", "left_foot"),
-        ("hip", "right_knee"), ("right_knee", "right_foot"),
-        # The shoulders: the head stays on them.
-        ("head", "left_elbow"), ("head", "right_elbow"),
-    )
-    for a, b in bones:
+    """A stick figure dropped leaning, whose joints bend within limits:
+    struts (they only resist squashing) keep each joint from folding
+    further than its limit, and a rope keeps the legs from the splits."""
+    c, s = math.cos(RAGDOLL_LEAN), math.sin(RAGDOLL_LEAN)
+    hip_x, hip_y = RAGDOLL_JOINTS["hip"]
+    turned = {name: (hip_x + (x - hip_x) * c - (y - hip_y) * s, hip_y + (x - hip_x) * s + (y - hip_y) * c)
+              for name, (x, y) in RAGDOLL_JOINTS.items()}
+    top = min(y for _, y in turned.values())
+    x0, y0 = world.right * 0.5, 2.0 - top
+    index = {name: world.add_point(x0 + x, y0 + y) for name, (x, y) in turned.items()}
+    for a, b in RAGDOLL_BONES:
         world.add_stick(index[a], index[b])
-    # Joint limits: the shortest each joint lets its two ends come.
-    limits = (
-        ("left_hand", "neck", 2.5), ("right_hand", "neck", 2.5),       # elbows
-        ("left_elbow", "hip", 3.5), ("right_elbow", "hip", 3.5),       # shoulders
-        ("left_foot", "hip", 4.0), ("right_foot", "hip", 4.0),         # knees
-        ("left_knee", "neck", 6.0), ("right_knee", "neck", 6.0),       # hips
-        ("head", "hip", 6.5),                                          # neck
-        ("left_knee", "right_knee", 1.5),
-    )
-    for a, b, length in limits:
-        world.add_stick(index[a], index[b], "strut", length)
-    world.add_stick(index["left_knee"], index["right_knee"], "rope", 6.0)
+
+    def across(a: str, joint: str, b: str, degrees: float) -> float:
+        """The distance between a and b with the joint opened to `degrees`."""
+        da, db = (math.dist(RAGDOLL_JOINTS[joint], RAGDOLL_JOINTS[end]) for end in (a, b))
+        return math.sqrt(da * da + db * db - 2 * da * db * math.cos(math.radians(degrees)))
+
+    for a, joint, b, degrees in RAGDOLL_LIMITS:
+        world.add_stick(index[a], index[b], "strut", across(a, joint, b, degrees))
+    world.add_stick(index["left_knee"], index["right_knee"], "rope",
+                    across("left_knee", "hip", "right_knee", RAGDOLL_STRIDE))
 
 
 def layout_stack(world: World) -> None:
@@ -248,8 +272,10 @@ SCENES: dict[str, Scene] = {
               {"classic_bounce": 0, "bounce": 0.5, "iterations": 5, "substeps": 10}),
         Scene("wheel", "A soft tyre: XPBD compliance squashes it, its air (an area constraint) springs it back", layout_wheel,
               {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.0005, "iterations": 5, "substeps": 4}),
+        # Three substeps of one pass hold its limits better than one of ten
+        # (Macklin et al. 2019, "Small steps"), at half the cost.
         Scene("ragdoll", "A stick figure whose joints bend within limits", layout_ragdoll,
-              {"classic_bounce": 0, "bounce": 0.6, "iterations": 10}),
+              {"classic_bounce": 0, "bounce": 0.6, "iterations": 1, "substeps": 3}),
         Scene("stack", "Three squares dropped on each other settle into a stack", layout_stack,
               {"classic_bounce": 0, "bounce": 0.1, "friction": 0.6, "iterations": 10}),
         Scene("drape", "A cloth falls over a ball and drapes", layout_drape,

@@ -4,6 +4,7 @@ them and the contacts: wheel, ragdoll, stack, drape, ramp, pile."""
 from __future__ import annotations
 
 import math
+import random
 
 import pytest
 from hypothesis import HealthCheck, Phase, assume, example, given, settings
@@ -12,7 +13,8 @@ from hypothesis import strategies as st
 from physics import SCENES, Params, World
 from physics.constraints import ROPE, STRUT, signed_area
 from physics.metrics import inside_convex, points_inside_other_bodies
-from physics.scenes import RAMP_SLOPE, add_square, layout_pile
+from physics.metrics import kinetic_energy
+from physics.scenes import RAGDOLL_BONES, RAGDOLL_JOINTS, RAMP_SLOPE, add_square, layout_pile
 
 NEW_SCENES = ["stack", "drape", "ramp", "pile"]
 
@@ -113,24 +115,88 @@ def _crosses(p1, p2, q1, q2) -> bool:
     return (cross(p1, p2, q1) * cross(p1, p2, q2) < 0) and (cross(q1, q2, p1) * cross(q1, q2, p2) < 0)
 
 
-@pytest.mark.parametrize("kicks", [0, 40])
-def test_the_ragdoll_falls_and_lies_like_a_figure(kicks: int):
-    world = SCENES["ragdoll"]()
-    head, neck, hip = 0, 1, 2
-    limbs = [(3, 4), (5, 6), (7, 8), (9, 10)]  # hands-elbows, knees-feet
-    for frame in range(600):
-        if frame < kicks:
-            world.kick(1 if frame % 10 < 5 else -1, vertical=frame % 3 == 0)
-        world.step()
+JOINT = {name: k for k, name in enumerate(RAGDOLL_JOINTS)}
+TORSO = (("head", "neck"), ("neck", "hip"))
+LIMBS = [bone for bone in RAGDOLL_BONES if bone not in TORSO]
+
+
+def figure_faults(world: World) -> list[str]:
+    """What keeps the ragdoll, lying still, from looking like a figure: a
+    joint folded past its limit (10% slack) or a bone squashed or stretched
+    10%, a limb through the torso or the neck, a head inside the torso, a
+    figure sitting or standing rather than lying, or collapsed into less
+    than two thirds of its height (12 cells), or still moving."""
     p = world.positions()
-    # Every joint within its limits (struts: no shorter, the rope: no longer).
-    for a, b, rest, kind in world._one_sided_sticks():
+    faults = []
+    for a, b, rest, kind in zip(world.stick_a, world.stick_b, world.rest, world.stick_kind):
         d = length(world, a, b)
-        assert d >= 0.9 * rest if kind == STRUT else d <= 1.1 * rest, (a, b, d, rest)
-    # No forearm or shin through the torso, the head off the hips.
-    for a, b in limbs:
-        assert not _crosses(p[a], p[b], p[neck], p[hip])
-    assert length(world, head, hip) >= 6.0
+        if (d < 0.9 * rest) if kind == STRUT else (d > 1.1 * rest) if kind == ROPE else abs(d - rest) > 0.1 * rest:
+            faults.append(f"{RAGDOLL_JOINTS_LIST[a]}-{RAGDOLL_JOINTS_LIST[b]} at {d:.2f} for {rest:.2f}")
+    for limb in LIMBS:
+        for part in TORSO:
+            if _crosses(*(p[JOINT[name]] for name in limb + part)):
+                faults.append(f"{'-'.join(limb)} through {'-'.join(part)}")
+    (nx, ny), (hx, hy) = p[JOINT["neck"]], p[JOINT["hip"]]
+    if abs(ny - hy) > abs(nx - hx):
+        faults.append("the torso is upright")
+    span = max(math.dist(q, r) for q in p for r in p)
+    if span < 8.0:
+        faults.append(f"collapsed into {span:.1f} cells")
+    if kinetic_energy(world) > 1e-3:
+        faults.append(f"still moving (kinetic energy {kinetic_energy(world):.3g})")
+    return faults
+
+
+RAGDOLL_JOINTS_LIST = list(RAGDOLL_JOINTS)
+
+
+def shaken_ragdoll(inputs: str, seed: int) -> World:
+    """The ragdoll after `inputs` in its first 200 frames and 1000 frames
+    more: "kicks" alternating left and right, up and down, one a frame for 40
+    frames; "random kicks" 200 of them, each way at random; "drag" its hand
+    held and swung round the box, then let go."""
+    world = SCENES["ragdoll"]()
+    rng = random.Random(seed)
+    hand = JOINT["left_hand"]
+    for frame in range(1200):
+        if inputs == "kicks" and frame < 40:
+            world.kick(1 if frame % 10 < 5 else -1, vertical=frame % 3 == 0)
+        elif inputs == "random kicks" and frame < 200:
+            world.kick(rng.choice((1, -1)), vertical=rng.random() < 0.4)
+        elif inputs == "drag" and 50 <= frame < 200:
+            if frame == 50:
+                world.grab(hand)
+            angle = (frame - 50) * 0.08 + seed
+            world.drag_to(19 + 12 * math.cos(angle), 10 + 6 * math.sin(angle))
+        elif inputs == "drag" and frame == 200:
+            world.release()
+        world.step()
+    return world
+
+
+@pytest.mark.parametrize("inputs, seed", [("none", 0), ("kicks", 0), ("random kicks", 1), ("random kicks", 2),
+                                          ("random kicks", 3), ("drag", 0), ("drag", 2)])
+def test_the_ragdoll_falls_and_lies_like_a_figure(inputs: str, seed: int):
+    world = shaken_ragdoll(inputs, seed)
+    assert figure_faults(world) == []
+
+
+def test_a_ragdoll_sitting_on_the_splits_or_folded_through_itself_is_not_a_figure_lying():
+    world = SCENES["ragdoll"]()
+    # Where the ragdoll came to rest before its stride was limited: sitting
+    # upright on the splits, propped up by its hips, its neck squashed 18%.
+    sat = [(18.96, 11.17), (19.04, 12.80), (19.01, 17.99), (18.02, 17.85), (17.15, 15.00), (19.94, 17.85),
+           (20.88, 15.02), (16.05, 18.00), (13.52, 18.00), (21.95, 18.00), (24.48, 18.00)]
+    world.xs[:], world.ys[:] = (list(c) for c in zip(*sat))
+    world.old_xs[:], world.old_ys[:] = world.xs, world.ys
+    faults = figure_faults(world)
+    assert "the torso is upright" in faults and "head-neck at 1.63 for 2.00" in faults
+    # Its left forearm folded through its belly.
+    world.xs[JOINT["neck"]], world.ys[JOINT["neck"]] = 12.0, 18.0
+    world.xs[JOINT["hip"]], world.ys[JOINT["hip"]] = 17.0, 18.0
+    world.xs[JOINT["left_elbow"]], world.ys[JOINT["left_elbow"]] = 14.5, 16.3
+    world.xs[JOINT["left_hand"]], world.ys[JOINT["left_hand"]] = 15.5, 19.0
+    assert "left_elbow-left_hand through neck-hip" in figure_faults(world)
 
 
 # -- the new scenes -----------------------------------------------------------------------
