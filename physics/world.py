@@ -19,7 +19,7 @@ from time import perf_counter
 
 from . import contacts
 from .constraints import KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided
-from .params import Params, alpha_tilde, substep_time
+from .params import SPECS_BY_NAME, Params, alpha_tilde, substep_time
 
 # The phases of a step, in the order `World.phase_seconds` holds them.
 PHASES = ("integrate", "sticks", "contacts", "bounds", "tear")
@@ -56,6 +56,15 @@ class World:
     # a radius a substep, it crushed the heap again (189 to 303 points
     # inside other bodies in three of seven drags through the pile).
     HELD_STEP = 0.3
+    # A frame takes PLOW_SUBSTEPS times its substeps while bodies are in the
+    # held point's way and it has fallen PLOW_BEHIND cells behind the hand
+    # (`_plow_substeps`), each substep moving it at most HELD_STEP again: at
+    # HELD_STEP a substep alone, the heap held it 5.8 to 8 cells behind.
+    # Kept closer than that, within a cell (up to 4 times the substeps), it
+    # pushed the bodies jammed against a wall into each other (at radius 0.6,
+    # 300 to 400 points inside), where trailing a little let the jam push back.
+    PLOW_BEHIND = 2.0
+    PLOW_SUBSTEPS = 2
 
     def __init__(self, width: int = 40, height: int = 20, params: Params | None = None) -> None:
         if width < 3 or height < 3:
@@ -363,6 +372,36 @@ class World:
         then bounds), so a replay can watch the solve converge; it costs one
         test a pass, nothing per stick.
         """
+        more = self._plow_substeps()
+        if more == 1:
+            self._step(on_pass)
+            return
+        params = self.params
+        self.params = params.replace(substeps=params.substeps * more)
+        try:
+            self._step(on_pass)
+        finally:
+            self.params = params
+            self._match_velocity_substeps()
+
+    def _plow_substeps(self) -> int:
+        """How many times its substeps this frame takes: PLOW_SUBSTEPS (as
+        far as the most substeps allowed) when the held point is farther
+        behind the hand than PLOW_BEHIND and than its substeps may move it
+        near other bodies, and some are in its way; otherwise 1."""
+        held = self._held
+        if held is None or self.params.collisions != 1 or self.body_count < 2:
+            return 1
+        x, y = self.xs[held], self.ys[held]
+        to_x, to_y = self._target
+        n = self.params.substeps
+        reach = n * min(self.params.radius, self.HELD_STEP)
+        if math.hypot(to_x - x, to_y - y) <= max(reach, self.PLOW_BEHIND) \
+                or not self._passes_another_body(held, x, y, to_x, to_y):
+            return 1
+        return max(1, min(self.PLOW_SUBSTEPS, SPECS_BY_NAME["substeps"].maximum // n))
+
+    def _step(self, on_pass: Callable[[], None] | None) -> None:
         params = self.params
         self._match_velocity_substeps()
         n = params.substeps

@@ -308,23 +308,24 @@ def test_dragging_one_body_into_another_pushes_it():
     assert min(world.xs[i] for i in pushed) >= max(world.xs[i] for i in pusher) + world.params.radius - 0.05
 
 
+@pytest.mark.parametrize("radius", [0.3, 0.6])
 @pytest.mark.parametrize("name", DRAGS)
-def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body(name: str):
+def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body(name: str, radius: float):
     # Held rigidly, pulled through the pile, the held point used to wedge
     # bodies into each other and stick in the heap (along the floor: 241
     # points inside while held, 265 once let go, the held point 8.7 cells
     # from the cursor, bodies strained 189%); moved a radius a substep, it
     # still crushed the bodies jammed against the right wall when pushed
     # slowly into them ("slow": one point 0.3 inside) and trailed the cursor
-    # by up to 12.5 cells. (Right to left it trails by 8.0 to 8.8 cells, as
-    # the heap it pushes lies: bodies landing fast on the floor, bounced as
-    # they hit (`contacts._rebound`), heap a little differently.)
-    result = drag_through_pile(DRAGS[name])
+    # by up to 12.5 cells. Moved HELD_STEP a substep, it trailed by 5.8 to
+    # 8 cells; with twice the substeps in frames it has fallen 2 cells
+    # behind with bodies in its way, by 1.8 to 2.3.
+    result = drag_through_pile(DRAGS[name], SCENES["pile"].params().replace(radius=radius))
     assert (result.held_inside, result.let_go_inside) == (0, 0)
     assert result.miss == 0.0       # out of the heap, it is on the cursor again
     assert result.strain < 0.2
     if DRAGS[name].steady:
-        assert result.trail < 9.0
+        assert result.trail < 2.5
 
 
 def test_a_held_point_follows_the_cursor_exactly_where_nothing_is_near():
@@ -349,11 +350,18 @@ def test_near_another_body_a_held_point_moves_at_most_a_radius_and_held_step_a_s
     pusher = add_square(world, 4, 14, 4)
     add_square(world, 12, 14, 4)
     world.grab(pusher[1])
-    world.drag_to(20, 14)
+    world.drag_to(9, 14)
     world.step()
     step = min(radius, World.HELD_STEP)
     assert world.xs[pusher[1]] == pytest.approx(8 + 2 * step)
     assert world.old_xs[pusher[1]] == pytest.approx(8 + step)
+    # Over PLOW_BEHIND cells behind the hand, a frame takes twice its substeps,
+    # each as short; the speed it keeps is measured in the frame's own substeps.
+    world.drag_to(20, 14)
+    world.step()
+    more = 2 * World.PLOW_SUBSTEPS
+    assert world.xs[pusher[1]] == pytest.approx(8 + (2 + more) * step)
+    assert world.old_xs[pusher[1]] == pytest.approx(8 + (2 + more) * step - World.PLOW_SUBSTEPS * step)
 
 
 def test_self_collision_keeps_a_body_off_its_own_sticks():
