@@ -158,43 +158,47 @@ def test_the_frame_that_pauses_carries_the_metrics_of_the_world_it_leaves():
     assert frame.metrics[0].kinetic == loop.sessions[0].metrics().kinetic > 0
 
 
-def test_run_measures_by_time_so_a_slow_worlds_figures_stay_fresh(monkeypatch):
-    session = Session("square")
+def slowed(session: Session, seconds: float, monkeypatch) -> Session:
+    """The session, each of its steps taking `seconds` longer."""
     real_step = session.step
 
     def slow_step(give_way=None) -> bool:
-        time.sleep(0.06)  # a frame takes longer than the measure period
+        time.sleep(seconds)
         return real_step(give_way)
 
     monkeypatch.setattr(session, "step", slow_step)
-    loop = Loop([session])
+    return session
+
+
+def run_frames(loop: Loop, count: int, on_frame=None, **run_options) -> list:
+    """`count` frames of `loop.run` at 60 a second, on a worker thread;
+    `on_frame(frames)` after each."""
     frames, stop = [], threading.Event()
 
     def show(frame) -> None:
         frames.append(frame)
-        if len(frames) >= 8:
+        if on_frame is not None:
+            on_frame(frames)
+        if len(frames) >= count:
             stop.set()
 
-    worker = threading.Thread(target=loop.run, args=(60, show, stop), kwargs={"measure_period": 0.05})
+    worker = threading.Thread(target=loop.run, args=(60, show, stop), kwargs=run_options)
     worker.start()
     worker.join(timeout=10)
     assert not worker.is_alive()
+    return frames
+
+
+def test_run_measures_by_time_so_a_slow_worlds_figures_stay_fresh(monkeypatch):
+    # A frame takes longer than the measure period.
+    loop = Loop([slowed(Session("square"), 0.06, monkeypatch)])
+    frames = run_frames(loop, 8, measure_period=0.05)
     assert all(frame.metrics is not None for frame in frames)
 
 
 def test_run_measures_a_fast_world_at_the_measure_period_only():
-    loop = Loop([Session("square")])
-    frames, stop = [], threading.Event()
-
-    def show(frame) -> None:
-        frames.append(frame)
-        if len(frames) >= 30:
-            stop.set()
-
-    worker = threading.Thread(target=loop.run, args=(60, show, stop), kwargs={"measure_period": 0.2})
     started = time.monotonic()
-    worker.start()
-    worker.join(timeout=10)
+    frames = run_frames(Loop([Session("square")]), 30, measure_period=0.2)
     measured = sum(frame.metrics is not None for frame in frames)
     assert 1 <= measured <= (time.monotonic() - started) / 0.2 + 1 < len(frames)
 
@@ -202,28 +206,13 @@ def test_run_measures_a_fast_world_at_the_measure_period_only():
 def test_run_slows_down_instead_of_stalling(monkeypatch):
     """A step slower than the frame time: frames keep coming at the step's
     pace, the factor says how slow, and inputs are still applied."""
-    session = Session("square")
-    real_step = session.step
+    loop = Loop([slowed(Session("square"), 0.05, monkeypatch)])  # three frame times
 
-    def slow_step(give_way=None) -> bool:
-        time.sleep(0.05)  # three frame times
-        return real_step(give_way)
-
-    monkeypatch.setattr(session, "step", slow_step)
-    loop = Loop([session])
-    frames, stop = [], threading.Event()
-
-    def show(frame) -> None:
-        frames.append(frame)
+    def kick_at_the_third(frames) -> None:
         if len(frames) == 3:
             loop.push(Kick("right"))
-        if len(frames) >= 12:
-            stop.set()
 
-    worker = threading.Thread(target=loop.run, args=(60, show, stop))
-    worker.start()
-    worker.join(timeout=10)
-    assert not worker.is_alive()
+    frames = run_frames(loop, 12, kick_at_the_third)
     factors = [f.realtime_factor for f in frames[4:] if f.realtime_factor is not None]
     assert factors and all(factor < 0.5 for factor in factors)
     assert [s.input for f in frames for s in f.applied] == [Kick("right")]
