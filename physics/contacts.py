@@ -330,6 +330,9 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
     outs = []
     # Each stick's index by its ends, both ways round (`_way_out`).
     edges = _Edges(stick_a, stick_b)
+    # The box round each closed body as the substep began: a point outside
+    # it is outside the body, found without going round its outline.
+    shells: dict[int, tuple[float, float, float, float]] = {}
     for p in range(n):
         x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
         px0 = (x if x < ox else ox) - margin
@@ -340,6 +343,8 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
         cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
         mine = body[p]
         wp = w[p]
+        last = -1       # the body of the last stick looked at, and whether p is inside it
+        out = None
         seen: set[int] | None = None if cx0 == cx1 and cy0 == cy1 else set()
         for cx in range(cx0, cx1 + 1):
             base = cx * _ROW
@@ -361,24 +366,40 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                         if k in seen:
                             continue
                         seen.add(k)
-                    if closed[body[a]] and body[a] != mine:
+                    other = body[a]
+                    if other != last:
                         # A point inside another closed body is pushed out of
-                        # it, and no stick of that body holds it in.
-                        key = body[a] * n + p
-                        if key in insides:
-                            out = insides[key]
-                        else:
-                            out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[body[a]], kept, n, edges)
-                            if out is not None:
-                                outs.append(out)
-                        if out is not None:
-                            continue
+                        # it, and no stick of that body holds it in. (A cell
+                        # lists a body's sticks together: looked up once a run.)
+                        last = other
+                        out = None
+                        if closed[other] and other != mine:
+                            box = shells.get(other)
+                            if box is None:
+                                box = shells[other] = _start_box(oxs, oys, loops[other])
+                            if box[0] < ox < box[1] and box[2] < oy < box[3]:
+                                key = other * n + p
+                                if key in insides:
+                                    out = insides[key]
+                                else:
+                                    out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
+                                                                  edges)
+                                    if out is not None:
+                                        outs.append(out)
+                    if out is not None:
+                        continue
                     side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
                                            kept, sides, k * n + p)
                     if side:
                         pairs.append((p, a, b, side))
     world.contact_sides = sides
     return pairs, outs
+
+
+def _start_box(oxs: list[float], oys: list[float], loop: list[int]) -> tuple[float, float, float, float]:
+    xs = [oxs[i] for i in loop]
+    ys = [oys[i] for i in loop]
+    return min(xs), max(xs), min(ys), max(ys)
 
 
 class _Edges(dict):
@@ -613,8 +634,16 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
     between the ramp's lower end and the wall, on under the ramp). A stick
     whose motion carried it across an end stops short, its body with it."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    # Only the ends within reach of some point's motion (min and max run in C).
+    x0 = min(min(xs), min(oxs)) - radius
+    x1 = max(max(xs), max(oxs)) + radius
+    y0 = min(min(ys), min(oys)) - radius
+    y1 = max(max(ys), max(oys)) + radius
+    ends = [(x, y) for sx1, sy1, sx2, sy2 in world.segments for x, y in ((sx1, sy1), (sx2, sy2))
+            if x0 <= x <= x1 and y0 <= y <= y1]
+    if not ends:
+        return []
     body = world.bodies()
-    ends = [(x, y) for x1, y1, x2, y2 in world.segments for x, y in ((x1, y1), (x2, y2))]
     pairs = []
     for a, b in zip(world.stick_a, world.stick_b):
         if w[a] == 0.0 and w[b] == 0.0:
