@@ -273,7 +273,8 @@ class World:
 
     @property
     def body_count(self) -> int:
-        self.bodies()
+        if self._bodies is None:    # read every substep: no call when known
+            self.bodies()
         return self._body_count
 
     def is_finite(self) -> bool:
@@ -408,6 +409,8 @@ class World:
         h = substep_time(params)
         damping = params.damping if n == 1 else params.damping ** (1.0 / n)
         sticks = self._sticks_for_solver()
+        limits = self._bounds_arguments()
+        alpha = alpha_tilde(params) if params.compliance > 0.0 else None
         held = self._held
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
@@ -449,11 +452,7 @@ class World:
             extras = self._extra_solvers(steady)
             if held is not None and self.inv_mass[held] != 0.0:
                 extras.insert(0, self._attachment(held, self.xs[held], self.ys[held]))
-            if params.compliance > 0.0:
-                in_extras, in_bounds = self._relax_xpbd(sticks, params.iterations, alpha_tilde(params), extras,
-                                                        on_pass)
-            else:
-                in_extras, in_bounds = self._relax_pbd(sticks, params.iterations, extras, on_pass)
+            in_extras, in_bounds = self._relax(sticks, params.iterations, alpha, extras, limits, on_pass)
             extra += in_extras
             bounds += in_bounds
             relaxed = perf_counter()
@@ -586,101 +585,90 @@ class World:
             ]
         return self._solver_sticks
 
-    def _relax_pbd(self, sticks: list[tuple[int, int, float, int]], iterations: int,
-                   extras: list[Callable[[], None]], on_pass: Callable[[], None] | None) -> tuple[float, float]:
-        """Returns the seconds spent in `extras` (contacts, ropes, struts,
-        areas: the profile's "contacts") and in bounds."""
-        xs, ys = self.xs, self.ys
-        sqrt = math.sqrt
-        bounds = self._bounds_arguments()
-        in_extras = in_bounds = 0.0
-        for _ in range(iterations):
-            for a, b, rest, moving in sticks:
-                xa = xs[a]
-                ya = ys[a]
-                xb = xs[b]
-                yb = ys[b]
-                dx = xb - xa
-                dy = yb - ya
-                d = sqrt(dx * dx + dy * dy)
-                try:
-                    # The original's (rest - d) / d * 0.5, term for term: the
-                    # classic square is chaotic enough that one ulp grows into a
-                    # visible drift. (A try costs nothing until d is 0.)
-                    half = (rest - d) / d * 0.5
-                except ZeroDivisionError:
-                    continue
-                off_x = dx * half
-                off_y = dy * half
-                if not moving:
-                    xs[a] = xa - off_x
-                    ys[a] = ya - off_y
-                    xs[b] = xb + off_x
-                    ys[b] = yb + off_y
-                elif moving == 1:
-                    xs[b] = xb + off_x + off_x
-                    ys[b] = yb + off_y + off_y
-                else:
-                    xs[a] = xa - off_x - off_x
-                    ys[a] = ya - off_y - off_y
-            spent_extras, spent_bounds = self._end_pass(extras, bounds, on_pass)
-            in_extras += spent_extras
-            in_bounds += spent_bounds
-        return in_extras, in_bounds
+    def _relax(self, sticks: list[tuple[int, int, float, int]], iterations: int, alpha_tilde: float | None,
+               extras: list[Callable[[], None]], limits: tuple,
+               on_pass: Callable[[], None] | None) -> tuple[float, float]:
+        """`iterations` relaxation passes: the sticks, PBD (`alpha_tilde`
+        None) or XPBD; then the extra solves; then the bounds (`_bounds` with
+        `limits` for its arguments); then the watcher. Returns the seconds
+        spent in `extras` (contacts, ropes, struts, areas: the profile's
+        "contacts") and in bounds.
 
-    def _relax_xpbd(self, sticks: list[tuple[int, int, float, int]],
-                    iterations: int, alpha_tilde: float, extras: list[Callable[[], None]],
-                    on_pass: Callable[[], None] | None) -> tuple[float, float]:
-        """XPBD (Macklin et al. 2016): one multiplier per stick, reset each
-        substep. Returns the seconds spent in `extras` and in bounds."""
+        One function with both stick loops inline: a call a pass costs the
+        original's square (5 passes of 6 sticks) and the rope (20 passes)
+        several percent of their frame."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
-        bounds = self._bounds_arguments()
-        lambdas = [0.0] * len(sticks)
+        keep_in = self._bounds
+        # XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep.
+        lambdas = [0.0] * len(sticks) if alpha_tilde is not None else None
         in_extras = in_bounds = 0.0
         for _ in range(iterations):
-            for k, (a, b, rest, _moving) in enumerate(sticks):
-                dx = xs[b] - xs[a]
-                dy = ys[b] - ys[a]
-                d = sqrt(dx * dx + dy * dy)
-                if d == 0.0:
-                    continue
-                wa = w[a]
-                wb = w[b]
-                lam = lambdas[k]
-                delta = (rest - d - alpha_tilde * lam) / (wa + wb + alpha_tilde)
-                lambdas[k] = lam + delta
-                nx = dx / d * delta
-                ny = dy / d * delta
-                xs[a] -= nx * wa
-                ys[a] -= ny * wa
-                xs[b] += nx * wb
-                ys[b] += ny * wb
-            spent_extras, spent_bounds = self._end_pass(extras, bounds, on_pass)
-            in_extras += spent_extras
-            in_bounds += spent_bounds
+            if lambdas is None:
+                for a, b, rest, moving in sticks:
+                    xa = xs[a]
+                    ya = ys[a]
+                    xb = xs[b]
+                    yb = ys[b]
+                    dx = xb - xa
+                    dy = yb - ya
+                    d = sqrt(dx * dx + dy * dy)
+                    try:
+                        # The original's (rest - d) / d * 0.5, term for term: the
+                        # classic square is chaotic enough that one ulp grows into a
+                        # visible drift. (A try costs nothing until d is 0.)
+                        half = (rest - d) / d * 0.5
+                    except ZeroDivisionError:
+                        continue
+                    off_x = dx * half
+                    off_y = dy * half
+                    if not moving:
+                        xs[a] = xa - off_x
+                        ys[a] = ya - off_y
+                        xs[b] = xb + off_x
+                        ys[b] = yb + off_y
+                    elif moving == 1:
+                        xs[b] = xb + off_x + off_x
+                        ys[b] = yb + off_y + off_y
+                    else:
+                        xs[a] = xa - off_x - off_x
+                        ys[a] = ya - off_y - off_y
+            else:
+                for k, (a, b, rest, _moving) in enumerate(sticks):
+                    dx = xs[b] - xs[a]
+                    dy = ys[b] - ys[a]
+                    d = sqrt(dx * dx + dy * dy)
+                    if d == 0.0:
+                        continue
+                    wa = w[a]
+                    wb = w[b]
+                    lam = lambdas[k]
+                    delta = (rest - d - alpha_tilde * lam) / (wa + wb + alpha_tilde)
+                    lambdas[k] = lam + delta
+                    nx = dx / d * delta
+                    ny = dy / d * delta
+                    xs[a] -= nx * wa
+                    ys[a] -= ny * wa
+                    xs[b] += nx * wb
+                    ys[b] += ny * wb
+            started = perf_counter()
+            if extras:
+                for solve in extras:
+                    solve()
+                solved = perf_counter()
+                in_extras += solved - started
+                started = solved
+            keep_in(*limits)
+            in_bounds += perf_counter() - started
+            if on_pass is not None:
+                on_pass()
         return in_extras, in_bounds
 
     def _bounds_arguments(self) -> tuple:
-        """`_bounds`'s arguments, read once a (sub)step rather than every pass."""
+        """`_bounds`'s arguments, read once a frame rather than every pass."""
         params = self.params
         return (self.inv_mass, self.right, self.floor, self.ceiling, params.bounce, params.wall_bounce,
                 self.MAX_SPEED / params.substeps, params.friction, self.resting_speed)
-
-    def _end_pass(self, extras: list[Callable[[], None]], bounds: tuple,
-                  on_pass: Callable[[], None] | None) -> tuple[float, float]:
-        """What follows the sticks in every relaxation pass, PBD or XPBD: the
-        extra solves, then the bounds, then the watcher. Returns the seconds
-        spent in the extras and in the bounds."""
-        started = perf_counter()
-        for solve in extras:
-            solve()
-        solved = perf_counter()
-        self._bounds(*bounds)
-        ended = perf_counter()
-        if on_pass is not None:
-            on_pass()
-        return solved - started, ended - solved
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
                 bounce: float, wall_bounce: float, cap: float, friction: float, rest: float) -> None:
