@@ -958,6 +958,21 @@ async def test_up_and_down_move_between_sliders_like_tab():
         assert app.session.overrides == {}          # moving changes nothing
 
 
+async def test_up_on_the_first_slider_and_down_on_the_last_stay_in_the_panel():
+    """Leaving the column silently turned the next arrow across into a kick."""
+    first, last = PARAM_SPECS[0].name, PARAM_SPECS[-1].name
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, first)
+        await pilot.press("up")
+        assert app.focused is slider(app, first)
+        await focus_slider(app, pilot, last)
+        await pilot.press("down", "right")
+        assert app.focused is slider(app, last)
+        assert set(app.session.overrides) == {last}      # "right" moved it: no kick
+        assert not app.query_one(Canvas).has_focus
+
+
 async def test_the_focused_row_has_a_marker_that_is_not_colour_alone():
     from app.widgets.param_row import FOCUS_MARKER
 

@@ -137,9 +137,10 @@ class Slider(Widget, can_focus=True):
         Binding("end", "to_max", "maximum", show=False, tooltip="the minimum / the maximum"),
         Binding("d", "reset", "default", tooltip="hand the value back to the default"),
         # In a column of sliders, the arrows across adjust and the arrows up
-        # and down move between them, as tab and shift+tab do.
-        Binding("up", "app.focus_previous", "previous", show=False, tooltip="previous / next slider"),
-        Binding("down", "app.focus_next", "next", show=False, tooltip="previous / next slider"),
+        # and down move between them; unlike tab, never out of the column,
+        # where the arrows across would kick the world instead.
+        Binding("up", "neighbour(-1)", "previous", show=False, tooltip="previous / next slider"),
+        Binding("down", "neighbour(1)", "next", show=False, tooltip="previous / next slider"),
     ]
 
     HELP_TITLE = "On a slider (tab to reach one)"
@@ -264,6 +265,21 @@ class Slider(Widget, can_focus=True):
     def action_step(self, steps: int) -> None:
         """Move the value by `steps` stops of the scale (negative for down)."""
         self._user_set(self.scale.stepped(self.value, steps))
+
+    def action_neighbour(self, delta: int) -> None:
+        """Focus the slider `delta` places away in this one's column (the
+        nearest container holding other sliders); at either end, stay and
+        ring the bell."""
+        column = [self]
+        for container in self.ancestors:
+            column = [slider for slider in container.query(Slider) if slider.focusable]
+            if len(column) > 1:
+                break
+        place = column.index(self) + delta
+        if 0 <= place < len(column):
+            column[place].focus()
+        else:
+            self.app.bell()
 
     def action_to_min(self) -> None:
         self._user_set(self.scale.value_at(0))
