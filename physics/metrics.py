@@ -34,10 +34,15 @@ def kinetic_energy(world: World) -> float:
 
 
 def potential_energy(world: World) -> float:
-    """Sum of g·(height above the floor) over free points (unit mass)."""
+    """Sum of |g|·(height above the bound gravity pulls towards) over free
+    points (unit mass): the floor, or under negative gravity the ceiling. So
+    it is never negative and 0 at rest on that bound, as the readout's
+    sparkline (drawn from zero) assumes."""
     g = world.params.gravity
-    floor = world.floor
-    return g * sum(floor - y for y, w in zip(world.ys, world.inv_mass) if w != 0.0)
+    free = [y for y, w in zip(world.ys, world.inv_mass) if w != 0.0]
+    if g >= 0.0:
+        return g * sum(world.floor - y for y in free)
+    return -g * sum(y - world.ceiling for y in free)
 
 
 def inside_convex(point: tuple[float, float], corners: list[tuple[float, float]]) -> bool:

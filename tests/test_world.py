@@ -792,6 +792,22 @@ def test_potential_energy_is_g_times_height_above_floor():
     assert potential_energy(SCENES["square"]()) == pytest.approx(20 * (13 + 13 + 3 + 3))
 
 
+def test_under_negative_gravity_potential_energy_is_height_below_the_ceiling():
+    """Measured from the floor, bodies falling up read ever more negative
+    energy (E -609.5k beside its sparkline's max 409 in the stack)."""
+    world = World(40, 20, Params(gravity=-7))
+    world.add_point(3, 10)
+    assert potential_energy(world) == pytest.approx(7 * (10 - world.ceiling))
+    stack = SCENES["stack"]()
+    stack.params = stack.params.replace(gravity=-50.0)
+    energies = []
+    for _ in range(900):
+        stack.step()
+        energies.append(measure(stack).energy)
+    assert min(energies) >= 0.0
+    assert energies[-1] < 0.01 * energies[0]     # at rest against the ceiling
+
+
 def test_measure_reports_strain_and_counts():
     world = tear_rig(0.0)
     world.xs[1] = world.old_xs[1] = 15.0  # the 4-long stick is now 5: strain 0.25
