@@ -66,10 +66,10 @@ class ParamSpec:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             return f"must be a number from {self.describe_range()}"
         # Compare before isfinite(): an int too large for a float would overflow.
-        if not self.minimum <= value <= self.maximum or not math.isfinite(value):
-            return f"must be from {self.describe_range()}"
-        if self.kind is int and value != int(value):
-            return f"must be a whole number from {self.describe_range()}"
+        if not self.minimum <= value <= self.maximum or not math.isfinite(value) \
+                or (self.kind is int and value != int(value)):
+            # One wording for all a whole-number row refuses, in range or not.
+            return f"must be {'a whole number ' if self.kind is int else ''}from {self.describe_range()}"
         return None
 
     def read(self, text: str) -> float | int:

@@ -96,6 +96,8 @@ def test_files_round_trip(tmp_path):
     ("12 pin nan 3", "X and Y must be finite numbers"),
     ("12 param damping 1.5", "damping must be from 0.00 to 1.00, got '1.5'"),
     ("12 param iterations 2.5", "iterations must be a whole number from 1 to 50"),
+    # Out of range, a whole-number row says so alike (it said "must be from 0 to 1").
+    ("12 param self_collision 2", "self_collision must be a whole number from 0 to 1"),
     ("12 param dampin 0.5", "unknown parameter 'dampin' (did you mean 'damping'?); choose from damping, bounce"),
     ("12 param damping", "expected param NAME VALUE"),
     ("12 params gravity=1e9", "gravity must be from -50 to 100, got '1e9'"),
