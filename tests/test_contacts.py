@@ -582,6 +582,20 @@ def test_on_the_ramp_friction_holds_the_square_above_the_slope_and_lets_it_slide
     assert all(abs(travelled[friction]) < 0.5 for friction in (0.25, 0.3, 0.5)), travelled
 
 
+def test_the_ramp_scene_holds_its_square_from_friction_0_23_as_the_readme_says():
+    def travel(friction: float) -> float:
+        world = SCENES["ramp"](SCENES["ramp"].params().replace(friction=friction))
+        for _ in range(300):
+            world.step()
+        x0 = centre(world, range(4))[0]
+        for _ in range(1500):
+            world.step()
+        return centre(world, range(4))[0] - x0
+
+    assert abs(travel(0.23)) < 0.05
+    assert travel(0.2) > 5
+
+
 def test_a_kicked_square_slides_less_far_on_the_floor_with_friction():
     def travel(friction: float) -> float:
         world = SCENES["square"](Params(bounce=0.0, classic_bounce=0, friction=friction, kick=1.0), width=100)
