@@ -7,9 +7,18 @@ Both are projections solved in the relaxation loop after the sticks
   than its length and is slack otherwise; a **strut** only resists squashing.
   A rope and a strut between the same two points keep their distance in a
   range: a joint limit.
-- an **area** constraint holds the signed area of a closed loop of points at
-  `pressure` times the area it was built with (Müller's pressure, as in soft
-  bodies): a tyre squashed flat or turned inside out is pushed back round.
+- an **area** constraint is the air in a closed loop of points: it holds the
+  loop's signed area at the area it was built with, as an XPBD constraint
+  whose compliance falls as `pressure` rises (the air of an ideal gas is
+  stiffer the higher its pressure): a soft tyre squashes more on landing, a
+  hard one less, and either, squashed flat or turned inside out, is pushed
+  back round.
+
+The air aims at the area the loop was built with, never at more or less:
+the rim's sticks allow no more (a regular loop at its sticks' lengths already
+encloses the most it can) and the spokes no less, so an unreachable aim set
+the air and the sticks fighting on every pass, pumping energy in (measured:
+at an aim of 0.5 or 1.5 times the area, the wheel never came to rest).
 """
 
 from __future__ import annotations
@@ -17,6 +26,19 @@ from __future__ import annotations
 import math
 
 STICK, ROPE, STRUT = 0, 1, 2
+# The air's compliance at pressure 1, per unit of the area gradient's squared
+# norm (time² units; over the pressure at other pressures). Chosen by
+# measurement on the wheel: at pressure 1 it springs back from 200 hard kicks
+# as the hard constraint did, and its landing squash runs from 9% without air
+# to 6.5% at pressure 2 (compliance the scene's 0.0005).
+AIR_COMPLIANCE = 0.0004
+# The share of its area a loop loses at which its air is hard. A soft air in
+# a tyre kicked into a tangle fought the sticks there for good (200 kicks
+# right, then 600 frames: the wheel spun round its hub, kinetic energy held
+# at 3e3-4e3 at pressure 0.2 to 0.3); hardening as the area goes, it pushes
+# the tangle out as the hard air did (a hard air never yields, so its
+# landing squash does not vary).
+HARD_LOSS = 0.1
 KINDS = {"stick": STICK, "rope": ROPE, "strut": STRUT}
 
 
@@ -53,10 +75,18 @@ def solve_one_sided(xs: list[float], ys: list[float], w: list[float],
 
 
 def solve_areas(xs: list[float], ys: list[float], w: list[float],
-                areas: list[tuple[list[int], float]], pressure: float) -> None:
-    """One pass over (loop, rest area): move every point of the loop along the
-    area's gradient, by inverse mass, until the area is pressure x rest."""
-    for loop, rest in areas:
+                areas: list[tuple[list[int], float]], lambdas: list[float], stiffness: float) -> None:
+    """One XPBD pass over (loop, rest area): the air, a compliant constraint
+    holding each loop at its rest area, moves the loop's points along the
+    area's gradient by inverse mass. `lambdas`: one multiplier an area, 0 at
+    the substep's start; `stiffness`: `pressure * h² / AIR_COMPLIANCE`.
+
+    The time-scaled compliance is the gradient's squared norm over
+    `stiffness`, so the air yields to the sticks alike at any size of loop,
+    by the share of its error it puts right; it goes to 0 (hard) as the loop
+    loses `HARD_LOSS` of its area. (XPBD's step times `stiffness`, which
+    stays finite at any pressure however small.)"""
+    for m, (loop, rest) in enumerate(areas):
         n = len(loop)
         grads_x = [0.0] * n
         grads_y = [0.0] * n
@@ -74,7 +104,13 @@ def solve_areas(xs: list[float], ys: list[float], w: list[float],
             norm += w[i] * (gx * gx + gy * gy)
         if norm == 0.0:
             continue
-        s = (pressure * rest - 0.5 * total) / norm
+        area = 0.5 * total
+        give = 1.0 - (rest - area) / (HARD_LOSS * rest)
+        give = 0.0 if give < 0.0 else 1.0 if give > 1.0 else give
+        soft = norm * give * give
+        lam = lambdas[m]
+        s = (stiffness * (rest - area) - soft * lam) / (stiffness * norm + soft)
+        lambdas[m] = lam + s
         for k in range(n):
             i = loop[k]
             wi = w[i] * s

@@ -110,7 +110,7 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("radius", 0.5, 0.1, 3.0, 0.05, "Radius of a point in contacts with other bodies and obstacles, in cells"),
     ParamSpec("friction", 0.0, 0.0, 1.0, 0.05, "Friction at every contact: 0 slides freely, 1 grips"),
     ParamSpec("self_collision", 0, 0, 1, 1, "1: a body collides with itself too (a cloth folding onto itself)"),
-    ParamSpec("pressure", 1.0, 0.0, 2.0, 0.05, "Area a closed loop (the tyre) keeps, times the area it was built with; 0 = none"),
+    ParamSpec("pressure", 1.0, 0.0, 2.0, 0.05, "Air in a closed loop (the tyre): how hard it holds its area; 0 = none, 2 = hardest"),
 )
 
 SPECS_BY_NAME: dict[str, ParamSpec] = {spec.name: spec for spec in PARAM_SPECS}

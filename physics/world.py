@@ -18,7 +18,7 @@ from collections.abc import Callable
 from time import perf_counter
 
 from . import contacts
-from .constraints import KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided
+from .constraints import AIR_COMPLIANCE, KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided
 from .params import SPECS_BY_NAME, Params, alpha_tilde, substep_time
 
 # The phases of a step, in the order `World.phase_seconds` holds them.
@@ -163,8 +163,9 @@ class World:
         return len(self.segments) - 1
 
     def add_area(self, loop: list[int]) -> int:
-        """Hold the area the closed loop of points encloses now (times
-        `params.pressure`); returns the constraint's index."""
+        """Fill the closed loop of points with air holding the area it
+        encloses now, as hard as `params.pressure`; returns the constraint's
+        index."""
         n = len(self.xs)
         if len(loop) < 3 or len(set(loop)) != len(loop) or not all(0 <= i < n for i in loop):
             raise ValueError(f"an area needs three or more different points of 0..{n - 1}, got {loop}")
@@ -547,7 +548,10 @@ class World:
         pressure = self.params.pressure
         if self.areas and pressure > 0.0:
             areas = self.areas
-            extras.append(lambda: solve_areas(xs, ys, w, areas, pressure))
+            lambdas = [0.0] * len(areas)
+            h = substep_time(self.params)
+            stiffness = pressure * h * h / AIR_COMPLIANCE
+            extras.append(lambda: solve_areas(xs, ys, w, areas, lambdas, stiffness))
         params = self.params
         bodies = params.collisions == 1 and (params.self_collision == 1 or self.body_count > 1)
         if not bodies and self.contact_sides:

@@ -62,8 +62,8 @@ def test_stick_kind_and_length_are_checked():
         world.add_area([0, 1])
 
 
-def test_an_area_constraint_holds_a_squashed_loop_at_pressure_times_its_area():
-    for pressure in (1.0, 1.5):
+def test_the_air_pushes_a_squashed_loop_back_to_its_area_at_every_pressure():
+    for pressure in (0.05, 1.0, 2.0):
         world = World(40, 20, Params(gravity=0.0, iterations=10, pressure=pressure))
         loop = [world.add_point(10 + 4 * math.cos(k * math.pi / 4), 10 + 4 * math.sin(k * math.pi / 4))
                 for k in range(8)]
@@ -76,7 +76,7 @@ def test_an_area_constraint_holds_a_squashed_loop_at_pressure_times_its_area():
             world.ys[i] = world.old_ys[i] = 10 + (world.ys[i] - 10) * 0.1
         for _ in range(20):
             world.step()
-        assert signed_area(world.xs, world.ys, loop) == pytest.approx(pressure * rest, rel=0.02)
+        assert signed_area(world.xs, world.ys, loop) == pytest.approx(rest, rel=0.02)
 
 
 def test_pressure_zero_turns_the_area_off():
@@ -107,6 +107,96 @@ def test_without_its_air_the_kicked_wheel_stays_flat():
     # What the area constraint is for (the tyre turned into a line).
     world, rim = kicked_wheel(kick=20.0, pressure=0.0)
     assert abs(signed_area(world.xs, world.ys, rim)) < 0.2 * world.areas[0][1]
+
+
+# -- the wheel's air, over the whole range of pressure ------------------------------
+
+
+def rim_spin(world: World) -> float:
+    """The rim's mean angular speed round the hub, in radians a frame."""
+    hub, rim = 0, world.areas[0][0]
+    hx, hy = world.xs[hub], world.ys[hub]
+    hvx, hvy = hx - world.old_xs[hub], hy - world.old_ys[hub]
+    total = 0.0
+    for i in rim:
+        rx, ry = world.xs[i] - hx, world.ys[i] - hy
+        vx = world.xs[i] - world.old_xs[i] - hvx
+        vy = world.ys[i] - world.old_ys[i] - hvy
+        total += (rx * vy - ry * vx) / (rx * rx + ry * ry)
+    return total / len(rim) * world.params.substeps
+
+
+def energy_after_kicks(world: World, kicks: str, frames: int = 600) -> list[float]:
+    """Kinetic energy, a frame, over `frames` frames of rest after 200 frames
+    of `kicks` ("none"; "right"; "both": ten right, ten left, and so on)."""
+    for frame in range(200 if kicks != "none" else 0):
+        world.kick(1 if kicks == "right" or frame // 10 % 2 else -1)
+        world.step()
+    energies = []
+    for _ in range(frames):
+        world.step()
+        energies.append(kinetic_energy(world))
+    return energies
+
+
+WHEEL_AT_REST = 0.1     # kinetic energy; a wheel the air fights keeps ~1e3-1e5
+
+
+@pytest.mark.parametrize("pressure", [0.0, 0.05, 0.3, 0.5, 1.0, 1.5, 2.0])
+@pytest.mark.parametrize("kicks, kick", [("none", 5.0), ("right", 20.0), ("both", 10.0)])
+def test_the_wheel_comes_to_rest_at_every_pressure(pressure: float, kicks: str, kick: float):
+    world = SCENES["wheel"](SCENES["wheel"].params().replace(pressure=pressure, kick=kick))
+    energies = energy_after_kicks(world, kicks)
+    assert max(energies[-100:]) < WHEEL_AT_REST
+    assert max(energies[-100:]) <= max(energies[-200:-100])      # still falling
+    assert abs(rim_spin(world)) < 1e-3
+    if pressure > 0.0:      # pushed back round, its sticks at their lengths
+        assert max(world.strains()) < 0.15
+        assert signed_area(world.xs, world.ys, world.areas[0][0]) == pytest.approx(world.areas[0][1], rel=0.05)
+
+
+def landing_squash(pressure: float) -> float:
+    """How much of its height the dropped wheel loses at its first landing."""
+    world = SCENES["wheel"](SCENES["wheel"].params().replace(pressure=pressure))
+    rim = world.areas[0][0]
+
+    def height() -> float:
+        return max(world.ys[i] for i in rim) - min(world.ys[i] for i in rim)
+
+    built = height()
+    lowest = built
+    for _ in range(150):
+        world.step()
+        lowest = min(lowest, height())
+    return 1.0 - lowest / built
+
+
+def test_a_softer_tyre_squashes_more_on_landing():
+    squash = [landing_squash(pressure) for pressure in (0.0, 0.5, 1.0, 1.5, 2.0)]
+    assert squash == sorted(squash, reverse=True) and len(set(squash)) == len(squash), squash
+    assert squash[0] - squash[-1] > 0.02, squash        # a cell's quarter or more
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
+          phases=[Phase.explicit, Phase.generate])
+@example(pressure=1.05, substeps=10, iterations=10, compliance=0.0, kick=20.0, kicks="right")
+@example(pressure=0.5, substeps=4, iterations=5, compliance=0.0005, kick=5.0, kicks="none")
+@given(pressure=st.floats(0.0, 2.0), substeps=st.integers(1, 10), iterations=st.integers(1, 20),
+       compliance=st.sampled_from([0.0, 1e-5, 0.0005, 0.005]), kick=st.floats(0.0, 20.0),
+       kicks=st.sampled_from(["none", "right", "both"]))
+def test_any_pressure_lets_the_kicked_wheel_come_to_rest(pressure, substeps, iterations, compliance, kick, kicks):
+    # Where the wheel without air does not come to rest either (one pass of
+    # rigid sticks, a frame of one substep, pumps at the floor by itself),
+    # the air is not to blame.
+    def settled(pressure: float) -> bool:
+        params = SCENES["wheel"].params().replace(pressure=pressure, substeps=substeps, iterations=iterations,
+                                                  compliance=compliance, kick=kick)
+        world = SCENES["wheel"](params)
+        energies = energy_after_kicks(world, kicks, frames=400)
+        return max(energies[-100:]) < WHEEL_AT_REST and abs(rim_spin(world)) < 1e-3
+
+    assume(settled(0.0))
+    assert settled(pressure)
 
 
 def _crosses(p1, p2, q1, q2) -> bool:
