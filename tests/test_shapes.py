@@ -177,28 +177,6 @@ def test_a_softer_tyre_squashes_more_on_landing():
     assert squash[0] - squash[-1] > 0.02, squash        # a cell's quarter or more
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
-          phases=[Phase.explicit, Phase.generate])
-@example(pressure=1.05, substeps=10, iterations=10, compliance=0.0, kick=20.0, kicks="right")
-@example(pressure=0.5, substeps=4, iterations=5, compliance=0.0005, kick=5.0, kicks="none")
-@given(pressure=st.floats(0.0, 2.0), substeps=st.integers(1, 10), iterations=st.integers(1, 20),
-       compliance=st.sampled_from([0.0, 1e-5, 0.0005, 0.005]), kick=st.floats(0.0, 20.0),
-       kicks=st.sampled_from(["none", "right", "both"]))
-def test_any_pressure_lets_the_kicked_wheel_come_to_rest(pressure, substeps, iterations, compliance, kick, kicks):
-    # Where the wheel without air does not come to rest either (one pass of
-    # rigid sticks, a frame of one substep, pumps at the floor by itself),
-    # the air is not to blame.
-    def settled(pressure: float) -> bool:
-        params = SCENES["wheel"].params().replace(pressure=pressure, substeps=substeps, iterations=iterations,
-                                                  compliance=compliance, kick=kick)
-        world = SCENES["wheel"](params)
-        energies = energy_after_kicks(world, kicks, frames=400)
-        return max(energies[-100:]) < WHEEL_AT_REST and abs(rim_spin(world)) < 1e-3
-
-    assume(settled(0.0))
-    assert settled(pressure)
-
-
 def _crosses(p1, p2, q1, q2) -> bool:
     def cross(o, a, b):
         return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])

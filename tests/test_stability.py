@@ -9,11 +9,12 @@ import math
 import random
 
 import pytest
-from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import HealthCheck, Phase, assume, example, given, settings
 from hypothesis import strategies as st
 
 from physics import PARAM_SPECS, SCENES, Params, World
 from physics.literal import Simulation
+from test_shapes import WHEEL_AT_REST, energy_after_kicks, rim_spin
 
 # -- random parameters, straight from the table ----------------------------------------
 
@@ -117,6 +118,32 @@ def run_scripted(name: str, params: Params, size: tuple[int, int], events: list)
 @given(params=PARAMS, size=SIZES, events=EVENTS)
 def test_any_params_any_input_stay_finite_and_in_bounds(name: str, params: Params, size, events):
     run_scripted(name, params, size, events)
+
+
+# -- the wheel's air at any pressure -------------------------------------------------------
+
+
+# Derandomized, as above; each example is two runs of 600 wheel frames.
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
+          phases=[Phase.explicit, Phase.generate])
+@example(pressure=1.05, substeps=10, iterations=10, compliance=0.0, kick=20.0, kicks="right")
+@example(pressure=0.5, substeps=4, iterations=5, compliance=0.0005, kick=5.0, kicks="none")
+@given(pressure=st.floats(0.0, 2.0), substeps=st.integers(1, 10), iterations=st.integers(1, 20),
+       compliance=st.sampled_from([0.0, 1e-5, 0.0005, 0.005]), kick=st.floats(0.0, 20.0),
+       kicks=st.sampled_from(["none", "right", "both"]))
+def test_any_pressure_lets_the_kicked_wheel_come_to_rest(pressure, substeps, iterations, compliance, kick, kicks):
+    # Where the wheel without air does not come to rest either (one pass of
+    # rigid sticks, a frame of one substep, pumps at the floor by itself),
+    # the air is not to blame.
+    def settled(pressure: float) -> bool:
+        params = SCENES["wheel"].params().replace(pressure=pressure, substeps=substeps, iterations=iterations,
+                                                  compliance=compliance, kick=kick)
+        world = SCENES["wheel"](params)
+        energies = energy_after_kicks(world, kicks, frames=400)
+        return max(energies[-100:]) < WHEEL_AT_REST and abs(rim_spin(world)) < 1e-3
+
+    assume(settled(0.0))
+    assert settled(pressure)
 
 
 FALLING_UP = {"gravity", "iterations", "substeps"}  # at their minimum, the rest at maximum
