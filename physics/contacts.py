@@ -59,11 +59,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     friction = world.params.friction
     impacts: dict[int, float] = {}
     kept = world.contact_sides
-    pairs, outs = _stick_pairs(world, radius, impacts, kept) if bodies else ([], [])
+    pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept) if bodies else ([], [], [])
     circles, segments = _obstacle_pairs(world, radius, impacts)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
-    if not (pairs or outs or circles or segments or ends or walls):
+    if not (pairs or outs or overlaps or circles or segments or ends or walls):
         return None
     impacts.pop(steady, None)
     rebounds = _rebounds(world, impacts, walls, steady) if walls else []
@@ -80,7 +80,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         if not (pairs and rounds and any(loops[b] is not None for b in impacts)):
             break
         impacts = {}
-        pairs, outs = _stick_pairs(world, radius, impacts, kept)
+        pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
         impacts.pop(steady, None)
         impacts = {b: u for b, u in impacts.items() if loops[b] is not None}
     if rebounds:
@@ -95,12 +95,17 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     sqrt = math.sqrt
 
     passes_left = world.params.iterations
+    # What of each overlap's depth at the substep's start is still to be
+    # moved out rather than thrown (`_solve_overlaps`).
+    unmoved = [overlap[5] for overlap in overlaps]
 
     def solve() -> None:
         nonlocal passes_left
         passes_left -= 1
         if outs:
             _push_out(xs, ys, oxs, oys, w, outs, radius, sqrt)
+        if overlaps:
+            _solve_overlaps(xs, ys, oxs, oys, w, overlaps, unmoved, radius, sqrt)
         if pairs:
             for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
@@ -283,7 +288,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
     self_collision = world.params.self_collision == 1
     stick_a, stick_b = world.stick_a, world.stick_b
     if not stick_a:
-        return [], []
+        return [], [], []
     cell = max(2.0 * radius, sum(world.rest) / len(world.rest), 0.5)
     inv = 1.0 / cell
     floor = math.floor
@@ -318,6 +323,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                     if owner[key] != stick_body:
                         owner[key] = -1
     pairs = []
+    overlaps = _Overlaps(world, radius)
     get = grid.get
     n = len(xs)
     sides: dict[int, float] = {}
@@ -389,11 +395,11 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                     if out is not None:
                         continue
                     side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
-                                           kept, sides, k * n + p)
+                                           kept, sides, k * n + p, overlaps)
                     if side:
                         pairs.append((p, a, b, side))
     world.contact_sides = sides
-    return pairs, outs
+    return pairs, outs, overlaps
 
 
 def _start_box(oxs: list[float], oys: list[float], loop: list[int]) -> tuple[float, float, float, float]:
@@ -490,31 +496,47 @@ def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float
 
 def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
                     p: int, a: int, b: int, radius: float, body: list[int], impacts: dict[int, float],
-                    joined: list[bool], kept: dict[int, float], sides: dict[int, float], key: int) -> float:
+                    joined: list[bool], kept: dict[int, float], sides: dict[int, float], key: int,
+                    overlaps: _Overlaps) -> float:
     """The side of stick a–b (+1 or -1) point p is to be kept on, and the
     swept test: if p's motion relative to the stick crossed it, both bodies
     are to stop short of it. 0 when there is no side to keep (the three were
-    in line at the start). The side is remembered in `sides` under `key`.
+    in line at the start), and 0 for a pair that overlapped by more than
+    `overlaps.slop` as the substep began: that one goes into `overlaps`
+    instead, for `_solve_overlaps`. The side is remembered in `sides` under `key`.
 
-    Beside the stick, within its length, a point changes sides only by
-    crossing it, which the swept test stops: so there the side is the one
-    remembered from the last substep (in `kept`), and a point the last
-    substep left on the wrong side (the iterations ran out, or the solve at
-    a corner pushed it round) is pushed back out, not on through. Beyond an
-    end, and for a pair just found, it is the side p started the substep
-    on; beyond a free end, which a point may go round, it is not remembered."""
+    The side is the one p started the substep on, as the substep's start
+    left the three, not as this substep's motion leaves them: the relaxation
+    puts back most of a motion that strains the sticks, and a side judged
+    after it was wrong once it had (a kicked cloth pinned along its top, its
+    sticks swung round by the kick, then back, had every point near them
+    pushed through to the side it was judged on, and tore). Beside the stick, within its length,
+    a point changes sides only by crossing it, which the swept test stops:
+    so there the side is the one remembered from the last substep (in
+    `kept`), and a point the last substep left on the wrong side (the
+    iterations ran out, or the solve at a corner pushed it round) is pushed
+    back out, not on through. Beyond a free end, which a point may go round,
+    it is not remembered."""
     oax, oay, obx, oby = oxs[a], oys[a], oxs[b], oys[b]
     ex, ey = obx - oax, oby - oay
-    length2 = ex * ex + ey * ey
+    started2 = ex * ex + ey * ey
     opx, opy = oxs[p], oys[p]
-    t = ((opx - oax) * ex + (opy - oay) * ey) / length2 if length2 > 0.0 else 0.0
-    if 0.0 <= t <= 1.0:
+    t = ((opx - oax) * ex + (opy - oay) * ey) / started2 if started2 > 0.0 else 0.0
+    came = ex * (opy - oay) - ey * (opx - oax)
+    beside = 0.0 <= t <= 1.0
+    if beside:
         side = kept.get(key, 0.0)
+        if side and came * side <= 0.0:
+            # On the wrong side already (or on the line): nothing to sweep.
+            sides[key] = side
+            return side
         remember = True
     else:
-        side = 0.0
         remember = joined[a] if t < 0.0 else joined[b]
         t = 0.0 if t < 0.0 else 1.0
+    if came == 0.0:
+        return 0.0
+    side = 1.0 if came > 0.0 else -1.0
     # Where the point started, carried along with the stick's nearest point:
     # its motion in the stick's frame runs from there to where it is now.
     sx = opx + (1.0 - t) * (xs[a] - oax) + t * (xs[b] - obx)
@@ -522,9 +544,6 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
     ax, ay, bx, by = xs[a], ys[a], xs[b], ys[b]
     ex, ey = bx - ax, by - ay
     start = ex * (sy - ay) - ey * (sx - ax)
-    if side and start * side <= 0.0:
-        sides[key] = side
-        return side     # on the wrong side already (or on the line): nothing to sweep
     if start == 0.0:
         return 0.0
     px, py = xs[p], ys[p]
@@ -541,10 +560,58 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
             if stop is not None:
                 _impact(impacts, body[p], stop)
                 _impact(impacts, body[a], stop)
-    side = 1.0 if start > 0.0 else -1.0
     if remember:
         sides[key] = side
-    return side
+    reach = overlaps.reach
+    if reach <= 0.0:
+        return side
+    if beside:
+        return overlaps.beside(p, a, b, side, came * side, started2)
+    q = a if t == 0.0 else b
+    dx, dy = opx - oxs[q], opy - oys[q]
+    d2 = dx * dx + dy * dy
+    if d2 >= reach * reach:
+        return side
+    overlaps.add(p, a, b, side, overlaps.radius - math.sqrt(d2))
+    return 0.0
+
+
+class _Overlaps(list):
+    """(p, a, b, side, depth allowed to remain, depth to move) for each
+    point p that overlapped the stick a–b by more than `slop` as the
+    substep began: more than a resting
+    contact carries from one substep into the next (less than gravity sinks
+    a point in a substep), so an overlap this substep's motion did not make
+    (`_solve_overlaps`)."""
+
+    def __init__(self, world: World, radius: float) -> None:
+        super().__init__()
+        h = world.substep_time
+        self.radius = radius
+        self.slop = abs(world.params.gravity) * h * h
+        # Overlapping from further than this out from a stick (beside it) or
+        # its end: the point started the substep overlapping it by more than slop.
+        self.reach = radius - self.slop
+        # What of it may go a substep. More, a pile spawned at a radius of 3
+        # crushed itself in a frame or two (at 4 times gravity's sink a
+        # substep, 629% strain); the floor moves it in zero gravity.
+        self.cap = max(self.slop, 0.05 * radius)
+
+    def beside(self, p: int, a: int, b: int, side: float, cross: float, length2: float) -> float:
+        """`side`, or 0 with the pair added when point p started the
+        substep beside the stick a–b (of squared length `length2`), on its
+        side, less than `reach` out from it (`cross`: the cross product of
+        the stick with the way to p, times `side`: positive)."""
+        reach = self.reach
+        if length2 == 0.0 or cross * cross >= reach * reach * length2:
+            return side
+        self.add(p, a, b, side, self.radius - cross / math.sqrt(length2))
+        return 0.0
+
+    def add(self, p: int, a: int, b: int, side: float, depth: float) -> None:
+        """The pair, overlapping by `depth` as the substep began: all but
+        `cap` of it may remain after this substep."""
+        self.append((p, a, b, side, max(0.0, depth - self.cap), min(depth, self.cap)))
 
 
 def keep_held_out_of_obstacles(world: World, p: int) -> None:
@@ -680,21 +747,11 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
     stick, as `_solve_sticks` solves a point of another body against one
     (beyond the stick's ends, its points meet the segment)."""
     for a, b, qx, qy, side in ends:
-        ax = xs[a]
-        ay = ys[a]
-        ex = xs[b] - ax
-        ey = ys[b] - ay
-        length2 = ex * ex + ey * ey
-        if length2 == 0.0:
+        found = _beside(xs, ys, qx, qy, a, b, side, radius, sqrt)
+        if found is None:
             continue
-        t = ((qx - ax) * ex + (qy - ay) * ey) / length2
-        if t <= 0.0 or t >= 1.0:
-            continue
-        length = sqrt(length2)
-        nx = -ey / length * side
-        ny = ex / length * side
-        depth = radius - ((qx - ax) * nx + (qy - ay) * ny)
-        if depth <= 0.0:
+        t, nx, ny, depth = found
+        if t <= 0.0 or t >= 1.0 or depth <= 0.0:
             continue
         wa = w[a] * (1.0 - t)
         wb = w[b] * t
@@ -708,8 +765,8 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
         ys[b] -= ny * wb * lam
         if friction:
             # The stick's slip over the end this substep, at the contact.
-            tx = ex / length
-            ty = ey / length
+            tx = ny * side
+            ty = -nx * side
             slip = -((1.0 - t) * (xs[a] - oxs[a]) + t * (xs[b] - oxs[b])) * tx \
                 - ((1.0 - t) * (ys[a] - oys[a]) + t * (ys[b] - oys[b])) * ty
             limit = friction * depth
@@ -814,35 +871,95 @@ def _push_out(xs, ys, oxs, oys, w, outs, radius, sqrt) -> None:
     deep inside (a body's width, after collisions were off) is not shot
     out at the speed of that push."""
     for p, a, b, side in outs:
-        ax = xs[a]
-        ay = ys[a]
-        ex = xs[b] - ax
-        ey = ys[b] - ay
-        length2 = ex * ex + ey * ey
-        if length2 == 0.0:
-            continue
+        found = _beside(xs, ys, xs[p], ys[p], a, b, side, radius, sqrt)
+        if found is not None:
+            t, nx, ny, depth = found
+            if depth > 0.0:
+                _move(xs, ys, oxs, oys, w, p, a, b, 0.0 if t < 0.0 else 1.0 if t > 1.0 else t, nx, ny, depth,
+                      depth)
+
+
+def _solve_overlaps(xs, ys, oxs, oys, w, overlaps, unmoved, radius, sqrt) -> None:
+    """Solve each point against a stick it overlapped as the substep began
+    (`_side_and_sweep`), as `_solve_sticks` does, except that the first
+    `unmoved[k]` of the depth pushed out of contact k moves the old
+    positions along, so it is moved out, not thrown: an overlap this
+    substep's motion did not make (bodies spawned overlapping, the radius
+    raised under a heap, collisions turned on, a crush) does not become a
+    speed. (Thrown out, the pile spawned at a radius of 3 flew apart: a
+    kinetic energy of 1e5 in its first frame, 446% strain.) No friction:
+    the overlap lasts a substep or two."""
+    for k, (p, a, b, side, allowed, _) in enumerate(overlaps):
         px = xs[p]
         py = ys[p]
-        t = ((px - ax) * ex + (py - ay) * ey) / length2
-        t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
-        length = sqrt(length2)
-        nx = -ey / length * side
-        ny = ex / length * side
-        depth = radius - ((px - ax) * nx + (py - ay) * ny)
+        found = _beside(xs, ys, px, py, a, b, side, radius, sqrt)
+        if found is None:
+            continue
+        t, nx, ny, depth = found
+        if t <= 0.0 or t >= 1.0:
+            # Beyond an end: against the end, as `_solve_corner`.
+            a = b = a if t <= 0.0 else b
+            dx = px - xs[a]
+            dy = py - ys[a]
+            d2 = dx * dx + dy * dy
+            if d2 >= radius * radius or d2 == 0.0:
+                continue
+            d = sqrt(d2)
+            nx = dx / d
+            ny = dy / d
+            depth = radius - d
+            t = 0.0
+        depth -= allowed
         if depth <= 0.0:
             continue
-        wp = w[p]
-        wa = w[a] * (1.0 - t)
-        wb = w[b] * t
-        denom = wp + wa * (1.0 - t) + wb * t
-        if denom == 0.0:
-            continue
-        lam = depth / denom
-        for q, share in ((p, wp * lam), (a, -wa * lam), (b, -wb * lam)):
-            xs[q] += nx * share
-            ys[q] += ny * share
-            oxs[q] += nx * share
-            oys[q] += ny * share
+        moved = unmoved[k]
+        if moved > depth:
+            moved = depth
+        if _move(xs, ys, oxs, oys, w, p, a, b, t, nx, ny, depth, moved):
+            unmoved[k] -= moved
+
+
+def _beside(xs, ys, px, py, a, b, side, radius, sqrt) -> tuple[float, float, float, float] | None:
+    """(t, nx, ny, depth) of the point (px, py) against the stick a–b: where
+    along the stick it lies (0 at a, 1 at b, outside 0..1 beyond an end),
+    the stick's normal on `side`, and how much less than `radius` out along
+    it the point is from the stick's line. None for a stick of no length.
+
+    `_solve_sticks` writes the same arithmetic out: it runs on every
+    contact every pass, the one of these that does."""
+    ax = xs[a]
+    ay = ys[a]
+    ex = xs[b] - ax
+    ey = ys[b] - ay
+    length2 = ex * ex + ey * ey
+    if length2 == 0.0:
+        return None
+    t = ((px - ax) * ex + (py - ay) * ey) / length2
+    length = sqrt(length2)
+    nx = -ey / length * side
+    ny = ex / length * side
+    return t, nx, ny, radius - ((px - ax) * nx + (py - ay) * ny)
+
+
+def _move(xs, ys, oxs, oys, w, p, a, b, t, nx, ny, depth, moved) -> bool:
+    """Push point p out along (nx, ny) by `depth` from the point t of the
+    way along the stick a–b (a == b for an end), shared by inverse mass as
+    `_solve_sticks` shares it, the first `moved` of it with the old
+    positions along (moved, not thrown). False if nothing can move."""
+    wp = w[p]
+    wa = w[a] * (1.0 - t)
+    wb = w[b] * t
+    denom = wp + wa * (1.0 - t) + wb * t
+    if denom == 0.0:
+        return False
+    lam = depth / denom
+    held = moved / denom
+    for q, share in ((p, wp), (a, -wa), (b, -wb)):
+        xs[q] += nx * share * lam
+        ys[q] += ny * share * lam
+        oxs[q] += nx * share * held
+        oys[q] += ny * share * held
+    return True
 
 
 def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:

@@ -8,7 +8,9 @@ import pytest
 
 from physics import SCENES, Params, World
 from physics.bench import DRAGS, drag_through_pile
-from physics.metrics import inside_convex, points_inside_other_bodies
+from physics.metrics import inside_convex, kinetic_energy, measure, points_inside_other_bodies
+from physics.params import SPECS_BY_NAME
+from physics.scenes import layout_pile
 
 SETTLED = Params(bounce=0.2, classic_bounce=0)
 
@@ -380,6 +382,85 @@ def test_self_collision_keeps_a_body_off_its_own_sticks():
 
     assert bob_height(0) == pytest.approx(12.0, abs=0.05)  # hangs through its bar
     assert bob_height(1) == pytest.approx(10.0 - 0.5, abs=0.05)  # rests on it
+
+
+def test_a_cloth_kicked_with_self_collision_does_not_tear():
+    # One substep: the kick moves every free point 5 cells in it and swings
+    # the sticks by the pins round, till the relaxation puts most of it back.
+    # Judged on that motion, the sides of the points near those sticks were
+    # wrong once it had, and the contacts pushed them through: 129 sticks torn.
+    world = SCENES["cloth"]()
+    world.params = world.params.replace(self_collision=1)
+    for _ in range(60):
+        world.step()
+    world.kick(1)
+    for _ in range(10):
+        world.step()
+    assert world.broken == 0
+
+
+def flap_over_its_own_sheet(self_collision: int) -> tuple[World, list[int], list[int]]:
+    """A sheet pinned flat at y = 12 and, one body with it by a slack rope,
+    a free flap of cloth above it: one body folded over itself."""
+    world = World(40, 20, SETTLED.replace(self_collision=self_collision))
+    sheet = [world.add_point(8 + 2 * c, 12, pinned=True) for c in range(10)]
+    for a, b in zip(sheet, sheet[1:]):
+        world.add_stick(a, b)
+    flap = [world.add_point(11 + 1.5 * c, 6 + 1.5 * r) for r in range(2) for c in range(6)]
+    for r in range(2):
+        for c in range(6):
+            i = flap[r * 6 + c]
+            if c < 5:
+                world.add_stick(i, i + 1)
+            if r == 0:
+                world.add_stick(i, i + 6)
+    world.add_stick(sheet[0], flap[0], "rope", length=20.0)
+    return world, sheet, flap
+
+
+@pytest.mark.parametrize("kick", [0.0, 5.0])
+def test_self_collision_keeps_a_flap_of_cloth_on_its_own_sheet(kick: float):
+    # Dropped, and then kicked along the sheet, the flap stays on it: a
+    # relative motion of a few cells in a substep is no reason to let it in.
+    def lowest(self_collision: int) -> float:
+        world, sheet, flap = flap_over_its_own_sheet(self_collision)
+        for frame in range(200):
+            if frame == 100 and kick:
+                world.params = world.params.replace(kick=kick)
+                world.kick(1)
+            world.step()
+        return max(world.ys[i] for i in flap if 8 < world.xs[i] < 26)
+
+    assert lowest(0) > 12.5                 # through its own sheet
+    assert lowest(1) < 12 - 0.4             # resting on it
+
+
+RADII = (SPECS_BY_NAME["radius"].minimum, 1.0, 2.0, SPECS_BY_NAME["radius"].maximum)
+
+
+@pytest.mark.parametrize("radius", RADII)
+@pytest.mark.parametrize("raised", [False, True])
+def test_a_pile_overlapping_at_its_radius_moves_apart_without_flying_apart(radius: float, raised: bool):
+    # Eight bodies three cells apart: at a radius over 1 they overlap as they
+    # are spawned (or as the radius is raised under them once they lie in a
+    # heap). Pushed apart, that overlap became a speed: thrown, the pile at
+    # a radius of 3 flew apart (a kinetic energy of 1e5 in the first frame,
+    # 446% strain).
+    params = SCENES["pile"].params()
+    world = World(40, 20, params if raised else params.replace(radius=radius))
+    layout_pile(world, 8)
+    falling = 0.0
+    if raised:
+        for _ in range(100):
+            world.step()
+        world.params = world.params.replace(radius=radius)
+    for _ in range(100):
+        falling = max(falling, kinetic_energy(world))
+        world.step()
+    assert falling < 3000       # what eight bodies have falling into a heap
+    assert kinetic_energy(world) < 1.0
+    assert measure(world).max_strain < 0.2
+    assert points_inside_other_bodies(world) == 0
 
 
 # -- obstacles ----------------------------------------------------------------------------
