@@ -646,7 +646,13 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
     """(point, cx, cy, reach) for every point that may touch a circle, and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
     Crossings go into `impacts`. `moving`: the points to look at, by
-    default every free point."""
+    default every free point.
+
+    A point is looked at when its motion comes within a radius more than
+    contact needs, as `_stick_pairs` widens its boxes: the relaxation moves
+    points further. (Without, a point on the ball's side that its sticks
+    pulled in after its motion had ended just outside the ball's box ended
+    the frame inside the ball, was pushed out the next, and so on for ever.)"""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     circles, segments = [], []
     if not (world.circles or world.segments):
@@ -656,18 +662,19 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
         moving = [p for p, wp in enumerate(w) if wp != 0.0]
     for cx, cy, r in world.circles:
         reach = r + radius
-        x0, x1, y0, y1 = cx - reach, cx + reach, cy - reach, cy + reach
+        box = reach + radius
+        x0, x1, y0, y1 = cx - box, cx + box, cy - box, cy + box
         for p in moving:
             x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
             if (x < x0 and ox < x0) or (x > x1 and ox > x1) or (y < y0 and oy < y0) or (y > y1 and oy > y1):
                 continue
-            u = _circle_entry(x, y, ox, oy, cx, cy, reach)
+            u = _circle_entry(x, y, ox, oy, cx, cy, reach, r)
             if u is not None:
                 _impact(impacts, body[p], u)
             circles.append((p, cx, cy, reach))
     for sx1, sy1, sx2, sy2 in world.segments:
-        x0, x1 = min(sx1, sx2) - radius, max(sx1, sx2) + radius
-        y0, y1 = min(sy1, sy2) - radius, max(sy1, sy2) + radius
+        x0, x1 = min(sx1, sx2) - 2.0 * radius, max(sx1, sx2) + 2.0 * radius
+        y0, y1 = min(sy1, sy2) - 2.0 * radius, max(sy1, sy2) + 2.0 * radius
         ex, ey = sx2 - sx1, sy2 - sy1
         length = math.hypot(ex, ey)
         for p in moving:
@@ -779,11 +786,16 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
 
 
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,
-                  reach: float) -> float | None:
+                  reach: float, core: float) -> float | None:
     """The fraction of the motion (ox, oy) -> (x, y) at which a point that
     started outside the circle and passed right through it entered it; None
     if it did not pass through (it missed, or ends inside: the solve pushes
-    that out)."""
+    that out), or only grazed it: its straight path stayed outside `core`,
+    the circle itself, within the point's radius round it. A point sliding
+    round the circle cuts a sliver off that skin with every move; stopped
+    there, its whole body was rewound to where the substep began every
+    other frame, and the drape never settled (a cloth hanging over the
+    ball, kinetic energy 35.8 for ever at 5 iterations)."""
     fx, fy = ox - cx, oy - cy
     ex, ey = x - cx, y - cy
     if ex * ex + ey * ey <= reach * reach:
@@ -793,6 +805,8 @@ def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float
     half_b = fx * dx + fy * dy
     if a == 0.0 or half_b >= 0.0:
         return None     # not moving towards the centre
+    if -half_b < a and fx * fx + fy * fy - half_b * half_b / a >= core * core:
+        return None     # nearest the centre mid-move, and still outside the circle itself
     c = fx * fx + fy * fy - reach * reach
     if c <= 0.0:
         return 0.0      # from its surface (stopped there before) right through
