@@ -973,6 +973,25 @@ async def test_up_on_the_first_slider_and_down_on_the_last_stay_in_the_panel():
         assert not app.query_one(Canvas).has_focus
 
 
+async def test_arrows_arriving_together_each_move_one_slider_on():
+    """Keys typed fast (or pasted by tmux) arrive in one read; each Down asked
+    the slider still focused for its neighbour, because focus() only takes
+    effect later, so 17 Downs moved one row."""
+    from textual import events
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, PARAM_SPECS[0].name)
+        for _ in range(5):
+            app.post_message(events.Key("down", None))
+        await pilot.pause()
+        assert app.focused is slider(app, PARAM_SPECS[5].name)
+        for _ in range(3):
+            app.post_message(events.Key("up", None))
+        await pilot.pause()
+        assert app.focused is slider(app, PARAM_SPECS[2].name)
+
+
 async def test_the_focused_row_has_a_marker_that_is_not_colour_alone():
     from app.widgets.param_row import FOCUS_MARKER
 

@@ -277,7 +277,9 @@ class Slider(Widget, can_focus=True):
                 break
         place = column.index(self) + delta
         if 0 <= place < len(column):
-            column[place].focus()
+            # Now, not `focus()`'s later: keys read together are handled
+            # before a later would run, and each must start from the last.
+            self.screen.set_focus(column[place])
         else:
             self.app.bell()
 
