@@ -99,6 +99,7 @@ class World:
         self._body_count = 0
         self._joined: list[bool] | None = None
         self._loops: list[list[int] | None] | None = None
+        self._plan: tuple | None = None
         # The side of a stick each point near it is kept on, by
         # physics.contacts: carried from substep to substep while the pair
         # lasts, so a contact still unresolved at a frame's end is pushed
@@ -153,6 +154,7 @@ class World:
         if not (r > 0.0 and all(math.isfinite(v) for v in (x, y, r))):
             raise ValueError(f"a circle needs a finite centre and a positive radius, got ({x}, {y}, {r})")
         self.circles.append((float(x), float(y), float(r)))
+        self._plan = None
         return len(self.circles) - 1
 
     def add_segment(self, x1: float, y1: float, x2: float, y2: float) -> int:
@@ -160,6 +162,7 @@ class World:
         if not all(math.isfinite(v) for v in (x1, y1, x2, y2)) or (x1, y1) == (x2, y2):
             raise ValueError(f"a segment needs two different finite ends, got ({x1}, {y1}) and ({x2}, {y2})")
         self.segments.append((float(x1), float(y1), float(x2), float(y2)))
+        self._plan = None
         return len(self.segments) - 1
 
     def add_area(self, loop: list[int]) -> int:
@@ -171,15 +174,20 @@ class World:
             raise ValueError(f"an area needs three or more different points of 0..{n - 1}, got {loop}")
         loop = list(loop)
         self.areas.append((loop, signed_area(self.xs, self.ys, loop)))
+        self._plan = None
         return len(self.areas) - 1
 
     def _changed_sticks(self) -> None:
-        self._solver_sticks = None
+        self._changed_masses()
         self._one_sided = None
         self._bodies = None
         self._joined = None
         self._loops = None
         self.contact_sides = {}
+
+    def _changed_masses(self) -> None:
+        self._plan = None
+        self._solver_sticks = None
 
     # -- reading ----------------------------------------------------------------
 
@@ -325,7 +333,7 @@ class World:
             return
         self.inv_mass[i] = 0.0 if pinned else 1.0
         self.old_xs[i], self.old_ys[i] = self.xs[i], self.ys[i]
-        self._solver_sticks = None
+        self._changed_masses()
 
     def grab(self, i: int) -> None:
         """Hold point i: it follows `drag_to` targets, held to each on a
@@ -336,7 +344,7 @@ class World:
         self._held_mass = self.inv_mass[i]
         self._target = (self.xs[i], self.ys[i])
         self.inv_mass[i] /= self.HELD_MASS
-        self._solver_sticks = None
+        self._changed_masses()
 
     def drag_to(self, x: float, y: float) -> None:
         """Where the held point should be at the end of the next frame."""
@@ -359,7 +367,7 @@ class World:
         if self._held_mass == 0.0:
             self.old_xs[self._held], self.old_ys[self._held] = self.xs[self._held], self.ys[self._held]
         self._held = None
-        self._solver_sticks = None
+        self._changed_masses()
 
     @property
     def held(self) -> int | None:
@@ -374,7 +382,7 @@ class World:
         then bounds), so a replay can watch the solve converge; it costs one
         test a pass, nothing per stick.
         """
-        more = self._plow_substeps()
+        more = 1 if self._held is None else self._plow_substeps()
         if more == 1:
             self._step(on_pass)
             return
@@ -392,7 +400,7 @@ class World:
         behind the hand than PLOW_BEHIND and than its substeps may move it
         near other bodies, and some are in its way; otherwise 1."""
         held = self._held
-        if held is None or self.params.collisions != 1 or self.body_count < 2:
+        if self.params.collisions != 1 or self.body_count < 2:
             return 1
         x, y = self.xs[held], self.ys[held]
         to_x, to_y = self._target
@@ -405,13 +413,12 @@ class World:
 
     def _step(self, on_pass: Callable[[], None] | None) -> None:
         params = self.params
-        self._match_velocity_substeps()
-        n = params.substeps
-        h = substep_time(params)
-        damping = params.damping if n == 1 else params.damping ** (1.0 / n)
-        sticks = self._sticks_for_solver()
-        limits = self._bounds_arguments()
-        alpha = alpha_tilde(params) if params.compliance > 0.0 else None
+        if params.substeps != self._velocity_substeps:
+            self._match_velocity_substeps()
+        plan = self._plan
+        if plan is None or plan[0] is not params:
+            plan = self._plan = self._plan_for(params)
+        _, n, damping, gravity, alpha, limits, plain, sticks = plan
         held = self._held
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
@@ -434,7 +441,7 @@ class World:
             started = perf_counter()
             if held is not None:
                 from_x, from_y = self.xs[held], self.ys[held]
-            self._integrate(damping, params.gravity * (h * h))
+            self._integrate(damping, gravity)
             if held is not None:
                 # Along the drag in equal parts, ending exactly on the target,
                 # so that the speed kept on release is the drag's own.
@@ -450,7 +457,7 @@ class World:
                     steady = None
                 self._place_held(held, from_x, from_y, to_x, to_y)
             integrated = perf_counter()
-            extras = self._extra_solvers(steady)
+            extras = [] if plain else self._extra_solvers(steady)
             if held is not None and self.inv_mass[held] != 0.0:
                 extras.insert(0, self._attachment(held, self.xs[held], self.ys[held]))
             in_extras, in_bounds = self._relax(sticks, params.iterations, alpha, extras, limits, on_pass)
@@ -463,6 +470,29 @@ class World:
             self._tear(params.tear)
         self.phase_seconds = (integrate, relax - extra - bounds, extra, bounds, perf_counter() - relaxed)
         self.frame += 1
+
+    def _plan_for(self, params: Params) -> tuple:
+        """What a frame reads from the parameters and from what the world is
+        made of, worked out again only when either changes (the plan is
+        dropped with new sticks, pins, holds, obstacles or areas): (params,
+        substeps, damping a substep, each point's fall a substep, XPBD's
+        alpha tilde or None, `_bounds`'s arguments, whether there is nothing
+        to solve but the sticks and bounds, the sticks as the solver takes
+        them). Worked out every frame, these cost the original's square a
+        tenth of it."""
+        n = params.substeps
+        h = substep_time(params)
+        damping = params.damping if n == 1 else params.damping ** (1.0 / n)
+        alpha = alpha_tilde(params) if params.compliance > 0.0 else None
+        limits = (self.inv_mass, self.right, self.floor, self.ceiling, params.bounce, params.wall_bounce,
+                  self.MAX_SPEED / n, params.friction, self.resting_speed)
+        plain = not (self._one_sided_sticks() or self._has_air(params) or self._bodies_collide(params)
+                     or self.circles or self.segments)
+        if plain:
+            self.contact_sides = {}     # as `_extra_solvers` would: no pair lasts
+        gravity_step = params.gravity * (h * h)
+        gravity = [gravity_step * w for w in self.inv_mass]
+        return (params, n, damping, gravity, alpha, limits, plain, self._sticks_for_solver())
 
     def _match_velocity_substeps(self) -> None:
         """Rescale stored velocities when the substep count changes, so that a
@@ -477,12 +507,12 @@ class World:
             oys[i] = ys[i] - (ys[i] - oys[i]) * scale
         self._velocity_substeps = n
 
-    def _integrate(self, damping: float, gravity_step: float) -> None:
+    def _integrate(self, damping: float, gravity: list[float]) -> None:
         """Verlet for every point at once: comprehensions run far faster than
-        an indexed loop. Pinned points have old == position and get no gravity,
-        so they stay put; a held point is placed after this."""
+        an indexed loop. `gravity`: each point's fall a substep (gravity × h²
+        × inverse mass), so pinned points, with old == position and no
+        gravity, stay put; a held point is placed after this."""
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
-        gravity = [gravity_step * w for w in self.inv_mass]
         new_xs = [x + (x - ox) * damping for x, ox in zip(xs, oxs)]
         new_ys = [y + ((y - oy) * damping + g) for y, oy, g in zip(ys, oys, gravity)]
         oxs[:] = xs
@@ -542,18 +572,17 @@ class World:
         `steady`: a body the swept test is not to stop (`contacts.prepare`)."""
         extras: list[Callable[[], None]] = []
         xs, ys, w = self.xs, self.ys, self.inv_mass
+        params = self.params
         one_sided = self._one_sided_sticks()
         if one_sided:
             extras.append(lambda: solve_one_sided(xs, ys, w, one_sided))
-        pressure = self.params.pressure
-        if self.areas and pressure > 0.0:
+        if self._has_air(params):
             areas = self.areas
             lambdas = [0.0] * len(areas)
-            h = substep_time(self.params)
-            stiffness = pressure * h * h / AIR_COMPLIANCE
+            h = substep_time(params)
+            stiffness = params.pressure * h * h / AIR_COMPLIANCE
             extras.append(lambda: solve_areas(xs, ys, w, areas, lambdas, stiffness))
-        params = self.params
-        bodies = params.collisions == 1 and (params.self_collision == 1 or self.body_count > 1)
+        bodies = self._bodies_collide(params)
         if not bodies and self.contact_sides:
             self.contact_sides = {}     # no pair lasts while bodies pass through
         if bodies or self.circles or self.segments:
@@ -561,6 +590,12 @@ class World:
             if solve is not None:
                 extras.append(solve)
         return extras
+
+    def _has_air(self, params: Params) -> bool:
+        return bool(self.areas) and params.pressure > 0.0
+
+    def _bodies_collide(self, params: Params) -> bool:
+        return params.collisions == 1 and (params.self_collision == 1 or self.body_count > 1)
 
     def _one_sided_sticks(self) -> list[tuple[int, int, float, int]]:
         """(a, b, length, ROPE or STRUT) for every rope and strut."""
@@ -604,6 +639,8 @@ class World:
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
         keep_in = self._bounds
+        # Spread once here: a call with *limits builds its arguments anew each pass.
+        masses, right, floor, ceiling, bounce, wall_bounce, cap, friction, resting = limits
         # XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep.
         lambdas = [0.0] * len(sticks) if alpha_tilde is not None else None
         in_extras = in_bounds = 0.0
@@ -662,17 +699,11 @@ class World:
                 solved = perf_counter()
                 in_extras += solved - started
                 started = solved
-            keep_in(*limits)
+            keep_in(masses, right, floor, ceiling, bounce, wall_bounce, cap, friction, resting)
             in_bounds += perf_counter() - started
             if on_pass is not None:
                 on_pass()
         return in_extras, in_bounds
-
-    def _bounds_arguments(self) -> tuple:
-        """`_bounds`'s arguments, read once a frame rather than every pass."""
-        params = self.params
-        return (self.inv_mass, self.right, self.floor, self.ceiling, params.bounce, params.wall_bounce,
-                self.MAX_SPEED / params.substeps, params.friction, self.resting_speed)
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
                 bounce: float, wall_bounce: float, cap: float, friction: float, rest: float) -> None:

@@ -962,3 +962,65 @@ def test_place_held_moves_the_held_point_at_once_and_at_rest():
     world.release()
     world.step()
     assert world.positions() == [(15.0, 12.0)]
+
+
+# -- the frame's plan, cached while nothing it reads changes ------------------------------
+
+def _pin_first(world: World) -> None:
+    world.set_pinned(0, True)
+
+
+def _grab_and_drag(world: World) -> None:
+    world.grab(1)
+    world.drag_to(5.0, 3.0)
+
+
+def _circle_below(world: World) -> None:
+    world.add_circle(world.xs[0], world.floor - 1.0, 1.5)
+
+
+def _segment_below(world: World) -> None:
+    world.add_segment(0.0, world.floor - 0.3, world.right, world.floor - 0.3)  # at the resting points
+
+
+def _second_body(world: World) -> None:
+    a = world.add_point(world.xs[0] + 0.3, world.ys[0] + 2.0)
+    b = world.add_point(world.xs[0] + 2.3, world.ys[0] + 2.0)
+    world.add_stick(a, b)
+
+
+def _a_rope(world: World) -> None:
+    world.add_stick(0, 2, kind="rope", length=1.0)
+
+
+def _air(world: World) -> None:
+    world.add_area([0, 1, 2, 3])
+
+
+def _new_constants(world: World) -> None:
+    world.params = world.params.replace(substeps=3, compliance=0.001, gravity=-5.0, friction=0.5)
+
+
+def _tear_all(world: World) -> None:
+    world.params = world.params.replace(tear=0.01)
+    world.kick(1)
+
+
+@pytest.mark.parametrize("change", [_pin_first, _grab_and_drag, _circle_below, _segment_below, _second_body,
+                                    _a_rope, _air, _new_constants, _tear_all])
+def test_a_change_after_the_first_frames_steps_as_if_the_frame_were_planned_afresh(change):
+    """`World.step` keeps what it reads from the parameters and the world's
+    make-up between frames; any change must drop it. Against a twin whose
+    plan is thrown away before every frame, bit for bit."""
+    cached, fresh = SCENES["square"](), SCENES["square"]()
+    for world in (cached, fresh):
+        world.kick(1)
+    for frame in range(120):
+        if frame == 30:
+            for world in (cached, fresh):
+                change(world)
+        fresh._plan = None
+        cached.step()
+        fresh.step()
+        assert state(cached) == state(fresh), frame
+    assert cached.stick_count == fresh.stick_count

@@ -52,8 +52,9 @@ _KNOWN_WORLD_STATE = frozenset({
     "xs", "ys", "old_xs", "old_ys", "inv_mass", "stick_a", "stick_b", "rest",
     "broken", "frame", "_solver_sticks", "_held", "_held_mass", "_target", "_velocity_substeps",
     "phase_seconds",  # how long the last step took: a measurement, not state
-    # Caches of what the sticks make: the one-sided ones and the bodies.
-    "_one_sided", "_bodies", "_body_count",
+    # Caches of what the sticks make: the one-sided ones and the bodies; and
+    # of what a frame reads from the parameters.
+    "_one_sided", "_bodies", "_body_count", "_plan",
 })
 
 
