@@ -26,8 +26,9 @@ PHASES = ("integrate", "sticks", "contacts", "bounds", "tear")
 
 
 class World:
-    # The one safety net for stability: no bounce sends a point off faster than
-    # this many cells per frame (so bounce > 1 cannot pump energy for ever).
+    # The one safety net for stability: no bounce speeds a point up beyond
+    # this many cells per frame (so bounce > 1 cannot pump energy for ever);
+    # one that came in faster leaves no faster than it came (`_capped`).
     # Frantic kicking sends the classic square at 60 at most, so the original's
     # behaviour is untouched.
     MAX_SPEED = 120.0
@@ -113,6 +114,10 @@ class World:
         # Seconds the last step spent in each of PHASES: a few clock reads a
         # frame, nothing per point.
         self.phase_seconds = (0.0, 0.0, 0.0, 0.0, 0.0)
+        # Where each point's own motion took it in the last integration
+        # (`_integrate`), for `_bounds`.
+        self._moved_xs: list[float] = self.xs
+        self._moved_ys: list[float] = self.ys
 
     # -- building ---------------------------------------------------------------
 
@@ -519,6 +524,8 @@ class World:
         oys[:] = ys
         xs[:] = new_xs
         ys[:] = new_ys
+        self._moved_xs = new_xs
+        self._moved_ys = new_ys
 
     def _passes_another_body(self, held: int, x0: float, y0: float, x1: float, y1: float) -> bool:
         """Whether a point of another body than the held point's is within
@@ -716,7 +723,11 @@ class World:
         all at `rest` cells a substep or slower (`RESTING_SPEED`): that one
         is only put back, its history left alone, so that its speed is
         where the pass leaves it less where the substep began (PBD's
-        inelastic contact). Friction
+        inelastic contact). Its speed in is its own motion (to where this
+        substep's integration took it, `_moved_xs`), not what the
+        constraints pushed it on by: at one pass a resting square sags, and
+        its sticks pushed its lower corners into the floor faster than the
+        resting speed; bounced as impacts, it never came to rest. Friction
         (position-based, as at every contact) takes up to `friction` times
         the depth put right off the point's slip along the bound.
         """
@@ -725,32 +736,49 @@ class World:
         if not ys or (max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0):
             return
         every_pass = self.params.classic_bounce == 1
+        moved_xs, moved_ys = self._moved_xs, self._moved_ys
         for i, wi in enumerate(w):
             if wi == 0.0:
                 continue
             y = ys[i]
             if y > floor:
-                if every_pass or y > oys[i] + rest:
-                    oys[i] = floor + _capped((y - oys[i]) * bounce, cap)
+                speed = y - oys[i]
+                if not every_pass and moved_ys[i] < y:
+                    speed = moved_ys[i] - oys[i]
+                if every_pass or speed > rest:
+                    out = speed * bounce
+                    oys[i] = floor + (out if -cap <= out <= cap else _capped(out, speed, cap))
                 ys[i] = floor
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
             elif y < ceiling:
-                if every_pass or y < oys[i] - rest:
-                    oys[i] = ceiling + _capped((y - oys[i]) * wall_bounce, cap)
+                speed = y - oys[i]
+                if not every_pass and moved_ys[i] > y:
+                    speed = moved_ys[i] - oys[i]
+                if every_pass or speed < -rest:
+                    out = speed * wall_bounce
+                    oys[i] = ceiling + (out if -cap <= out <= cap else _capped(out, speed, cap))
                 ys[i] = ceiling
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
             x = xs[i]
             if x > right:
-                if every_pass or x > oxs[i] + rest:
-                    oxs[i] = right + _capped((x - oxs[i]) * wall_bounce, cap)
+                speed = x - oxs[i]
+                if not every_pass and moved_xs[i] < x:
+                    speed = moved_xs[i] - oxs[i]
+                if every_pass or speed > rest:
+                    out = speed * wall_bounce
+                    oxs[i] = right + (out if -cap <= out <= cap else _capped(out, speed, cap))
                 xs[i] = right
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
             elif x < 0.0:
-                if every_pass or x < oxs[i] - rest:
-                    oxs[i] = _capped((x - oxs[i]) * wall_bounce, cap)
+                speed = x - oxs[i]
+                if not every_pass and moved_xs[i] > x:
+                    speed = moved_xs[i] - oxs[i]
+                if every_pass or speed < -rest:
+                    out = speed * wall_bounce
+                    oxs[i] = out if -cap <= out <= cap else _capped(out, speed, cap)
                 xs[i] = 0.0
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * -x, ceiling, floor)
@@ -805,8 +833,16 @@ def _hull(xs: list[float], ys: list[float], points: list[int]) -> list[int]:
     return half(order) + half(order[::-1])
 
 
-def _capped(speed: float, cap: float) -> float:
-    return cap if speed > cap else -cap if speed < -cap else speed
+def _capped(out: float, speed: float, cap: float) -> float:
+    """A bounce's speed out, `out`, when faster than `cap`: a bounce gains
+    no speed beyond `cap`, and a point that came in at `speed`, faster than
+    that, leaves no faster than it came. (Capped at `cap` alone, every point
+    of a body kicked into a bound faster left it at the same speed: the
+    ragdoll, flattened onto the ceiling, fell as an exact line, and no stick
+    or strut can lift a point off a line lying on the floor.)"""
+    if cap < abs(speed):
+        cap = abs(speed)
+    return cap if out > cap else -cap if out < -cap else out
 
 
 def _rubbed(x: float, old: float, limit: float, low: float = -math.inf, high: float = math.inf) -> float:

@@ -321,13 +321,14 @@ def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body(name:
     # slowly into them ("slow": one point 0.3 inside) and trailed the cursor
     # by up to 12.5 cells. Moved HELD_STEP a substep, it trailed by 5.8 to
     # 8 cells; with twice the substeps in frames it has fallen 2 cells
-    # behind with bodies in its way, by 1.8 to 2.3.
+    # behind with bodies in its way, by 1.8 to 2.4 (1.9 to 2.7 since the
+    # floor no longer bounces the bodies the heap presses into it).
     result = drag_through_pile(DRAGS[name], SCENES["pile"].params().replace(radius=radius))
     assert (result.held_inside, result.let_go_inside) == (0, 0)
     assert result.miss == 0.0       # out of the heap, it is on the cursor again
     assert result.strain < 0.2
     if DRAGS[name].steady:
-        assert result.trail < 2.5
+        assert result.trail < 2.8
 
 
 def test_a_held_point_follows_the_cursor_exactly_where_nothing_is_near():

@@ -79,10 +79,9 @@ def reached(scene: str, params: Params, monkeypatch) -> set[str]:
     seen: set[str] = set()
     capped = physics.world._capped
 
-    def watching(speed: float, cap: float) -> float:
-        if abs(speed) > cap:
-            seen.add("cap")
-        return capped(speed, cap)
+    def watching(out: float, speed: float, cap: float) -> float:
+        seen.add("cap")
+        return capped(out, speed, cap)
 
     monkeypatch.setattr(physics.world, "_capped", watching)
     world = SCENES[scene](params)

@@ -249,6 +249,27 @@ def test_the_ragdoll_falls_and_lies_like_a_figure(inputs: str, seed: int):
     assert figure_faults(world) == []
 
 
+@pytest.mark.parametrize("kicks, frames", [(60, 1), (100, 1), (200, 1), (10, 30)])
+@pytest.mark.parametrize("direction, vertical", [(-1, True), (1, True), (-1, False), (1, False)])
+def test_the_ragdoll_kicked_many_times_in_a_frame_still_lies_like_a_figure(kicks: int, frames: int,
+                                                                            direction: int, vertical: bool):
+    # Up pressed 60 times while paused: the figure, flung far faster than
+    # World.MAX_SPEED, hit the ceiling flattened and, every point bounced
+    # off at MAX_SPEED alike, fell as an exact line that lay on the floor
+    # for good (96% strain).
+    world = SCENES["ragdoll"]()
+    for _ in range(60):
+        world.step()
+    for _ in range(frames):
+        for _ in range(kicks):
+            world.kick(direction, vertical)
+        world.step()
+    for _ in range(840):
+        world.step()
+    assert max(world.strains()) < 0.15
+    assert figure_faults(world) == []
+
+
 def test_a_ragdoll_sitting_on_the_splits_or_folded_through_itself_is_not_a_figure_lying():
     world = SCENES["ragdoll"]()
     # Where the ragdoll came to rest before its stride was limited: sitting
@@ -381,15 +402,17 @@ def test_a_dropped_square_ends_inside_another_only_if_one_lost_its_shape(radius,
     assert not (inside and kept_shape)
 
 
-@pytest.mark.parametrize("radius, bounce, iterations, offset", [(1.5, 0.0, 1, -0.5), (2.0, 1.5, 3, 4.0)])
-def test_where_a_point_ends_inside_a_square_was_turned_inside_out(radius, bounce, iterations, offset):
-    # The two corners above, as measured: a square loses its shape, though
+def test_where_a_point_ends_inside_a_square_was_turned_inside_out():
+    # The first corner above, as measured: a square loses its shape, though
     # no point is left inside (pushed out of a body it ends in, since
-    # `contacts._way_out`); and one more pass a frame, or a bounce of 1, and
-    # the same drop keeps its shape.
-    assert drop_square_on_square(radius, 0.0, bounce, iterations, 1, 0, offset) == (False, False)
-    fixed = (radius, 0.0, bounce, 2, 1, 0, offset) if iterations == 1 else (radius, 0.0, 1.0, iterations, 1, 0, offset)
-    assert drop_square_on_square(*fixed) == (False, True)
+    # `contacts._way_out`); and one more pass a frame, and the same drop
+    # keeps its shape.
+    assert drop_square_on_square(1.5, 0.0, 0.0, 1, 1, 0, -0.5) == (False, False)
+    assert drop_square_on_square(1.5, 0.0, 0.0, 2, 1, 0, -0.5) == (False, True)
+    # The second lost its shape while the floor bounced what the sticks
+    # pushed into it as impacts, at 1.5 times; now it bounces only the
+    # points' own motion, and the drop keeps its shape.
+    assert drop_square_on_square(2.0, 0.0, 1.5, 3, 1, 0, 4.0) == (False, True)
 
 
 def test_the_stack_stands():

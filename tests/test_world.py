@@ -163,10 +163,11 @@ def _hand_relaxed_bounce(classic: bool, iterations: int = 5, bounce: float = 1.2
 
     Pinned A at (10, 21), free B at (13, 18), rest 3 (gravity 0, at rest). Each
     pass the stick pushes B back below the floor; the original (classic) then
-    rewrites B's old y on every pass; the once-per-contact mode only while B is
-    still moving outwards (y > old y).
+    rewrites B's old y on every pass; the once-per-contact mode only while B's
+    own motion goes outwards (B is at rest: the stick's push is no impact).
     """
     ax, ay, bx, by, oby, rest = 10.0, 21.0, 13.0, 18.0, 18.0, 3.0
+    moved = by
     for _ in range(iterations):
         dx, dy = bx - ax, by - ay
         d = math.sqrt(dx * dx + dy * dy)
@@ -174,7 +175,7 @@ def _hand_relaxed_bounce(classic: bool, iterations: int = 5, bounce: float = 1.2
         bx += dx * diff
         by += dy * diff
         if by > 18.0:
-            if classic or by > oby:
+            if classic or min(by, moved) > oby:
                 oby = 18.0 + (by - oby) * bounce
             by = 18.0
     return by, oby
@@ -530,7 +531,7 @@ def test_kick_leaves_a_held_point_alone():
 
 
 @pytest.mark.parametrize("n", [1, 4])
-def test_no_bounce_sends_a_point_off_faster_than_max_speed(n: int):
+def test_no_bounce_speeds_a_point_up_beyond_max_speed(n: int):
     # Stored velocities are per substep: x - old_x = speed / n.
     params = Params(gravity=0, damping=1.0, substeps=n, bounce=2.0, wall_bounce=2.0)
     world = World(400, 20, params)
@@ -541,7 +542,8 @@ def test_no_bounce_sends_a_point_off_faster_than_max_speed(n: int):
     world.step()
     if n == 1:
         assert world.ys[down] == 18.0 and world.xs[right] == 398.0
-    assert (world.ys[down] - world.old_ys[down]) * n == pytest.approx(-World.MAX_SPEED)
+    # Faster than MAX_SPEED in, no faster out; slower in, MAX_SPEED out.
+    assert (world.ys[down] - world.old_ys[down]) * n == pytest.approx(-200.0)
     assert (world.xs[right] - world.old_xs[right]) * n == pytest.approx(-World.MAX_SPEED)
     # A slow impact is not capped: it rebounds at bounce times its speed.
     slow = World(40, 20, params)
@@ -850,6 +852,19 @@ def test_a_body_lying_still_on_the_floor_settles_to_no_kinetic_energy(name: str,
     # swept test against the bounds, rocks a little longer: 1.2e-6 at frame
     # 600, 3e-8 at 800.)
     world = SCENES[name](params)
+    for _ in range(900):
+        world.step()
+    assert kinetic_energy(world) < 1e-6
+
+
+@pytest.mark.parametrize("name, iterations", [("stack", 1), ("stack", 2), ("stack", 3), ("square", 1), ("square", 2)])
+def test_bodies_lying_still_settle_at_the_fewest_iterations(name: str, iterations: int):
+    # At one pass a resting square sags, and its sticks pushed its lower
+    # corners into the floor faster than the resting speed, which bounced
+    # them as impacts: the square at bounce 1.25 kept 3.98 of kinetic energy
+    # for ever, the stack 0.45 to 0.87. The bounds bounce a point's own
+    # motion, not the sticks' push.
+    world = SCENES[name](SCENES[name].params().replace(iterations=iterations, classic_bounce=0))
     for _ in range(900):
         world.step()
     assert kinetic_energy(world) < 1e-6

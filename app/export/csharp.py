@@ -246,6 +246,7 @@ public class Point
 {
     public double X, Y, OldX, OldY;  // velocity is never stored: it is X - OldX
     public double InvMass;           // 0 for a pinned point
+    public double MovedX, MovedY;    // where its own motion took it: what goes into a bound
 
     public Point(double x, double y, bool pinned)
     {
@@ -263,6 +264,8 @@ public class Point
         Y = y + ((y - OldY) * damping + gravityStep * InvMass);
         OldX = x;
         OldY = y;
+        MovedX = X;
+        MovedY = Y;
     }
 
     // Floor (or ceiling), then one wall: a bounce rewrites the old position.
@@ -273,33 +276,42 @@ public class Point
     {
         if (IsPinned) return;
         double rest = Program.RestingSpeed;
+        // The point's own motion goes into the bound, not the sticks' push.
         double y = Y;
         if (y > floor)
         {
-            if (everyPass || y > OldY + rest) OldY = floor + Capped((y - OldY) * Program.Bounce, cap);
+            double speed = everyPass ? y - OldY : Math.Min(y, MovedY) - OldY;
+            if (everyPass || speed > rest) OldY = floor + Bounced(speed, Program.Bounce, cap);
             Y = floor;
         }
         else if (y < ceiling)
         {
-            if (everyPass || y < OldY - rest) OldY = ceiling + Capped((y - OldY) * Program.WallBounce, cap);
+            double speed = everyPass ? y - OldY : Math.Max(y, MovedY) - OldY;
+            if (everyPass || speed < -rest) OldY = ceiling + Bounced(speed, Program.WallBounce, cap);
             Y = ceiling;
         }
         double x = X;
         if (x > right)
         {
-            if (everyPass || x > OldX + rest) OldX = right + Capped((x - OldX) * Program.WallBounce, cap);
+            double speed = everyPass ? x - OldX : Math.Min(x, MovedX) - OldX;
+            if (everyPass || speed > rest) OldX = right + Bounced(speed, Program.WallBounce, cap);
             X = right;
         }
         else if (x < 0.0)
         {
-            if (everyPass || x < OldX - rest) OldX = Capped((x - OldX) * Program.WallBounce, cap);
+            double speed = everyPass ? x - OldX : Math.Max(x, MovedX) - OldX;
+            if (everyPass || speed < -rest) OldX = Bounced(speed, Program.WallBounce, cap);
             X = 0.0;
         }
     }
 
-    static double Capped(double speed, double cap)
+    // speed * bounce, gaining no speed beyond cap (no slower than it came).
+    static double Bounced(double speed, double bounce, double cap)
     {
-        return speed > cap ? cap : speed < -cap ? -cap : speed;
+        double output = speed * bounce;
+        if (-cap <= output && output <= cap) return output;
+        if (cap < Math.Abs(speed)) cap = Math.Abs(speed);
+        return output > cap ? cap : output < -cap ? -cap : output;
     }
 }
 

@@ -112,7 +112,7 @@ const SUBSTEP_DAMPING = SUBSTEPS === 1 ? DAMPING
   : Math.pow(DAMPING, 1 / SUBSTEPS);
 
 const WIDTH = $width, HEIGHT = $height; // the view in cells; y grows downwards
-const MAX_SPEED = $max_speed; // no bounce sends a point off faster, in cells a frame
+const MAX_SPEED = $max_speed; // no bounce sends a point off faster (nor slower than it came), in cells a frame
 const RESTING_SPEED = $resting_speed; // with CLASSIC_BOUNCE 0, a contact this slow (cells a substep) does not bounce
 const CEILING_HEIGHTS = $ceiling_heights; // a ceiling stands this many view heights up
 
@@ -124,8 +124,12 @@ const STICKS = [ // point a, point b, rest length
 $sticks];
 
 $hypot
-function capped(speed, cap) {
-  return speed > cap ? cap : speed < -cap ? -cap : speed;
+// speed * bounce, gaining no speed beyond cap (no slower than it came).
+function bounced(speed, bounce, cap) {
+  const out = speed * bounce;
+  if (-cap <= out && out <= cap) return out;
+  if (cap < Math.abs(speed)) cap = Math.abs(speed);
+  return out > cap ? cap : out < -cap ? -cap : out;
 }
 
 // Points in flat arrays; velocity is never stored, it is x - oldX.
@@ -180,6 +184,9 @@ class Sim {
       oldXs[i] = x;
       oldYs[i] = y;
     }
+    // Where each point's own motion took it: what goes into a bound.
+    this.movedXs = xs.slice();
+    this.movedYs = ys.slice();
   }
 
   relaxPbd() {
@@ -244,22 +251,28 @@ class Sim {
     const everyPass = CLASSIC_BOUNCE === 1;
     const cap = MAX_SPEED / SUBSTEPS;
     const rest = RESTING_SPEED;
+    const { movedXs, movedYs } = this;
     this.invMass.forEach((w, i) => {
       if (w === 0.0) return;
+      // The point's own motion goes into the bound, not the sticks' push.
       const y = ys[i];
       if (y > floor) {
-        if (everyPass || y > oldYs[i] + rest) oldYs[i] = floor + capped((y - oldYs[i]) * BOUNCE, cap);
+        const speed = everyPass ? y - oldYs[i] : Math.min(y, movedYs[i]) - oldYs[i];
+        if (everyPass || speed > rest) oldYs[i] = floor + bounced(speed, BOUNCE, cap);
         ys[i] = floor;
       } else if (y < ceiling) {
-        if (everyPass || y < oldYs[i] - rest) oldYs[i] = ceiling + capped((y - oldYs[i]) * WALL_BOUNCE, cap);
+        const speed = everyPass ? y - oldYs[i] : Math.max(y, movedYs[i]) - oldYs[i];
+        if (everyPass || speed < -rest) oldYs[i] = ceiling + bounced(speed, WALL_BOUNCE, cap);
         ys[i] = ceiling;
       }
       const x = xs[i];
       if (x > right) {
-        if (everyPass || x > oldXs[i] + rest) oldXs[i] = right + capped((x - oldXs[i]) * WALL_BOUNCE, cap);
+        const speed = everyPass ? x - oldXs[i] : Math.min(x, movedXs[i]) - oldXs[i];
+        if (everyPass || speed > rest) oldXs[i] = right + bounced(speed, WALL_BOUNCE, cap);
         xs[i] = right;
       } else if (x < 0.0) {
-        if (everyPass || x < oldXs[i] - rest) oldXs[i] = capped((x - oldXs[i]) * WALL_BOUNCE, cap);
+        const speed = everyPass ? x - oldXs[i] : Math.max(x, movedXs[i]) - oldXs[i];
+        if (everyPass || speed < -rest) oldXs[i] = bounced(speed, WALL_BOUNCE, cap);
         xs[i] = 0.0;
       }
     });

@@ -49,7 +49,7 @@ import time
 $constants
 
 WIDTH, HEIGHT = $width, $height  # the view in cells; y grows downwards
-MAX_SPEED = $max_speed  # no bounce sends a point off faster, in cells a frame
+MAX_SPEED = $max_speed  # no bounce sends a point off faster (nor slower than it came), in cells a frame
 RESTING_SPEED = $resting_speed  # with CLASSIC_BOUNCE 0, a contact this slow (cells a substep) does not bounce
 CEILING_HEIGHTS = $ceiling_heights  # a ceiling stands this many view heights up
 
@@ -111,6 +111,8 @@ class Sim:
             xs[i] = x + (x - oxs[i]) * damping
             ys[i] = y + ((y - oys[i]) * damping + gravity_step * w)
             oxs[i], oys[i] = x, y
+        # Where each point's own motion took it: what goes into a bound.
+        self.moved_xs, self.moved_ys = xs[:], ys[:]
 
     def relax_pbd(self):
         xs, ys = self.xs, self.ys
@@ -171,26 +173,32 @@ class Sim:
         cap = MAX_SPEED / SUBSTEPS
         rest = RESTING_SPEED
         right, floor, ceiling = self.right, self.floor, self.ceiling
+        moved_xs, moved_ys = self.moved_xs, self.moved_ys
         for i, w in enumerate(self.inv_mass):
             if w == 0.0:
                 continue
+            # The point's own motion goes into the bound, not the sticks' push.
             y = ys[i]
             if y > floor:
-                if every_pass or y > oys[i] + rest:
-                    oys[i] = floor + capped((y - oys[i]) * BOUNCE, cap)
+                speed = y - oys[i] if every_pass else min(y, moved_ys[i]) - oys[i]
+                if every_pass or speed > rest:
+                    oys[i] = floor + bounced(speed, BOUNCE, cap)
                 ys[i] = floor
             elif y < ceiling:
-                if every_pass or y < oys[i] - rest:
-                    oys[i] = ceiling + capped((y - oys[i]) * WALL_BOUNCE, cap)
+                speed = y - oys[i] if every_pass else max(y, moved_ys[i]) - oys[i]
+                if every_pass or speed < -rest:
+                    oys[i] = ceiling + bounced(speed, WALL_BOUNCE, cap)
                 ys[i] = ceiling
             x = xs[i]
             if x > right:
-                if every_pass or x > oxs[i] + rest:
-                    oxs[i] = right + capped((x - oxs[i]) * WALL_BOUNCE, cap)
+                speed = x - oxs[i] if every_pass else min(x, moved_xs[i]) - oxs[i]
+                if every_pass or speed > rest:
+                    oxs[i] = right + bounced(speed, WALL_BOUNCE, cap)
                 xs[i] = right
             elif x < 0.0:
-                if every_pass or x < oxs[i] - rest:
-                    oxs[i] = capped((x - oxs[i]) * WALL_BOUNCE, cap)
+                speed = x - oxs[i] if every_pass else max(x, moved_xs[i]) - oxs[i]
+                if every_pass or speed < -rest:
+                    oxs[i] = bounced(speed, WALL_BOUNCE, cap)
                 xs[i] = 0.0
 
     def tear(self):
@@ -220,8 +228,14 @@ class Sim:
         return "\\n".join("".join(row) for row in grid)
 
 
-def capped(speed, cap):
-    return cap if speed > cap else -cap if speed < -cap else speed
+def bounced(speed, bounce, cap):
+    """speed * bounce, gaining no speed beyond cap (no slower than it came)."""
+    out = speed * bounce
+    if -cap <= out <= cap:
+        return out
+    if cap < abs(speed):
+        cap = abs(speed)
+    return cap if out > cap else -cap if out < -cap else out
 
 
 def print_frames(frames):
