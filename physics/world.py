@@ -742,43 +742,39 @@ class World:
                 continue
             y = ys[i]
             if y > floor:
-                speed = y - oys[i]
-                if not every_pass and moved_ys[i] < y:
-                    speed = moved_ys[i] - oys[i]
-                if every_pass or speed > rest:
-                    out = speed * bounce
-                    oys[i] = floor + (out if -cap <= out <= cap else _capped(out, speed, cap))
+                if every_pass or y > oys[i] + rest:
+                    speed = y - oys[i] if every_pass or y < moved_ys[i] else moved_ys[i] - oys[i]
+                    if every_pass or speed > rest:
+                        out = speed * bounce
+                        oys[i] = floor + (out if -cap <= out <= cap else _capped(out, speed, cap, every_pass))
                 ys[i] = floor
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
             elif y < ceiling:
-                speed = y - oys[i]
-                if not every_pass and moved_ys[i] > y:
-                    speed = moved_ys[i] - oys[i]
-                if every_pass or speed < -rest:
-                    out = speed * wall_bounce
-                    oys[i] = ceiling + (out if -cap <= out <= cap else _capped(out, speed, cap))
+                if every_pass or y < oys[i] - rest:
+                    speed = y - oys[i] if every_pass or y > moved_ys[i] else moved_ys[i] - oys[i]
+                    if every_pass or speed < -rest:
+                        out = speed * wall_bounce
+                        oys[i] = ceiling + (out if -cap <= out <= cap else _capped(out, speed, cap, every_pass))
                 ys[i] = ceiling
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
             x = xs[i]
             if x > right:
-                speed = x - oxs[i]
-                if not every_pass and moved_xs[i] < x:
-                    speed = moved_xs[i] - oxs[i]
-                if every_pass or speed > rest:
-                    out = speed * wall_bounce
-                    oxs[i] = right + (out if -cap <= out <= cap else _capped(out, speed, cap))
+                if every_pass or x > oxs[i] + rest:
+                    speed = x - oxs[i] if every_pass or x < moved_xs[i] else moved_xs[i] - oxs[i]
+                    if every_pass or speed > rest:
+                        out = speed * wall_bounce
+                        oxs[i] = right + (out if -cap <= out <= cap else _capped(out, speed, cap, every_pass))
                 xs[i] = right
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
             elif x < 0.0:
-                speed = x - oxs[i]
-                if not every_pass and moved_xs[i] > x:
-                    speed = moved_xs[i] - oxs[i]
-                if every_pass or speed < -rest:
-                    out = speed * wall_bounce
-                    oxs[i] = out if -cap <= out <= cap else _capped(out, speed, cap)
+                if every_pass or x < oxs[i] - rest:
+                    speed = x - oxs[i] if every_pass or x > moved_xs[i] else moved_xs[i] - oxs[i]
+                    if every_pass or speed < -rest:
+                        out = speed * wall_bounce
+                        oxs[i] = out if -cap <= out <= cap else _capped(out, speed, cap, every_pass)
                 xs[i] = 0.0
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * -x, ceiling, floor)
@@ -833,14 +829,17 @@ def _hull(xs: list[float], ys: list[float], points: list[int]) -> list[int]:
     return half(order) + half(order[::-1])
 
 
-def _capped(out: float, speed: float, cap: float) -> float:
+def _capped(out: float, speed: float, cap: float, hard: bool) -> float:
     """A bounce's speed out, `out`, when faster than `cap`: a bounce gains
     no speed beyond `cap`, and a point that came in at `speed`, faster than
     that, leaves no faster than it came. (Capped at `cap` alone, every point
     of a body kicked into a bound faster left it at the same speed: the
     ragdoll, flattened onto the ceiling, fell as an exact line, and no stick
-    or strut can lift a point off a line lying on the floor.)"""
-    if cap < abs(speed):
+    or strut can lift a point off a line lying on the floor.) `hard`
+    (`classic_bounce` 1): at `cap` whatever came in, since there the sticks'
+    push counts as speed in, and a point they push back out pass after pass
+    gained that push every pass, without bound."""
+    if not hard and cap < abs(speed):
         cap = abs(speed)
     return cap if out > cap else -cap if out < -cap else out
 

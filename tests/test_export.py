@@ -79,9 +79,9 @@ def reached(scene: str, params: Params, monkeypatch) -> set[str]:
     seen: set[str] = set()
     capped = physics.world._capped
 
-    def watching(out: float, speed: float, cap: float) -> float:
+    def watching(out: float, speed: float, cap: float, hard: bool) -> float:
         seen.add("cap")
-        return capped(out, speed, cap)
+        return capped(out, speed, cap, hard)
 
     monkeypatch.setattr(physics.world, "_capped", watching)
     world = SCENES[scene](params)

@@ -542,9 +542,15 @@ def test_no_bounce_speeds_a_point_up_beyond_max_speed(n: int):
     world.step()
     if n == 1:
         assert world.ys[down] == 18.0 and world.xs[right] == 398.0
-    # Faster than MAX_SPEED in, no faster out; slower in, MAX_SPEED out.
-    assert (world.ys[down] - world.old_ys[down]) * n == pytest.approx(-200.0)
+    assert (world.ys[down] - world.old_ys[down]) * n == pytest.approx(-World.MAX_SPEED)
     assert (world.xs[right] - world.old_xs[right]) * n == pytest.approx(-World.MAX_SPEED)
+    # With classic_bounce 0, faster than MAX_SPEED in is no faster out, not
+    # MAX_SPEED (every point of a fast body left at the cap alike).
+    once = World(400, 20, params.replace(classic_bounce=0))
+    down = once.add_point(10, 10)
+    once.old_ys[down] = 10 - 200.0 / n
+    once.step()
+    assert (once.ys[down] - once.old_ys[down]) * n == pytest.approx(-200.0)
     # A slow impact is not capped: it rebounds at bounce times its speed.
     slow = World(40, 20, params)
     slow.add_point(10, 17)

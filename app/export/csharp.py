@@ -281,36 +281,37 @@ public class Point
         if (y > floor)
         {
             double speed = everyPass ? y - OldY : Math.Min(y, MovedY) - OldY;
-            if (everyPass || speed > rest) OldY = floor + Bounced(speed, Program.Bounce, cap);
+            if (everyPass || speed > rest) OldY = floor + Bounced(speed, Program.Bounce, cap, everyPass);
             Y = floor;
         }
         else if (y < ceiling)
         {
             double speed = everyPass ? y - OldY : Math.Max(y, MovedY) - OldY;
-            if (everyPass || speed < -rest) OldY = ceiling + Bounced(speed, Program.WallBounce, cap);
+            if (everyPass || speed < -rest) OldY = ceiling + Bounced(speed, Program.WallBounce, cap, everyPass);
             Y = ceiling;
         }
         double x = X;
         if (x > right)
         {
             double speed = everyPass ? x - OldX : Math.Min(x, MovedX) - OldX;
-            if (everyPass || speed > rest) OldX = right + Bounced(speed, Program.WallBounce, cap);
+            if (everyPass || speed > rest) OldX = right + Bounced(speed, Program.WallBounce, cap, everyPass);
             X = right;
         }
         else if (x < 0.0)
         {
             double speed = everyPass ? x - OldX : Math.Max(x, MovedX) - OldX;
-            if (everyPass || speed < -rest) OldX = Bounced(speed, Program.WallBounce, cap);
+            if (everyPass || speed < -rest) OldX = Bounced(speed, Program.WallBounce, cap, everyPass);
             X = 0.0;
         }
     }
 
-    // speed * bounce, gaining no speed beyond cap (no slower than it came).
-    static double Bounced(double speed, double bounce, double cap)
+    // speed * bounce, gaining no speed beyond cap (no slower than it came,
+    // unless hard: ClassicBounce 1, whose pushes would gain every pass).
+    static double Bounced(double speed, double bounce, double cap, bool hard)
     {
         double output = speed * bounce;
         if (-cap <= output && output <= cap) return output;
-        if (cap < Math.Abs(speed)) cap = Math.Abs(speed);
+        if (!hard && cap < Math.Abs(speed)) cap = Math.Abs(speed);
         return output > cap ? cap : output < -cap ? -cap : output;
     }
 }

@@ -124,11 +124,12 @@ const STICKS = [ // point a, point b, rest length
 $sticks];
 
 $hypot
-// speed * bounce, gaining no speed beyond cap (no slower than it came).
-function bounced(speed, bounce, cap) {
+// speed * bounce, gaining no speed beyond cap (no slower than it came,
+// unless hard: CLASSIC_BOUNCE 1, whose pushes would gain every pass).
+function bounced(speed, bounce, cap, hard) {
   const out = speed * bounce;
   if (-cap <= out && out <= cap) return out;
-  if (cap < Math.abs(speed)) cap = Math.abs(speed);
+  if (!hard && cap < Math.abs(speed)) cap = Math.abs(speed);
   return out > cap ? cap : out < -cap ? -cap : out;
 }
 
@@ -258,21 +259,21 @@ class Sim {
       const y = ys[i];
       if (y > floor) {
         const speed = everyPass ? y - oldYs[i] : Math.min(y, movedYs[i]) - oldYs[i];
-        if (everyPass || speed > rest) oldYs[i] = floor + bounced(speed, BOUNCE, cap);
+        if (everyPass || speed > rest) oldYs[i] = floor + bounced(speed, BOUNCE, cap, everyPass);
         ys[i] = floor;
       } else if (y < ceiling) {
         const speed = everyPass ? y - oldYs[i] : Math.max(y, movedYs[i]) - oldYs[i];
-        if (everyPass || speed < -rest) oldYs[i] = ceiling + bounced(speed, WALL_BOUNCE, cap);
+        if (everyPass || speed < -rest) oldYs[i] = ceiling + bounced(speed, WALL_BOUNCE, cap, everyPass);
         ys[i] = ceiling;
       }
       const x = xs[i];
       if (x > right) {
         const speed = everyPass ? x - oldXs[i] : Math.min(x, movedXs[i]) - oldXs[i];
-        if (everyPass || speed > rest) oldXs[i] = right + bounced(speed, WALL_BOUNCE, cap);
+        if (everyPass || speed > rest) oldXs[i] = right + bounced(speed, WALL_BOUNCE, cap, everyPass);
         xs[i] = right;
       } else if (x < 0.0) {
         const speed = everyPass ? x - oldXs[i] : Math.max(x, movedXs[i]) - oldXs[i];
-        if (everyPass || speed < -rest) oldXs[i] = bounced(speed, WALL_BOUNCE, cap);
+        if (everyPass || speed < -rest) oldXs[i] = bounced(speed, WALL_BOUNCE, cap, everyPass);
         xs[i] = 0.0;
       }
     });

@@ -182,23 +182,23 @@ class Sim:
             if y > floor:
                 speed = y - oys[i] if every_pass else min(y, moved_ys[i]) - oys[i]
                 if every_pass or speed > rest:
-                    oys[i] = floor + bounced(speed, BOUNCE, cap)
+                    oys[i] = floor + bounced(speed, BOUNCE, cap, every_pass)
                 ys[i] = floor
             elif y < ceiling:
                 speed = y - oys[i] if every_pass else max(y, moved_ys[i]) - oys[i]
                 if every_pass or speed < -rest:
-                    oys[i] = ceiling + bounced(speed, WALL_BOUNCE, cap)
+                    oys[i] = ceiling + bounced(speed, WALL_BOUNCE, cap, every_pass)
                 ys[i] = ceiling
             x = xs[i]
             if x > right:
                 speed = x - oxs[i] if every_pass else min(x, moved_xs[i]) - oxs[i]
                 if every_pass or speed > rest:
-                    oxs[i] = right + bounced(speed, WALL_BOUNCE, cap)
+                    oxs[i] = right + bounced(speed, WALL_BOUNCE, cap, every_pass)
                 xs[i] = right
             elif x < 0.0:
                 speed = x - oxs[i] if every_pass else max(x, moved_xs[i]) - oxs[i]
                 if every_pass or speed < -rest:
-                    oxs[i] = bounced(speed, WALL_BOUNCE, cap)
+                    oxs[i] = bounced(speed, WALL_BOUNCE, cap, every_pass)
                 xs[i] = 0.0
 
     def tear(self):
@@ -228,12 +228,13 @@ class Sim:
         return "\\n".join("".join(row) for row in grid)
 
 
-def bounced(speed, bounce, cap):
-    """speed * bounce, gaining no speed beyond cap (no slower than it came)."""
+def bounced(speed, bounce, cap, hard):
+    """speed * bounce, gaining no speed beyond cap (no slower than it came,
+    unless hard: CLASSIC_BOUNCE 1, whose pushes would gain every pass)."""
     out = speed * bounce
     if -cap <= out <= cap:
         return out
-    if cap < abs(speed):
+    if not hard and cap < abs(speed):
         cap = abs(speed)
     return cap if out > cap else -cap if out < -cap else out
 
