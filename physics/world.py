@@ -28,7 +28,8 @@ PHASES = ("integrate", "sticks", "contacts", "bounds", "tear")
 class World:
     # The one safety net for stability: no bounce speeds a point up beyond
     # this many cells per frame (so bounce > 1 cannot pump energy for ever);
-    # one that came in faster leaves no faster than it came (`_capped`).
+    # with classic_bounce 0, one that came in faster leaves no faster than
+    # it came (`_capped`).
     # Frantic kicking sends the classic square at 60 at most, so the original's
     # behaviour is untouched.
     MAX_SPEED = 120.0
