@@ -646,7 +646,7 @@ class World:
         several percent of their frame."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
-        keep_in = self._bounds
+        keep_in = self._bounds_every_pass if self.params.classic_bounce == 1 else self._bounds
         # Spread once here: a call with *limits builds its arguments anew each pass.
         masses, right, floor, ceiling, bounce, wall_bounce, cap, friction, resting = limits
         # XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep.
@@ -715,67 +715,97 @@ class World:
 
     def _bounds(self, w: list[float], right: float, floor: float, ceiling: float,
                 bounce: float, wall_bounce: float, cap: float, friction: float, rest: float) -> None:
-        """The original's history-rewriting bounces: floor first, then one wall.
+        """The history-rewriting bounces: floor first, then one wall.
 
-        The original rewrites the old position on every relaxation pass that
-        finds a point outside, so a point the sticks push back out bounces
-        again, compounding `bounce` per pass. `classic_bounce=0` bounces only
-        a point still moving outwards, so a contact bounces once, and not at
-        all at `rest` cells a substep or slower (`RESTING_SPEED`): that one
-        is only put back, its history left alone, so that its speed is
-        where the pass leaves it less where the substep began (PBD's
-        inelastic contact). Its speed in is its own motion (to where this
-        substep's integration took it, `_moved_xs`), not what the
-        constraints pushed it on by: at one pass a resting square sags, and
-        its sticks pushed its lower corners into the floor faster than the
-        resting speed; bounced as impacts, it never came to rest. Friction
-        (position-based, as at every contact) takes up to `friction` times
-        the depth put right off the point's slip along the bound.
+        `classic_bounce=1` is the original's (`_bounds_every_pass`, solved
+        instead of this one). With 0, only a point still moving outwards
+        bounces, so a contact bounces once, and not at all at `rest` cells a
+        substep or slower (`RESTING_SPEED`): that one is only put back, its
+        history left alone, so that its speed is where the pass leaves it
+        less where the substep began (PBD's inelastic contact). Its speed in
+        is its own motion (`_rebound`), not what the constraints pushed it on
+        by: at one pass a resting square sags, and its sticks pushed its
+        lower corners into the floor faster than the resting speed; bounced
+        as impacts, it never came to rest. Friction (position-based, as at
+        every contact) takes up to `friction` times the depth put right off
+        the point's slip along the bound.
         """
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
         # Most passes find every point inside; min/max run in C and say so fast.
         if not ys or (max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0):
             return
-        every_pass = self.params.classic_bounce == 1
         moved_xs, moved_ys = self._moved_xs, self._moved_ys
         for i, wi in enumerate(w):
             if wi == 0.0:
                 continue
             y = ys[i]
             if y > floor:
-                if every_pass or y > oys[i] + rest:
-                    speed = y - oys[i] if every_pass or y < moved_ys[i] else moved_ys[i] - oys[i]
-                    if every_pass or speed > rest:
-                        out = speed * bounce
-                        oys[i] = floor + (out if -cap <= out <= cap else _capped(out, speed, cap, every_pass))
+                if y > oys[i] + rest:
+                    oys[i] = _rebound(y, moved_ys[i], oys[i], floor, 1.0, bounce, cap, rest)
                 ys[i] = floor
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
             elif y < ceiling:
-                if every_pass or y < oys[i] - rest:
-                    speed = y - oys[i] if every_pass or y > moved_ys[i] else moved_ys[i] - oys[i]
-                    if every_pass or speed < -rest:
-                        out = speed * wall_bounce
-                        oys[i] = ceiling + (out if -cap <= out <= cap else _capped(out, speed, cap, every_pass))
+                if y < oys[i] - rest:
+                    oys[i] = _rebound(y, moved_ys[i], oys[i], ceiling, -1.0, wall_bounce, cap, rest)
                 ys[i] = ceiling
                 if friction:
                     xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
             x = xs[i]
             if x > right:
-                if every_pass or x > oxs[i] + rest:
-                    speed = x - oxs[i] if every_pass or x < moved_xs[i] else moved_xs[i] - oxs[i]
-                    if every_pass or speed > rest:
-                        out = speed * wall_bounce
-                        oxs[i] = right + (out if -cap <= out <= cap else _capped(out, speed, cap, every_pass))
+                if x > oxs[i] + rest:
+                    oxs[i] = _rebound(x, moved_xs[i], oxs[i], right, 1.0, wall_bounce, cap, rest)
                 xs[i] = right
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
             elif x < 0.0:
-                if every_pass or x < oxs[i] - rest:
-                    speed = x - oxs[i] if every_pass or x > moved_xs[i] else moved_xs[i] - oxs[i]
-                    if every_pass or speed < -rest:
-                        out = speed * wall_bounce
-                        oxs[i] = out if -cap <= out <= cap else _capped(out, speed, cap, every_pass)
+                if x < oxs[i] - rest:
+                    oxs[i] = _rebound(x, moved_xs[i], oxs[i], 0.0, -1.0, wall_bounce, cap, rest)
+                xs[i] = 0.0
+                if friction:
+                    ys[i] = _rubbed(ys[i], oys[i], friction * -x, ceiling, floor)
+
+    def _bounds_every_pass(self, w: list[float], right: float, floor: float, ceiling: float,
+                           bounce: float, wall_bounce: float, cap: float, friction: float, rest: float) -> None:
+        """`_bounds` with `classic_bounce` 1, the original's: every pass
+        that finds a point outside rewrites its history, so a point the
+        sticks push back out bounces again, compounding `bounce` per pass.
+        Its speed in is from where the substep began, the sticks' push and
+        all, so it is capped at `cap` whatever came in: kept at a faster
+        speed in, a point the sticks push back out pass after pass gained
+        that push every pass, without bound (the all-max stability corner
+        ran away to 23 GB). Its own loop, chosen once a frame (`_relax`):
+        the classic square, on the floor most frames, pays for no test of
+        the other mode. `rest` is unused: the original has no resting speed."""
+        xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
+        if not ys or (max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0):
+            return
+        for i, wi in enumerate(w):
+            if wi == 0.0:
+                continue
+            y = ys[i]
+            if y > floor:
+                out = (y - oys[i]) * bounce
+                oys[i] = floor + (out if -cap <= out <= cap else _capped(out, cap))
+                ys[i] = floor
+                if friction:
+                    xs[i] = _rubbed(xs[i], oxs[i], friction * (y - floor))
+            elif y < ceiling:
+                out = (y - oys[i]) * wall_bounce
+                oys[i] = ceiling + (out if -cap <= out <= cap else _capped(out, cap))
+                ys[i] = ceiling
+                if friction:
+                    xs[i] = _rubbed(xs[i], oxs[i], friction * (ceiling - y))
+            x = xs[i]
+            if x > right:
+                out = (x - oxs[i]) * wall_bounce
+                oxs[i] = right + (out if -cap <= out <= cap else _capped(out, cap))
+                xs[i] = right
+                if friction:
+                    ys[i] = _rubbed(ys[i], oys[i], friction * (x - right), ceiling, floor)
+            elif x < 0.0:
+                out = (x - oxs[i]) * wall_bounce
+                oxs[i] = out if -cap <= out <= cap else _capped(out, cap)
                 xs[i] = 0.0
                 if friction:
                     ys[i] = _rubbed(ys[i], oys[i], friction * -x, ceiling, floor)
@@ -830,17 +860,28 @@ def _hull(xs: list[float], ys: list[float], points: list[int]) -> list[int]:
     return half(order) + half(order[::-1])
 
 
-def _capped(out: float, speed: float, cap: float, hard: bool) -> float:
+def _rebound(at: float, moved: float, old: float, bound: float, out: float,
+             bounce: float, cap: float, rest: float) -> float:
+    """The old position a point found at `at`, past `bound` on the side
+    `out` points to (+1 or -1), keeps as it is put back on it, with
+    `classic_bounce` 0: `old` unless its speed in, its own motion (to
+    `moved`, where the integration took it, or to `at` if the constraints
+    pulled it back from there), is faster than `rest`; then a bounce."""
+    speed = (moved if (moved - at) * out < 0.0 else at) - old
+    if speed * out <= rest:
+        return old
+    speed_out = speed * bounce
+    return bound + (speed_out if -cap <= speed_out <= cap else _capped(speed_out, cap, speed))
+
+
+def _capped(out: float, cap: float, speed: float = 0.0) -> float:
     """A bounce's speed out, `out`, when faster than `cap`: a bounce gains
     no speed beyond `cap`, and a point that came in at `speed`, faster than
     that, leaves no faster than it came. (Capped at `cap` alone, every point
     of a body kicked into a bound faster left it at the same speed: the
     ragdoll, flattened onto the ceiling, fell as an exact line, and no stick
-    or strut can lift a point off a line lying on the floor.) `hard`
-    (`classic_bounce` 1): at `cap` whatever came in, since there the sticks'
-    push counts as speed in, and a point they push back out pass after pass
-    gained that push every pass, without bound."""
-    if not hard and cap < abs(speed):
+    or strut can lift a point off a line lying on the floor.)"""
+    if cap < abs(speed):
         cap = abs(speed)
     return cap if out > cap else -cap if out < -cap else out
 

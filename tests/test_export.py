@@ -79,9 +79,9 @@ def reached(scene: str, params: Params, monkeypatch) -> set[str]:
     seen: set[str] = set()
     capped = physics.world._capped
 
-    def watching(out: float, speed: float, cap: float, hard: bool) -> float:
+    def watching(out: float, cap: float, speed: float = 0.0) -> float:
         seen.add("cap")
-        return capped(out, speed, cap, hard)
+        return capped(out, cap, speed)
 
     monkeypatch.setattr(physics.world, "_capped", watching)
     world = SCENES[scene](params)

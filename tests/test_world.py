@@ -868,7 +868,7 @@ def test_bodies_lying_still_settle_at_the_fewest_iterations(name: str, iteration
     # At one pass a resting square sags, and its sticks pushed its lower
     # corners into the floor faster than the resting speed, which bounced
     # them as impacts: the square at bounce 1.25 kept 3.98 of kinetic energy
-    # for ever, the stack 0.45 to 0.87. The bounds bounce a point's own
+    # for ever, the stack 1.3 to 1.5. The bounds bounce a point's own
     # motion, not the sticks' push.
     world = SCENES[name](SCENES[name].params().replace(iterations=iterations, classic_bounce=0))
     for _ in range(900):
