@@ -32,12 +32,16 @@ STICK, ROPE, STRUT = 0, 1, 2
 # as the hard constraint did, and its landing squash runs from 9% without air
 # to 6.5% at pressure 2 (compliance the scene's 0.0005).
 AIR_COMPLIANCE = 0.0004
-# The share of its area a loop loses at which its air is hard. A soft air in
-# a tyre kicked into a tangle fought the sticks there for good (200 kicks
-# right, then 600 frames: the wheel spun round its hub, kinetic energy held
-# at 3e3-4e3 at pressure 0.2 to 0.3); hardening as the area goes, it pushes
-# the tangle out as the hard air did (a hard air never yields, so its
-# landing squash does not vary).
+# The share of its area a loop's air gives up at most: beyond it the air is
+# hard, as a floor is. A soft air in a tyre kicked into a tangle fought the
+# sticks there for good (200 kicks right, then 600 frames: the wheel spun
+# round its hub, kinetic energy held at 3e3-4e3 at pressure 0.2 to 0.3);
+# hard beyond this loss, it pushes the tangle out as the hard air did. The
+# hard air puts the loop back to this loss, not to its whole area: put back
+# to the whole area once past it, a loop was thrown a tenth of its area on,
+# which the sticks took back, and again, a frame each way, for good (at
+# pressure 1e-38, one substep, 7 passes: kinetic energy 0.103 for ever, the
+# area 0.898 and 0.903 of its own by turns).
 HARD_LOSS = 0.1
 KINDS = {"stick": STICK, "rope": ROPE, "strut": STRUT}
 
@@ -83,9 +87,10 @@ def solve_areas(xs: list[float], ys: list[float], w: list[float],
 
     The time-scaled compliance is the gradient's squared norm over
     `stiffness`, so the air yields to the sticks alike at any size of loop,
-    by the share of its error it puts right; it goes to 0 (hard) as the loop
-    loses `HARD_LOSS` of its area. (XPBD's step times `stiffness`, which
-    stays finite at any pressure however small.)"""
+    by the share of its error it puts right. (XPBD's step times `stiffness`,
+    which stays finite at any pressure however small.) A loop that would
+    still have lost more than `HARD_LOSS` of its area is put back to that
+    loss at once, a hard projection as at a floor."""
     for m, (loop, rest) in enumerate(areas):
         n = len(loop)
         grads_x = [0.0] * n
@@ -105,12 +110,12 @@ def solve_areas(xs: list[float], ys: list[float], w: list[float],
         if norm == 0.0:
             continue
         area = 0.5 * total
-        give = 1.0 - (rest - area) / (HARD_LOSS * rest)
-        give = 0.0 if give < 0.0 else 1.0 if give > 1.0 else give
-        soft = norm * give * give
         lam = lambdas[m]
-        s = (stiffness * (rest - area) - soft * lam) / (stiffness * norm + soft)
+        s = (stiffness * (rest - area) - norm * lam) / (stiffness * norm + norm)
         lambdas[m] = lam + s
+        least = (1.0 - HARD_LOSS) * rest
+        if area + s * norm < least:
+            s = (least - area) / norm
         for k in range(n):
             i = loop[k]
             wi = w[i] * s

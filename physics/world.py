@@ -466,7 +466,8 @@ class World:
             extras = [] if plain else self._extra_solvers(steady)
             if held is not None and self.inv_mass[held] != 0.0:
                 extras.insert(0, self._attachment(held, self.xs[held], self.ys[held]))
-            in_extras, in_bounds = self._relax(sticks, params.iterations, alpha, extras, limits, on_pass)
+            in_extras, in_bounds = self._relax(sticks, params.iterations, alpha, None if plain else self._air(),
+                                               extras, limits, on_pass)
             extra += in_extras
             bounds += in_bounds
             relaxed = perf_counter()
@@ -575,8 +576,9 @@ class World:
 
     def _extra_solvers(self, steady: int | None = None) -> list[Callable[[], None]]:
         """What each relaxation pass solves after the sticks, this substep:
-        ropes and struts, areas, contacts. Empty for a world of one body with
-        no obstacles, ropes, struts or areas (the original's square).
+        ropes and struts, contacts (the air goes before them: `_air`). Empty
+        for a world of one body with no obstacles, ropes or struts (the
+        original's square).
         `steady`: a body the swept test is not to stop (`contacts.prepare`)."""
         extras: list[Callable[[], None]] = []
         xs, ys, w = self.xs, self.ys, self.inv_mass
@@ -584,12 +586,6 @@ class World:
         one_sided = self._one_sided_sticks()
         if one_sided:
             extras.append(lambda: solve_one_sided(xs, ys, w, one_sided))
-        if self._has_air(params):
-            areas = self.areas
-            lambdas = [0.0] * len(areas)
-            h = substep_time(params)
-            stiffness = params.pressure * h * h / AIR_COMPLIANCE
-            extras.append(lambda: solve_areas(xs, ys, w, areas, lambdas, stiffness))
         bodies = self._bodies_collide(params)
         if not bodies and self.contact_sides:
             self.contact_sides = {}     # no pair lasts while bodies pass through
@@ -598,6 +594,26 @@ class World:
             if solve is not None:
                 extras.append(solve)
         return extras
+
+    def _air(self) -> Callable[[], None] | None:
+        """The air in the closed loops (`areas`) this substep, solved in each
+        relaxation pass before the sticks; None without air or `pressure`.
+
+        Before, not after: the sticks, rigid, have the last word over the
+        compliant air. Solved after them, at one pass and one substep, the
+        air pushed the ends of the rim lying on the floor out along it every
+        frame, and the points on the floor slid to and fro, each frame's
+        slide the last one reversed and growing: the tyre jittered for good
+        (kinetic energy 3.9 from frame 2000) at every pressure, though
+        without air it came to rest."""
+        params = self.params
+        if not self._has_air(params):
+            return None
+        xs, ys, w, areas = self.xs, self.ys, self.inv_mass, self.areas
+        lambdas = [0.0] * len(areas)
+        h = substep_time(params)
+        stiffness = params.pressure * h * h / AIR_COMPLIANCE
+        return lambda: solve_areas(xs, ys, w, areas, lambdas, stiffness)
 
     def _has_air(self, params: Params) -> bool:
         return bool(self.areas) and params.pressure > 0.0
@@ -633,13 +649,13 @@ class World:
         return self._solver_sticks
 
     def _relax(self, sticks: list[tuple[int, int, float, int]], iterations: int, alpha_tilde: float | None,
-               extras: list[Callable[[], None]], limits: tuple,
+               air: Callable[[], None] | None, extras: list[Callable[[], None]], limits: tuple,
                on_pass: Callable[[], None] | None) -> tuple[float, float]:
-        """`iterations` relaxation passes: the sticks, PBD (`alpha_tilde`
-        None) or XPBD; then the extra solves; then the bounds (`_bounds` with
-        `limits` for its arguments); then the watcher. Returns the seconds
-        spent in `extras` (contacts, ropes, struts, areas: the profile's
-        "contacts") and in bounds.
+        """`iterations` relaxation passes: the `air` (`_air`); the sticks,
+        PBD (`alpha_tilde` None) or XPBD; then the extra solves; then the
+        bounds (`_bounds` with `limits` for its arguments); then the watcher.
+        Returns the seconds spent in the air and `extras` (contacts, ropes,
+        struts: the profile's "contacts") and in bounds.
 
         One function with both stick loops inline: a call a pass costs the
         original's square (5 passes of 6 sticks) and the rope (20 passes)
@@ -653,6 +669,10 @@ class World:
         lambdas = [0.0] * len(sticks) if alpha_tilde is not None else None
         in_extras = in_bounds = 0.0
         for _ in range(iterations):
+            if air is not None:
+                started = perf_counter()
+                air()
+                in_extras += perf_counter() - started
             if lambdas is None:
                 for a, b, rest, moving in sticks:
                     xa = xs[a]

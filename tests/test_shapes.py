@@ -82,7 +82,9 @@ def test_the_air_pushes_a_squashed_loop_back_to_its_area_at_every_pressure():
 def test_pressure_zero_turns_the_area_off():
     world = SCENES["wheel"](SCENES["wheel"].params().replace(pressure=0.0))
     assert world.areas
-    assert len(world._extra_solvers()) == 0
+    assert world._air() is None
+    world.params = world.params.replace(pressure=0.01)
+    assert world._air() is not None
 
 
 def kicked_wheel(**changes) -> tuple[World, list[int]]:

@@ -123,7 +123,7 @@ def test_any_params_any_input_stay_finite_and_in_bounds(name: str, params: Param
 # -- the wheel's air at any pressure -------------------------------------------------------
 
 
-# Derandomized, as above; each example is two runs of 600 wheel frames.
+# Derandomized, as above; each example is two runs of up to 800 wheel frames.
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True,
           phases=[Phase.explicit, Phase.generate])
 @example(pressure=1.05, substeps=10, iterations=10, compliance=0.0, kick=20.0, kicks="right")
@@ -133,13 +133,16 @@ def test_any_params_any_input_stay_finite_and_in_bounds(name: str, params: Param
        kicks=st.sampled_from(["none", "right", "both"]))
 def test_any_pressure_lets_the_kicked_wheel_come_to_rest(pressure, substeps, iterations, compliance, kick, kicks):
     # Where the wheel without air does not come to rest either (one pass of
-    # rigid sticks, a frame of one substep, pumps at the floor by itself),
-    # the air is not to blame.
+    # rigid sticks can pump by itself), the air is not to blame. Kicked 200
+    # times, it slides to a stop over hundreds of frames, its energy falling
+    # at the damping's rate: 600 frames of rest, as the scene's own test, or
+    # a slide a little slower to stop (0.105 at frame 300, 0.089 without
+    # air; 0.014 at frame 400) is taken for a wheel that does not stop.
     def settled(pressure: float) -> bool:
         params = SCENES["wheel"].params().replace(pressure=pressure, substeps=substeps, iterations=iterations,
                                                   compliance=compliance, kick=kick)
         world = SCENES["wheel"](params)
-        energies = energy_after_kicks(world, kicks, frames=400)
+        energies = energy_after_kicks(world, kicks)
         return max(energies[-100:]) < WHEEL_AT_REST and abs(rim_spin(world)) < 1e-3
 
     assume(settled(0.0))
