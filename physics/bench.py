@@ -298,6 +298,10 @@ def largest_cloth_at(fps: float, frames: int) -> tuple[World, tuple[float, float
     return timed[low]
 
 
+# Scenes timed again with self_collision on: a cloth hanging, one draping.
+SELF_COLLIDING = ("cloth", "drape")
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m physics.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=60, help="frames per timing run (default 60)")
@@ -307,6 +311,11 @@ def main(argv: list[str] | None = None) -> None:
     for name, scene in SCENES.items():
         world = scene()
         print(f"{name:<10}{world.point_count:>8}{world.stick_count:>8}{ms_per_frame(world.step, frames * 4):>10.3f}")
+    for name in SELF_COLLIDING:
+        scene = SCENES[name]
+        world = scene(scene.params().replace(self_collision=1))
+        print(f"{name + '+self':<10}{world.point_count:>8}{world.stick_count:>8}"
+              f"{ms_per_frame(world.step, frames * 4):>10.3f}   (self_collision 1)")
 
     print()
     print(f"{'cloth':<10}{'points':>8}{'sticks':>8}{'ms/frame':>10}{'us/elem':>9}"

@@ -297,6 +297,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
     # bodies': a point skips a cell of its own body's sticks whole, so an
     # untorn stretch of cloth costs a lookup, not a look at every stick.
     owner: dict[int, int] = {}
+    near = world.near() if self_collision else None
     boxes = []
     # Boxes around each motion this substep, widened by a radius more than
     # contact needs: the relaxation moves points a little further.
@@ -322,6 +323,10 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                     found.append(k)
                     if owner[key] != stick_body:
                         owner[key] = -1
+    # With self_collision, the points of each cell's sticks: a point skips a
+    # cell of its own body whose sticks all lie near it (`World.near`).
+    ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
+            for key, found in grid.items()} if self_collision else None
     pairs = []
     overlaps = _Overlaps(world, radius)
     get = grid.get
@@ -348,6 +353,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
         cx0, cx1 = floor(px0 * inv), floor(px1 * inv)
         cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
         mine = body[p]
+        mine_near = near[p] if near is not None else ()
         wp = w[p]
         last = -1       # the body of the last stick looked at, and whether p is inside it
         out = None
@@ -356,12 +362,13 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
             base = cx * _ROW
             for cy in range(cy0, cy1 + 1):
                 found = get(base + cy)
-                if found is None or (owner[base + cy] == mine and not self_collision):
+                if found is None or (owner[base + cy] == mine
+                                     and (ends is None or ends[base + cy] <= mine_near)):
                     continue
                 for k in found:
                     a = stick_a[k]
                     b = stick_b[k]
-                    if body[a] == mine and (not self_collision or a == p or b == p):
+                    if body[a] == mine and (not self_collision or a in mine_near or b in mine_near):
                         continue
                     if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
                         continue

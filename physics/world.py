@@ -13,6 +13,7 @@ frame runs exactly as it did.
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Callable
 from time import perf_counter
@@ -67,6 +68,18 @@ class World:
     # 300 to 400 points inside), where trailing a little let the jam push back.
     PLOW_BEHIND = 2.0
     PLOW_SUBSTEPS = 2
+    # With self_collision, a point and a stick of its own body joined by a
+    # path of sticks at most this many cells long at rest do not collide
+    # (`near`): those are the sticks of its own cells and the next ones,
+    # which a grid of sticks (no shear stiffness) folds flat onto each other
+    # as it drapes. Pushed off them, every cloth point was in contact with a
+    # dozen sticks at rest (a cloth 15 times as slow), and the drape, whose
+    # rows lie flat on each other over the ball, writhed as a blob (strain
+    # 150-380%) once switched on, never came to rest from the start. Measured
+    # over drapes and strips of cloth folding on the floor: at 4.5 and 6.5
+    # cells some still writhed or went through themselves, at 9.5 and 12 the
+    # drape without friction writhed; at 8 none did.
+    SELF_REACH = 8.0
 
     def __init__(self, width: int = 40, height: int = 20, params: Params | None = None) -> None:
         if width < 3 or height < 3:
@@ -102,6 +115,7 @@ class World:
         self._joined: list[bool] | None = None
         self._loops: list[list[int] | None] | None = None
         self._plan: tuple | None = None
+        self._near: list[frozenset[int]] | None = None
         # The side of a stick each point near it is kept on, by
         # physics.contacts: carried from substep to substep while the pair
         # lasts, so a contact still unresolved at a frame's end is pushed
@@ -189,6 +203,7 @@ class World:
         self._bodies = None
         self._joined = None
         self._loops = None
+        self._near = None
         self.contact_sides = {}
 
     def _changed_masses(self) -> None:
@@ -263,6 +278,32 @@ class World:
                 count[b] += 1
             self._joined = [c > 1 for c in count]
         return self._joined
+
+    def near(self) -> list[frozenset[int]]:
+        """For every point, the points joined to it by a path of sticks at
+        most SELF_REACH cells long at rest, itself among them."""
+        if self._near is None:
+            links: list[list[tuple[int, float]]] = [[] for _ in self.xs]
+            for a, b, r in zip(self.stick_a, self.stick_b, self.rest):
+                links[a].append((b, r))
+                links[b].append((a, r))
+            reach = self.SELF_REACH
+            near = []
+            for p in range(len(self.xs)):
+                found = {p: 0.0}
+                heap = [(0.0, p)]
+                while heap:
+                    d, q = heapq.heappop(heap)
+                    if d > found[q]:
+                        continue
+                    for e, r in links[q]:
+                        de = d + r
+                        if de <= reach and de < found.get(e, math.inf):
+                            found[e] = de
+                            heapq.heappush(heap, (de, e))
+                near.append(frozenset(found))
+            self._near = near
+        return self._near
 
     def loops(self) -> list[list[int] | None]:
         """For every body, its outline if it is closed, else None. A body is

@@ -10,7 +10,7 @@ from physics import SCENES, Params, World
 from physics.bench import DRAGS, drag_through_pile
 from physics.metrics import inside_convex, kinetic_energy, measure, points_inside_other_bodies
 from physics.params import SPECS_BY_NAME
-from physics.scenes import layout_pile
+from physics.scenes import add_cloth, layout_pile
 
 SETTLED = Params(bounce=0.2, classic_bounce=0)
 
@@ -402,8 +402,10 @@ def test_a_cloth_kicked_with_self_collision_does_not_tear():
 
 def flap_over_its_own_sheet(self_collision: int) -> tuple[World, list[int], list[int]]:
     """A sheet pinned flat at y = 12 and, one body with it by a slack rope,
-    a free flap of cloth above it: one body folded over itself."""
-    world = World(40, 20, SETTLED.replace(self_collision=self_collision))
+    a free flap of cloth above it: one body folded over itself. With a
+    little friction: the flap's cells fold flat as it lands, as a cloth's
+    do (`World.SELF_REACH`), and without any it slid off the sheet's end."""
+    world = World(40, 20, SETTLED.replace(self_collision=self_collision, friction=0.3))
     sheet = [world.add_point(8 + 2 * c, 12, pinned=True) for c in range(10)]
     for a, b in zip(sheet, sheet[1:]):
         world.add_stick(a, b)
@@ -434,6 +436,78 @@ def test_self_collision_keeps_a_flap_of_cloth_on_its_own_sheet(kick: float):
 
     assert lowest(0) > 12.5                 # through its own sheet
     assert lowest(1) < 12 - 0.4             # resting on it
+
+
+@pytest.mark.parametrize("switched_on", [0, 100], ids=["from-the-start", "once-it-lies-on-the-ball"])
+def test_the_drape_with_self_collision_comes_to_rest_as_it_drapes_without(switched_on: int):
+    # It writhed as a blob for ever once switched on over the draped cloth
+    # (strain 150-380%, kinetic energy 500-900), and from the start it lay
+    # 43% strained, never still (0.39): every point was pushed off the sticks
+    # of its own cells and the next ones, which the drape folds flat.
+    world = SCENES["drape"]()
+    for frame in range(300):
+        if frame == switched_on:
+            world.params = world.params.replace(self_collision=1)
+        world.step()
+    assert kinetic_energy(world) < 0.01
+    assert max(world.strains()) < 0.25      # 20% as without self-collision
+
+
+def links_apart(world: World, fewest: int) -> list[tuple[int, int]]:
+    """(point, stick) for every point and stick of one body at least
+    `fewest` sticks apart."""
+    joined: list[list[int]] = [[] for _ in world.xs]
+    for a, b in world.sticks():
+        joined[a].append(b)
+        joined[b].append(a)
+    apart = []
+    for p in range(world.point_count):
+        within = {p}
+        edge = [p]
+        for _ in range(fewest):
+            edge = [q for e in edge for q in joined[e] if q not in within]
+            within.update(edge)
+        apart += [(p, k) for k, (a, b) in enumerate(world.sticks()) if a not in within and b not in within]
+    return apart
+
+
+def sides_beside(world: World, pairs: list[tuple[int, int]], reach: float) -> dict[tuple[int, int], bool]:
+    """For each pair whose point is beside its stick within `reach`, which side."""
+    xs, ys = world.xs, world.ys
+    sides = {}
+    for p, k in pairs:
+        a, b = world.stick_a[k], world.stick_b[k]
+        ex, ey = xs[b] - xs[a], ys[b] - ys[a]
+        length2 = ex * ex + ey * ey
+        t = ((xs[p] - xs[a]) * ex + (ys[p] - ys[a]) * ey) / length2
+        cross = ex * (ys[p] - ys[a]) - ey * (xs[p] - xs[a])
+        if 0.0 < t < 1.0 and cross * cross < reach * reach * length2:
+            sides[p, k] = cross > 0.0
+    return sides
+
+
+def test_a_strip_of_cloth_folding_onto_itself_does_not_pass_through_itself():
+    # A strip 3 points wide and 16 long, standing tipped on the floor, falls
+    # over and folds onto itself: no point goes through a stick of its own
+    # far along the strip, and it comes to rest. (Pushed off the sticks of
+    # its own cells too, it never did: a kinetic energy of 0.09 after 300
+    # frames, 37% strained.)
+    world = World(40, 20, Params(bounce=0.1, classic_bounce=0, iterations=10, friction=0.3, self_collision=1))
+    add_cloth(world, 3, 16, 1.5, 19.0, -8.0, pin_every=0)
+    for i in range(world.point_count):
+        world.xs[i] = world.old_xs[i] = world.xs[i] + 0.1 * (world.ys[i] + 8.0)
+    far = links_apart(world, 6)         # 9 cells apart: beyond SELF_REACH
+    last = sides_beside(world, far, 1.0)
+    through = 0
+    for _ in range(300):
+        world.step()
+        now = sides_beside(world, far, 1.0)
+        through += sum(1 for pair, side in now.items() if last.get(pair, side) != side)
+        last = now
+    assert through == 0
+    assert max(world.ys) - min(world.ys) < 10      # folded: it stood 22.5 tall
+    assert kinetic_energy(world) < 0.01
+    assert max(world.strains()) < 0.25
 
 
 RADII = (SPECS_BY_NAME["radius"].minimum, 1.0, 2.0, SPECS_BY_NAME["radius"].maximum)
