@@ -932,6 +932,18 @@ async def test_energy_history_is_bounded():
         assert data[-1] == pytest.approx(app.session.metrics().energy, rel=1e-3)  # 3 digits kept
 
 
+async def test_a_world_at_rest_draws_a_level_line():
+    """Equal metrics frame after frame were no change to the readout, so the
+    sparkline stood still on the last spike instead of running flat."""
+    app = make_app(overrides={"gravity": 0.0})
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(10):
+            app.advance()
+        await pilot.pause()
+        data = app.query_one(Readout).query_one(Sparkline).data
+        assert len(data) == 11 and len(set(data)) == 1     # the launch's sample and ten more, all equal
+
+
 async def test_scene_switch_clears_energy_history():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

@@ -24,7 +24,8 @@ class Readout(Vertical):
     # The lines below show these; the readout itself has nothing to repaint.
     fps: reactive[float | None] = reactive(None, repaint=False)
     physics_ms: reactive[float] = reactive(0.0, repaint=False)
-    metrics: reactive[Metrics | None] = reactive(None, repaint=False)
+    # Every frame's sample counts, equal or not: at rest the sparkline runs level.
+    metrics: reactive[Metrics | None] = reactive(None, repaint=False, always_update=True)
     paused: reactive[bool] = reactive(False, repaint=False)
     frame: reactive[int] = reactive(0, repaint=False)
     realtime_factor: reactive[float | None] = reactive(None, repaint=False)
@@ -32,6 +33,7 @@ class Readout(Vertical):
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
         self._energy: deque[float] = deque(maxlen=ENERGY_HISTORY)
+        self._sampled_frame = -1
 
     def compose(self) -> ComposeResult:
         yield Line(id="readout-speed")
@@ -43,9 +45,10 @@ class Readout(Vertical):
             yield Line(id="energy-max")
         yield Line(id="readout-counts")
 
-    def watch_metrics(self, metrics: Metrics | None) -> None:
-        if metrics is None:
-            return
+    def watch_metrics(self, old: Metrics | None, metrics: Metrics | None) -> None:
+        if metrics is None or (metrics == old and self.frame == self._sampled_frame):
+            return      # set again for a redraw (a new style, the profile), not a new frame
+        self._sampled_frame = self.frame
         # Three significant digits: what the eye can tell apart in the bars.
         self._energy.append(float(f"{metrics.energy:.3g}"))
         self.query_one(Sparkline).data = list(self._energy)
