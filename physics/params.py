@@ -89,7 +89,7 @@ class ParamSpec:
         problem = self.problem(value)
         if problem is not None:
             raise ValueError(f"{self.name} {problem}, got {value!r}")
-        return self.kind(value)
+        return self.kind(value) + 0     # -0.0 is 0: shown as "-0.00" it looked like a value below the range
 
 
 # Defaults are the original program's constants; ranges are wide enough to play

@@ -246,3 +246,9 @@ def test_derived_values_are_the_solvers_own():
     assert alpha_tilde(params) == 0.001 / (0.05 * 0.05)
     assert {d.beside for d in DERIVED} <= set(SPECS_BY_NAME)
     assert {d.symbol for d in DERIVED} == {"h", "α~"}
+
+
+def test_minus_zero_is_zero():
+    """`--pressure -0` started the app with its slider reading -0.00."""
+    params = Params(pressure=-0.0, gravity=-0.0, compliance=-0.0)
+    assert all(math.copysign(1.0, getattr(params, name)) == 1.0 for name in ("pressure", "gravity", "compliance"))
