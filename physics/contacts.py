@@ -59,7 +59,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     friction = world.params.friction
     impacts: dict[int, float] = {}
     kept = world.contact_sides
-    pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept) if bodies else ([], [], [])
+    sunk: list[int] = []
+    pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept, sunk) if bodies else ([], [], [])
+    if sunk and _separate(world, kept):
+        impacts = {}
+        pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
     circles, segments = _obstacle_pairs(world, radius, impacts)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
@@ -144,6 +148,139 @@ def _rewind(world: World, impacts: dict[int, float]) -> None:
             ox, oy = oxs[p], oys[p]
             xs[p] = ox + (xs[p] - ox) * u
             ys[p] = oy + (ys[p] - oy) * u
+
+
+# -- bodies sunk into each other: parted whole ----------------------------------------------
+
+# How many times `_separate` goes round the tangled bodies: one moved out
+# of another may be moved into a third of them.
+SEPARATE_ROUNDS = 4
+
+
+def _separate(world: World, kept: dict[int, float]) -> bool:
+    """Move every two closed bodies whose outlines overlapped as the
+    substep began apart, each as a whole, the shortest way that parts
+    those outlines by a radius (the separating axis test, `_overlap`),
+    shared by the bodies' inverse masses (a body with a pinned or held point
+    does not move: the hand moves that one, and the others make way); moved,
+    not thrown: the substep's start and its motion move alike. The sides
+    `kept` of every body moved are dropped: they were judged where it was.
+    Returns whether any body moved.
+
+    Called when a point was found inside another closed body
+    (`_stick_pairs`), it looks at every two closed bodies whose boxes
+    overlap: two can overlap with no corner of either inside the other (a
+    triangle through a square, like a star), and one moved out of another
+    may overlap a third. Point by point, the contacts cannot undo bodies
+    sunk into each other (collisions turned on under a heap that fell
+    through itself): each point is held to the side of the other's edges
+    it is on or came from, and in a heap those sides contradict each other
+    or the bounds (a point under a square lying on the floor, kept below
+    its bottom edge). The pile with collisions off for 100 frames, then on
+    for 300: 13 points inside other bodies, 28% strain, a kinetic energy of
+    1e3 that never died down; the stack: its squares sunk into one
+    another, 25% strain. Parted where the motion ends rather than where
+    the substep began, bodies falling together still overlapped at the
+    start, where the sides are judged, and ended interlocked (20% strain);
+    parted only to touching, the corners of two squares fallen onto the
+    same spot were left on each other and thrown apart."""
+    loops = world.loops()
+    body = world.bodies()
+    w = world.inv_mass
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    members: dict[int, list[int]] = {b: [] for b, loop in enumerate(loops) if loop is not None}
+    for p, b in enumerate(body):
+        if b in members:
+            members[b].append(p)
+    held = world.held
+    mobility = {b: 0.0 if held in points or 0.0 in (w[p] for p in points)
+                else 1.0 / sum(1.0 / w[p] for p in points)
+                for b, points in members.items()}
+    radius = world.params.radius
+    parted: set[int] = set()
+    for _ in range(SEPARATE_ROUNDS):
+        moved = False
+        for first, second in _overlapping_boxes(oxs, oys, loops, members):
+            total = mobility[first] + mobility[second]
+            found = _overlap(oxs, oys, loops[first], loops[second]) if total else None
+            if found is None:
+                continue
+            depth, nx, ny = found
+            depth += radius
+            for b, share in ((first, -mobility[first]), (second, mobility[second])):
+                dx = nx * depth * share / total
+                dy = ny * depth * share / total
+                for p in members[b]:
+                    xs[p] += dx
+                    ys[p] += dy
+                    oxs[p] += dx
+                    oys[p] += dy
+            parted.add(first)
+            parted.add(second)
+            moved = True
+        if not moved:
+            break
+    if parted:
+        n = len(xs)
+        stick_a = world.stick_a
+        for key in list(kept):
+            k, p = divmod(key, n)
+            if body[p] in parted or body[stick_a[k]] in parted:
+                del kept[key]
+    return bool(parted)
+
+
+def _overlapping_boxes(xs: list[float], ys: list[float], loops: list[list[int] | None],
+                       bodies: dict[int, list[int]]) -> list[tuple[int, int]]:
+    """Each two of `bodies` (lower number first) whose outlines' boxes
+    overlap: sorted by their left sides, each looked at against those that
+    start before it ends."""
+    boxes = []
+    for b in bodies:
+        loop = loops[b]
+        along = [xs[i] for i in loop]
+        up = [ys[i] for i in loop]
+        boxes.append((min(along), max(along), min(up), max(up), b))
+    boxes.sort()
+    found = []
+    for k, (x0, x1, y0, y1, b) in enumerate(boxes):
+        for ox0, _, oy0, oy1, other in boxes[k + 1:]:
+            if ox0 > x1:
+                break
+            if oy0 <= y1 and oy1 >= y0:
+                found.append((b, other) if b < other else (other, b))
+    return found
+
+
+def _overlap(xs: list[float], ys: list[float], first: list[int],
+             second: list[int]) -> tuple[float, float, float] | None:
+    """(depth, nx, ny): how far the convex outlines `first` and `second`
+    overlap, and the unit direction to move `second` (or `first` against
+    it) to part them: of the normals of all their edges, the one along
+    which they overlap least (the separating axis theorem). None when they
+    do not overlap."""
+    best = math.inf
+    best_x = best_y = 0.0
+    for loop in (first, second):
+        a = loop[-1]
+        for b in loop:
+            ex, ey = xs[b] - xs[a], ys[b] - ys[a]
+            a = b
+            length = math.sqrt(ex * ex + ey * ey)
+            if length == 0.0:
+                continue
+            ux, uy = -ey / length, ex / length
+            along_first = [xs[i] * ux + ys[i] * uy for i in first]
+            along_second = [xs[i] * ux + ys[i] * uy for i in second]
+            forward = max(along_first) - min(along_second)       # second moved along +u
+            backward = max(along_second) - min(along_first)      # second moved along -u
+            if forward <= 0.0 or backward <= 0.0:
+                return None
+            if forward < best:
+                best, best_x, best_y = forward, ux, uy
+            if backward < best:
+                best, best_x, best_y = backward, -ux, -uy
+    return best, best_x, best_y
 
 
 # The bounds a point crossed, as bits (`_bound_impacts`).
@@ -276,13 +413,16 @@ def _stop(start: float, end: float, length: float, radius: float) -> float | Non
 # -- broad phase: a uniform grid of sticks ------------------------------------------------
 
 
-def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
-                 kept: dict[int, float]) -> tuple[list[tuple[int, int, int, float]], list[tuple[int, int, int, float]]]:
+def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: dict[int, float],
+                 sunk: list[int] | None = None
+                 ) -> tuple[list[tuple[int, int, int, float]], list[tuple[int, int, int, float]], _Overlaps]:
     """(point, a, b, side) for every point that may touch the stick a–b this
     substep: a stick of another body (or of its own, not its own stick, with
     self_collision). Crossings go into `impacts`. `kept`: the sides the last
     substep kept (`_side_and_sweep`). And, apart, the same for every point
-    inside another body, with the edge it is to leave it by (`_way_out`)."""
+    inside another body, with the edge it is to leave it by (`_way_out`).
+    `sunk`, when given, gets each point of a closed body that began the
+    substep inside another closed body (`_separate`)."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     body = world.bodies()
     self_collision = world.params.self_collision == 1
@@ -396,7 +536,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                                     out = insides[key]
                                 else:
                                     out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
-                                                                  edges)
+                                                                  edges, sunk if closed[mine] else None)
                                     if out is not None:
                                         outs.append(out)
                     if out is not None:
@@ -406,6 +546,8 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float],
                     if side:
                         pairs.append((p, a, b, side))
     world.contact_sides = sides
+    if sunk is not None:
+        sunk.extend(p for p, a in overlaps.crossed if body[p] != body[a] and closed[body[p]] and closed[body[a]])
     return pairs, outs, overlaps
 
 
@@ -431,7 +573,8 @@ class _Edges(dict):
 
 
 def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float], p: int, loop: list[int],
-             kept: dict[int, float], n: int, edges: _Edges) -> tuple[int, int, int, float] | None:
+             kept: dict[int, float], n: int, edges: _Edges,
+             sunk: list[int] | None = None) -> tuple[int, int, int, float] | None:
     """If point p was inside the closed outline `loop` as the substep began,
     the contact (p, a, b, side) that pushes it out through an edge a–b of
     the loop: the one it would leave by going back the way it moved
@@ -446,7 +589,10 @@ def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float
     while collisions were off, or pushed in by a crush) was kept inside it
     for good. (By the nearest edge alone, a square sunk into another
     deeper than it was from the sides came out by the sides, splayed
-    round the other's top, 90% strain.)"""
+    round the other's top, 90% strain.)
+
+    p goes into `sunk`, when given, if it was inside, kept outside an edge
+    or not (`_stick_pairs`)."""
     px, py = oxs[p], oys[p]
     area = 0.0
     inside = outside = 0
@@ -478,6 +624,8 @@ def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float
     # body turned inside out turns the other way).
     if (inside > 0) != (area > 0.0):
         return None
+    if sunk is not None:
+        sunk.append(p)
     out = -1.0 if area > 0.0 else 1.0        # the outside of an edge taken in the loop's order
     stick_a = edges.sticks[0]
     # Back along its motion relative to the loop: from p along (dx, dy).
@@ -536,6 +684,7 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
         if side and came * side <= 0.0:
             # On the wrong side already (or on the line): nothing to sweep.
             sides[key] = side
+            overlaps.crossed.append((p, a))
             return side
         remember = True
     else:
@@ -589,10 +738,13 @@ class _Overlaps(list):
     substep began: more than a resting
     contact carries from one substep into the next (less than gravity sinks
     a point in a substep), so an overlap this substep's motion did not make
-    (`_solve_overlaps`)."""
+    (`_solve_overlaps`). And in `crossed`, (p, a) for each point p that
+    began the substep on the wrong side of the stick a–b it is kept on,
+    beside it: sunk into its body (`_separate`)."""
 
     def __init__(self, world: World, radius: float) -> None:
         super().__init__()
+        self.crossed: list[tuple[int, int]] = []
         h = world.substep_time
         self.radius = radius
         self.slop = abs(world.params.gravity) * h * h

@@ -258,6 +258,29 @@ def test_bodies_left_inside_each_other_while_collisions_were_off_come_apart():
     assert max(world.strains()) < 0.1
 
 
+@pytest.mark.parametrize("name, off", [("pile", 50), ("pile", 100), ("stack", 100)])
+def test_a_heap_that_fell_through_itself_while_collisions_were_off_comes_apart_and_rests(name: str, off: int):
+    # Collisions off, the bodies fall through each other onto the same
+    # spots; turned on, they used to stay sunk into each other: held point
+    # by point to sides that contradicted each other or the floor (a point
+    # kept under a square lying on the floor), the pile after 100 frames
+    # off ended with 13 points inside other bodies, 28% strain and a
+    # kinetic energy of 1e3 for ever; the stack, its squares interlocked
+    # like stars, no corner inside, at 25% strain. Parted as whole bodies
+    # they come apart and lie still.
+    world = SCENES[name]()
+    world.params = world.params.replace(collisions=0)
+    for _ in range(off):
+        world.step()
+    assert points_inside_other_bodies(world) > 0
+    world.params = world.params.replace(collisions=1)
+    for _ in range(300):
+        world.step()
+    assert points_inside_other_bodies(world) == 0
+    assert max(world.strains()) < 0.1
+    assert kinetic_energy(world) < 0.01
+
+
 def test_a_point_left_across_a_stick_is_pushed_back_out_the_way_it_came():
     # The frame ended with the contact unresolved (the iterations ran out):
     # the point, resting on the bar from above, was left 0.2 below its line.
