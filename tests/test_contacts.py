@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import random
 
 import pytest
 
@@ -279,6 +280,27 @@ def test_a_heap_that_fell_through_itself_while_collisions_were_off_comes_apart_a
     assert points_inside_other_bodies(world) == 0
     assert max(world.strains()) < 0.1
     assert kinetic_energy(world) < 0.01
+
+
+def test_a_pile_kicked_about_ninety_times_is_left_with_no_bodies_interlocked():
+    # Kicked at random every third frame, 90 times, the pile had three
+    # bodies sunk into each other like stars (one point inside another
+    # body, 63% strain, a kinetic energy of 96 that stayed) 300 frames
+    # after the last kick: found by a point inside another body, they are
+    # parted whole.
+    rnd = random.Random(6)
+    world = SCENES["pile"]()
+    for _ in range(60):
+        world.step()
+    for _ in range(90):
+        world.kick(*rnd.choice([(1, False), (-1, False), (-1, True)]))
+        for _ in range(3):
+            world.step()
+    for _ in range(300):
+        world.step()
+    assert points_inside_other_bodies(world) == 0
+    assert max(world.strains()) < 0.15
+    assert kinetic_energy(world) < 1.0
 
 
 def test_a_point_left_across_a_stick_is_pushed_back_out_the_way_it_came():
