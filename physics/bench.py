@@ -113,6 +113,20 @@ def _jumps(count: int, seed: int) -> list[tuple[float, float]]:
     return [(rng.uniform(0.0, 38.0), rng.uniform(10.0, 18.0)) for _ in range(count)]
 
 
+def _catching_up(step: float) -> list[tuple[float, float]]:
+    """Along the floor to the far wall and back, `step` cells a frame: a
+    steady mouse drag as the app delivers it at a few frames a second."""
+    path: list[tuple[float, float]] = []
+    x = 2.0
+    while x < 37.0:
+        path.append((x, 16.5))
+        x += step
+    while x > 3.0:
+        path.append((x, 17.5))
+        x -= step
+    return path
+
+
 @dataclass(frozen=True)
 class Drag:
     """A path the cursor takes, a target a frame, after `landing` frames;
@@ -140,6 +154,15 @@ DRAGS: dict[str, Drag] = {
     "zigzag": Drag([(3 + (k % 20) * 1.7 if (k // 20) % 2 == 0 else 37 - (k % 20) * 1.7, 17.0 - k % 7)
                     for k in range(80)] + _UP_AND_OUT, steady=False),
     "jumps": Drag(_jumps(40, 1) + _UP_AND_OUT + [(8.0, 8.0)] * 60, steady=False),
+    # Before bodies sunk into each other were parted whole
+    # (`contacts._separate`), a jam the held point pressed sank deeper
+    # substep after substep, each overlap let keep nearly all the depth it
+    # began the substep with: these forty jumps ended 0.16 cells off the
+    # cursor, bodies strained 36%, at radius 0.3, and four cells a frame
+    # along the floor (a drag as the app delivers it at a few frames a
+    # second) left 29 points inside other bodies, 195% strain, at 0.6.
+    "jumps-8": Drag(_jumps(40, 8) + _UP_AND_OUT + [(8.0, 8.0)] * 60, steady=False),
+    "catch-up": Drag(_catching_up(4.0) + _UP_AND_OUT + [(8.0, 8.0)] * 60, steady=False),
 }
 
 
