@@ -465,7 +465,7 @@ class World:
         plan = self._plan
         if plan is None or plan[0] is not params:
             plan = self._plan = self._plan_for(params)
-        _, n, damping, gravity, alpha, limits, plain, sticks = plan
+        _, n, damping, gravity, alpha, keep_in, limits, plain, sticks = plan
         held = self._held
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
@@ -508,7 +508,7 @@ class World:
             if held is not None and self.inv_mass[held] != 0.0:
                 extras.insert(0, self._attachment(held, self.xs[held], self.ys[held]))
             in_extras, in_bounds = self._relax(sticks, params.iterations, alpha, None if plain else self._air(),
-                                               extras, limits, on_pass)
+                                               extras, keep_in, limits, on_pass)
             extra += in_extras
             bounds += in_bounds
             relaxed = perf_counter()
@@ -526,8 +526,8 @@ class World:
         substeps, damping a substep, each point's fall a substep, XPBD's
         alpha tilde or None, `_bounds`'s arguments, whether there is nothing
         to solve but the sticks and bounds, the sticks as the solver takes
-        them). Worked out every frame, these cost the original's square a
-        tenth of it."""
+        them), and the bounds function `classic_bounce` picks. Worked out
+        every frame, these cost the original's square a tenth of it."""
         n = params.substeps
         h = substep_time(params)
         damping = params.damping if n == 1 else params.damping ** (1.0 / n)
@@ -540,7 +540,8 @@ class World:
             self.contact_sides = {}     # as `_extra_solvers` would: no pair lasts
         gravity_step = params.gravity * (h * h)
         gravity = [gravity_step * w for w in self.inv_mass]
-        return (params, n, damping, gravity, alpha, limits, plain, self._sticks_for_solver())
+        keep_in = self._bounds_every_pass if params.classic_bounce == 1 else self._bounds
+        return (params, n, damping, gravity, alpha, keep_in, limits, plain, self._sticks_for_solver())
 
     def _match_velocity_substeps(self) -> None:
         """Rescale stored velocities when the substep count changes, so that a
@@ -690,11 +691,13 @@ class World:
         return self._solver_sticks
 
     def _relax(self, sticks: list[tuple[int, int, float, int]], iterations: int, alpha_tilde: float | None,
-               air: Callable[[], None] | None, extras: list[Callable[[], None]], limits: tuple,
+               air: Callable[[], None] | None, extras: list[Callable[[], None]],
+               keep_in: Callable[..., None], limits: tuple,
                on_pass: Callable[[], None] | None) -> tuple[float, float]:
         """`iterations` relaxation passes: the `air` (`_air`); the sticks,
         PBD (`alpha_tilde` None) or XPBD; then the extra solves; then the
-        bounds (`_bounds` with `limits` for its arguments); then the watcher.
+        bounds (`keep_in`, `_bounds` or `_bounds_every_pass`, with `limits`
+        for its arguments); then the watcher.
         Returns the seconds spent in the air and `extras` (contacts, ropes,
         struts: the profile's "contacts") and in bounds.
 
@@ -703,7 +706,6 @@ class World:
         several percent of their frame."""
         xs, ys, w = self.xs, self.ys, self.inv_mass
         sqrt = math.sqrt
-        keep_in = self._bounds_every_pass if self.params.classic_bounce == 1 else self._bounds
         # Spread once here: a call with *limits builds its arguments anew each pass.
         masses, right, floor, ceiling, bounce, wall_bounce, cap, friction, resting = limits
         # XPBD (Macklin et al. 2016): one multiplier per stick, reset each substep.
@@ -835,7 +837,7 @@ class World:
         all, so it is capped at `cap` whatever came in: kept at a faster
         speed in, a point the sticks push back out pass after pass gained
         that push every pass, without bound (the all-max stability corner
-        ran away to 23 GB). Its own loop, chosen once a frame (`_relax`):
+        ran away to 23 GB). Its own loop, chosen once a plan (`_plan_for`):
         the classic square, on the floor most frames, pays for no test of
         the other mode. `rest` is unused: the original has no resting speed."""
         xs, ys, oxs, oys = self.xs, self.ys, self.old_xs, self.old_ys
