@@ -1019,7 +1019,7 @@ def _air(world: World) -> None:
 
 
 def _new_constants(world: World) -> None:
-    world.params = world.params.replace(substeps=3, compliance=0.001, gravity=-5.0, friction=0.5)
+    world.params = world.params.replace(substeps=3, compliance=0.001, gravity=-5.0, friction=0.5, classic_bounce=0)
 
 
 def _tear_all(world: World) -> None:
