@@ -1045,3 +1045,24 @@ def test_a_change_after_the_first_frames_steps_as_if_the_frame_were_planned_afre
         fresh.step()
         assert state(cached) == state(fresh), frame
     assert cached.stick_count == fresh.stick_count
+
+
+def test_a_bounce_mode_switched_mid_run_bounces_as_a_world_made_in_that_mode():
+    """The plan holds the bounds function `classic_bounce` picks: switched
+    after frames of the other mode, the world steps as one built in the
+    new mode from the same positions, and not as one left in the old."""
+    switched, kept = SCENES["square"](), SCENES["square"]()
+    for world in (switched, kept):
+        world.kick(1)
+        for _ in range(30):
+            world.step()
+    switched.params = switched.params.replace(classic_bounce=0)
+    made = SCENES["square"](switched.params)
+    for mine, theirs in ((made.xs, switched.xs), (made.ys, switched.ys),
+                         (made.old_xs, switched.old_xs), (made.old_ys, switched.old_ys)):
+        mine[:] = theirs
+    for frame in range(90):
+        for world in (switched, made, kept):
+            world.step()
+        assert state(switched) == state(made), frame
+    assert state(switched) != state(kept)
