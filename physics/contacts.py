@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from operator import sub
 from typing import Any
 
 # A physics.world.World: typed loosely, since world.py imports this module.
@@ -442,27 +443,30 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     # Boxes around each motion this substep, widened by a radius more than
     # contact needs: the relaxation moves points a little further.
     margin = 2.0 * radius
+    ends_x, ends_y, long = _broad_ends(xs, ys, oxs, oys, w, cell)
     for k, (a, b) in enumerate(zip(stick_a, stick_b)):
-        xa, xb, oxa, oxb = xs[a], xs[b], oxs[a], oxs[b]
-        ya, yb, oya, oyb = ys[a], ys[b], oys[a], oys[b]
+        xa, xb, oxa, oxb = ends_x[a], ends_x[b], oxs[a], oxs[b]
+        ya, yb, oya, oyb = ends_y[a], ends_y[b], oys[a], oys[b]
         x0 = min(xa, xb, oxa, oxb) - margin
         x1 = max(xa, xb, oxa, oxb) + margin
         y0 = min(ya, yb, oya, oyb) - margin
         y1 = max(ya, yb, oya, oyb) + margin
         boxes.append((x0, x1, y0, y1))
         stick_body = body[a]
-        for cx in range(floor(x0 * inv), floor(x1 * inv) + 1):
-            base = cx * _ROW
-            for cy in range(floor(y0 * inv), floor(y1 * inv) + 1):
-                key = base + cy
-                found = grid.get(key)
-                if found is None:
-                    grid[key] = [k]
-                    owner[key] = stick_body
-                else:
-                    found.append(k)
-                    if owner[key] != stick_body:
-                        owner[key] = -1
+        cover = long and _swept_cover(inv, margin, cell, oxa, oya, xa, ya, oxb, oyb, xb, yb)
+        for cx0, cx1, cy0, cy1 in cover or ((floor(x0 * inv), floor(x1 * inv), floor(y0 * inv), floor(y1 * inv)),):
+            for cx in range(cx0, cx1 + 1):
+                base = cx * _ROW
+                for cy in range(cy0, cy1 + 1):
+                    key = base + cy
+                    found = grid.get(key)
+                    if found is None:
+                        grid[key] = [k]
+                        owner[key] = stick_body
+                    else:
+                        found.append(k)
+                        if owner[key] != stick_body:
+                            owner[key] = -1
     # With self_collision, the points of each cell's sticks: a point skips a
     # cell of its own body whose sticks all lie near it (`World.near`).
     ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
@@ -485,70 +489,138 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     # it is outside the body, found without going round its outline.
     shells: dict[int, tuple[float, float, float, float]] = {}
     for p in range(n):
-        x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
+        x, y, ox, oy = ends_x[p], ends_y[p], oxs[p], oys[p]
         px0 = (x if x < ox else ox) - margin
         px1 = (ox if x < ox else x) + margin
         py0 = (y if y < oy else oy) - margin
         py1 = (oy if y < oy else y) + margin
-        cx0, cx1 = floor(px0 * inv), floor(px1 * inv)
-        cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
+        cover = long and _swept_cover(inv, margin, cell, ox, oy, x, y, ox, oy, x, y)
+        if cover:
+            seen: set[int] | None = set()
+        else:
+            cx0, cx1 = floor(px0 * inv), floor(px1 * inv)
+            cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
+            cover = ((cx0, cx1, cy0, cy1),)
+            seen = None if cx0 == cx1 and cy0 == cy1 else set()
         mine = body[p]
         mine_near = near[p] if near is not None else ()
         wp = w[p]
         last = -1       # the body of the last stick looked at, and whether p is inside it
         out = None
-        seen: set[int] | None = None if cx0 == cx1 and cy0 == cy1 else set()
-        for cx in range(cx0, cx1 + 1):
-            base = cx * _ROW
-            for cy in range(cy0, cy1 + 1):
-                found = get(base + cy)
-                if found is None or (owner[base + cy] == mine
-                                     and (ends is None or ends[base + cy] <= mine_near)):
-                    continue
-                for k in found:
-                    a = stick_a[k]
-                    b = stick_b[k]
-                    if body[a] == mine and (not self_collision or a in mine_near or b in mine_near):
+        for cx0, cx1, cy0, cy1 in cover:
+            for cx in range(cx0, cx1 + 1):
+                base = cx * _ROW
+                for cy in range(cy0, cy1 + 1):
+                    found = get(base + cy)
+                    if found is None or (owner[base + cy] == mine
+                                         and (ends is None or ends[base + cy] <= mine_near)):
                         continue
-                    if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
-                        continue
-                    x0, x1, y0, y1 = boxes[k]
-                    if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
-                        continue
-                    if seen is not None:
-                        if k in seen:
+                    for k in found:
+                        a = stick_a[k]
+                        b = stick_b[k]
+                        if body[a] == mine and (not self_collision or a in mine_near or b in mine_near):
                             continue
-                        seen.add(k)
-                    other = body[a]
-                    if other != last:
-                        # A point inside another closed body is pushed out of
-                        # it, and no stick of that body holds it in. (A cell
-                        # lists a body's sticks together: looked up once a run.)
-                        last = other
-                        out = None
-                        if closed[other] and other != mine:
-                            box = shells.get(other)
-                            if box is None:
-                                box = shells[other] = _start_box(oxs, oys, loops[other])
-                            if box[0] < ox < box[1] and box[2] < oy < box[3]:
-                                key = other * n + p
-                                if key in insides:
-                                    out = insides[key]
-                                else:
-                                    out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
-                                                                  edges, sunk if closed[mine] else None)
-                                    if out is not None:
-                                        outs.append(out)
-                    if out is not None:
-                        continue
-                    side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
-                                           kept, sides, k * n + p, overlaps)
-                    if side:
-                        pairs.append((p, a, b, side))
+                        if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
+                            continue
+                        x0, x1, y0, y1 = boxes[k]
+                        if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
+                            continue
+                        if seen is not None:
+                            if k in seen:
+                                continue
+                            seen.add(k)
+                        other = body[a]
+                        if other != last:
+                            # A point inside another closed body is pushed out of
+                            # it, and no stick of that body holds it in. (A cell
+                            # lists a body's sticks together: looked up once a run.)
+                            last = other
+                            out = None
+                            if closed[other] and other != mine:
+                                box = shells.get(other)
+                                if box is None:
+                                    box = shells[other] = _start_box(oxs, oys, loops[other])
+                                if box[0] < ox < box[1] and box[2] < oy < box[3]:
+                                    key = other * n + p
+                                    if key in insides:
+                                        out = insides[key]
+                                    else:
+                                        out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
+                                                                      edges, sunk if closed[mine] else None)
+                                        if out is not None:
+                                            outs.append(out)
+                        if out is not None:
+                            continue
+                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
+                                               kept, sides, k * n + p, overlaps)
+                        if side:
+                            pairs.append((p, a, b, side))
     world.contact_sides = sides
     if sunk is not None:
         sunk.extend(p for p, a in overlaps.crossed if body[p] != body[a] and closed[body[p]] and closed[body[a]])
     return pairs, outs, overlaps
+
+
+def _broad_ends(xs: list[float], ys: list[float], oxs: list[float], oys: list[float], w: list[float],
+                cell: float) -> tuple[list[float], list[float], bool]:
+    """Where each point's motion ends for the broad phase (`_stick_pairs`),
+    and whether some motion is longer than a `cell` there.
+
+    Moving every end by the same amount keeps each pair's distance at every
+    moment of the substep, so the broad phase may look at the motions less
+    the free points' common one (the median, each way): boxes round
+    motions, a heap kicked as one, at 30 kicks a frame 75 cells a substep
+    each way, had each point's box and each stick's covering every other
+    (a frame of 1.5 to 4 s, 10 to 19 million looks at a stick in a cell a
+    substep, every point paired with nearly every stick). Motions all
+    within a cell are taken as they are (the lists themselves), so a frame
+    without fast points pays nothing for it."""
+    if max(map(abs, map(sub, xs, oxs))) <= cell and max(map(abs, map(sub, ys, oys))) <= cell:
+        return xs, ys, False
+    free_x = sorted(x - ox for x, ox, wp in zip(xs, oxs, w) if wp != 0.0)
+    free_y = sorted(y - oy for y, oy, wp in zip(ys, oys, w) if wp != 0.0)
+    if not free_x:
+        return xs, ys, True
+    along_x, along_y = free_x[len(free_x) // 2], free_y[len(free_y) // 2]
+    return [x - along_x for x in xs], [y - along_y for y in ys], True
+
+
+def _swept_cover(inv: float, margin: float, cell: float, oxa: float, oya: float, xa: float, ya: float,
+                 oxb: float, oyb: float, xb: float, yb: float) -> list[tuple[int, int, int, int]] | None:
+    """The grid cells a stick (or a point: a == b) passes over as its ends
+    move from (oxa, oya), (oxb, oyb) to (xa, ya), (xb, yb), `margin` round
+    it: for each column cx, (cx, cx, lowest cy, highest cy). None when
+    neither end moves further than a `cell` each way, whose box is as tight.
+    The motion is cut into slices of at most a cell each way, and each
+    column takes every cell from the lowest to the highest of the slices'
+    boxes over it: a long motion's cells grow with its length, not as its
+    box's with its square."""
+    reach = max(abs(xa - oxa), abs(ya - oya), abs(xb - oxb), abs(yb - oyb))
+    if reach <= cell:
+        return None
+    floor = math.floor
+    slices = math.ceil(reach / cell)
+    columns: dict[int, list[int]] = {}
+    for j in range(slices):
+        s0 = j / slices
+        s1 = (j + 1) / slices
+        ax0, ay0 = oxa + (xa - oxa) * s0, oya + (ya - oya) * s0
+        ax1, ay1 = oxa + (xa - oxa) * s1, oya + (ya - oya) * s1
+        bx0, by0 = oxb + (xb - oxb) * s0, oyb + (yb - oyb) * s0
+        bx1, by1 = oxb + (xb - oxb) * s1, oyb + (yb - oyb) * s1
+        low = floor((min(ay0, ay1, by0, by1) - margin) * inv)
+        high = floor((max(ay0, ay1, by0, by1) + margin) * inv)
+        for cx in range(floor((min(ax0, ax1, bx0, bx1) - margin) * inv),
+                        floor((max(ax0, ax1, bx0, bx1) + margin) * inv) + 1):
+            span = columns.get(cx)
+            if span is None:
+                columns[cx] = [low, high]
+            else:
+                if low < span[0]:
+                    span[0] = low
+                if high > span[1]:
+                    span[1] = high
+    return [(cx, cx, low, high) for cx, (low, high) in columns.items()]
 
 
 def _start_box(oxs: list[float], oys: list[float], loop: list[int]) -> tuple[float, float, float, float]:
