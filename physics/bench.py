@@ -82,6 +82,31 @@ def piles_us_per_point(frames: int) -> list[tuple[World, float]]:
     return [(world, seconds * 1e6 / world.point_count) for world, seconds in zip(worlds, best)]
 
 
+# Keys mashed in the app: MASH_KICKS kicks each of Up and Left queued
+# before each of MASH_FRAMES frames of the pile landed for MASH_LANDING
+# frames (the app applies every queued kick before the frame's step), then
+# MASH_SETTLE_FRAMES to settle.
+MASH_KICKS = 30
+MASH_FRAMES = 5
+MASH_LANDING = 100
+MASH_SETTLE_FRAMES = 300
+
+
+def mash(world: World, frames: int = MASH_FRAMES, kicks: int = MASH_KICKS) -> list[float]:
+    """Kick `world` Up and Left `kicks` times each before each of `frames`
+    frames, as the app's keys do (`app.session.Session.kick`), stepping
+    each; returns the CPU seconds of each of those frames."""
+    seconds = []
+    for _ in range(frames):
+        for _ in range(kicks):
+            world.kick(-1, vertical=True)
+            world.kick(-1)
+        start = time.process_time()
+        world.step()
+        seconds.append(time.process_time() - start)
+    return seconds
+
+
 # Drags no body can get out of the way of, through the landed pile scene
 # (`DRAGS`): the first point within reach of the first target is held,
 # pulled along the path a target a frame, then let go to settle.
@@ -371,6 +396,24 @@ def main(argv: list[str] | None = None) -> None:
     (small, small_cost), (big, big_cost) = piles[0], piles[-1]
     print(f"Per point, the pile of {big.point_count} costs {big_cost / small_cost:.2f}x what the pile of "
           f"{small.point_count} does: contact cost grows with the points, not their square.")
+
+    print()
+    world = SCENES["pile"]()
+    for _ in range(MASH_LANDING):
+        world.step()
+    start = time.process_time()
+    for _ in range(frames):
+        world.step()
+    landed = (time.process_time() - start) / frames * 1000.0
+    mashed = mash(world)
+    for _ in range(MASH_SETTLE_FRAMES):
+        world.step()
+    print(f"The landed pile mashed: {MASH_KICKS} kicks each of Up and Left before each of {MASH_FRAMES} frames, "
+          f"then {MASH_SETTLE_FRAMES} to settle")
+    print("(ms of CPU a frame, landed and mashed; settled, the points inside other bodies and the worst strain):")
+    print(f"{'landed':>10}{'mashed':>10}{'worst':>10}{'inside':>10}{'strain':>10}")
+    print(f"{landed:>10.1f}{statistics.mean(mashed) * 1000:>10.1f}{max(mashed) * 1000:>10.1f}"
+          f"{points_inside_other_bodies(world):>10}{max(world.strains()):>10.1%}")
 
     print()
     print("A point of the pile dragged through the heap and out (physics.bench.DRAGS):")

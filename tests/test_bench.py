@@ -105,3 +105,14 @@ def test_the_timed_cloth_hangs_untorn_in_one_piece_and_a_torn_one_is_refused():
     torn.params = torn.params.replace(tear=0.0001)
     with pytest.raises(RuntimeError, match="tore"):
         bench.steady_ms(torn, frames=2, repeats=1)
+
+
+def test_mash_kicks_up_and_left_as_many_times_as_asked_before_each_frame():
+    world = World(400, 400, Params(gravity=0.0, damping=1.0, kick=2.0))
+    point = world.add_point(200.0, 200.0)
+    seconds = bench.mash(world, frames=2, kicks=3)
+    assert len(seconds) == 2
+    # 3 kicks of 2 cells a frame each way before the first frame (6 cells a
+    # frame), 3 more before the second (12).
+    assert world.xs[point] == pytest.approx(200.0 - 6.0 - 12.0)
+    assert world.ys[point] == pytest.approx(200.0 - 6.0 - 12.0)
