@@ -8,7 +8,7 @@ import random
 import pytest
 
 from physics import SCENES, Params, World
-from physics.bench import DRAGS, drag_through_pile
+from physics.bench import DRAGS, drag_through_pile, mash
 from physics.metrics import inside_convex, kinetic_energy, measure, points_inside_other_bodies
 from physics.params import SPECS_BY_NAME
 from physics.scenes import add_cloth, layout_pile
@@ -194,6 +194,29 @@ def test_a_square_kicked_hard_into_a_pinned_wall_of_sticks_does_not_pass_through
     assert max(world.strains()) < 0.05  # and it kept its shape
 
 
+@pytest.mark.parametrize("substeps", [1, 4])
+def test_a_square_thrown_diagonally_at_max_speed_into_a_pinned_wall_does_not_pass_through(substeps: int):
+    # Thrown at MAX_SPEED each way, the square crosses many grid cells a
+    # substep both ways, and the pinned wall, still, moves that far against
+    # it: the broad phase must still pair them wherever they meet.
+    world = World(400, 400, Params(gravity=0.0, damping=1.0, classic_bounce=0, substeps=substeps))
+    square = add_square(world, 100, 100, 4)
+    wall = [world.add_point(200 + t, 200 - t, pinned=True) for t in range(-30, 31, 2)]
+    for a, b in zip(wall, wall[1:]):
+        world.add_stick(a, b)
+    for i in square:
+        world.old_xs[i] = world.xs[i] - World.MAX_SPEED / substeps
+        world.old_ys[i] = world.ys[i] - World.MAX_SPEED / substeps
+    crossed = False
+    for _ in range(20):
+        world.step()
+        # The wall is the line x + y = 400: a point a radius short of it has x + y below this.
+        assert max(world.xs[i] + world.ys[i] for i in square) <= 400 - world.params.radius * math.sqrt(2) + 0.01
+        crossed |= min(world.xs[i] + world.ys[i] for i in square) > 300
+    assert crossed     # it did reach the wall
+    assert max(world.strains()) < 0.05
+
+
 def test_a_point_thrown_at_max_speed_at_a_moving_square_is_caught():
     world = World(400, 40, Params(gravity=0.0, damping=1.0, classic_bounce=0))
     square = add_square(world, 200, 10, 6)
@@ -296,6 +319,22 @@ def test_a_pile_kicked_about_ninety_times_is_left_with_no_bodies_interlocked():
         world.kick(*rnd.choice([(1, False), (-1, False), (-1, True)]))
         for _ in range(3):
             world.step()
+    for _ in range(300):
+        world.step()
+    assert points_inside_other_bodies(world) == 0
+    assert max(world.strains()) < 0.15
+    assert kinetic_energy(world) < 1.0
+
+
+def test_a_pile_mashed_up_and_left_thirty_times_a_frame_settles_with_no_bodies_interlocked():
+    # Keys mashed in the app: 30 kicks each of Up and Left before a frame,
+    # five frames running, throw the heap at 150 cells a frame each way
+    # (past MAX_SPEED) into the left wall and up towards the ceiling, the
+    # bodies stopped at the wall meeting those still coming at full speed.
+    world = SCENES["pile"]()
+    for _ in range(100):
+        world.step()
+    mash(world, frames=5, kicks=30)
     for _ in range(300):
         world.step()
     assert points_inside_other_bodies(world) == 0
