@@ -600,18 +600,22 @@ def _swept_cover(inv: float, margin: float, cell: float, oxa: float, oya: float,
         return None
     floor = math.floor
     slices = math.ceil(reach / cell)
+    # In cells: each slice's box spans where its ends were as it began (the
+    # last slice's end) and where they are as it ends.
+    dax, day = (xa - oxa) * inv / slices, (ya - oya) * inv / slices
+    dbx, dby = (xb - oxb) * inv / slices, (yb - oyb) * inv / slices
+    oxa, oya, oxb, oyb, m = oxa * inv, oya * inv, oxb * inv, oyb * inv, margin * inv
+    left, right = (oxa, oxb) if oxa < oxb else (oxb, oxa)
+    top, bottom = (oya, oyb) if oya < oyb else (oyb, oya)
     columns: dict[int, list[int]] = {}
-    for j in range(slices):
-        s0 = j / slices
-        s1 = (j + 1) / slices
-        ax0, ay0 = oxa + (xa - oxa) * s0, oya + (ya - oya) * s0
-        ax1, ay1 = oxa + (xa - oxa) * s1, oya + (ya - oya) * s1
-        bx0, by0 = oxb + (xb - oxb) * s0, oyb + (yb - oyb) * s0
-        bx1, by1 = oxb + (xb - oxb) * s1, oyb + (yb - oyb) * s1
-        low = floor((min(ay0, ay1, by0, by1) - margin) * inv)
-        high = floor((max(ay0, ay1, by0, by1) + margin) * inv)
-        for cx in range(floor((min(ax0, ax1, bx0, bx1) - margin) * inv),
-                        floor((max(ax0, ax1, bx0, bx1) + margin) * inv) + 1):
+    for j in range(1, slices + 1):
+        ax, ay, bx, by = oxa + dax * j, oya + day * j, oxb + dbx * j, oyb + dby * j
+        new_left, new_right = (ax, bx) if ax < bx else (bx, ax)
+        new_top, new_bottom = (ay, by) if ay < by else (by, ay)
+        low = floor((top if top < new_top else new_top) - m)
+        high = floor((bottom if bottom > new_bottom else new_bottom) + m)
+        for cx in range(floor((left if left < new_left else new_left) - m),
+                        floor((right if right > new_right else new_right) + m) + 1):
             span = columns.get(cx)
             if span is None:
                 columns[cx] = [low, high]
@@ -620,6 +624,7 @@ def _swept_cover(inv: float, margin: float, cell: float, oxa: float, oya: float,
                     span[0] = low
                 if high > span[1]:
                     span[1] = high
+        left, right, top, bottom = new_left, new_right, new_top, new_bottom
     return [(cx, cx, low, high) for cx, (low, high) in columns.items()]
 
 
