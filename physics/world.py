@@ -356,14 +356,21 @@ class World:
 
         `direction` +1 is right (or down when vertical), -1 left (or up): as the
         original, the old position moves back so the next step sees the speed.
+        No kick takes a point past MAX_SPEED along its axis, the fastest the
+        swept test is made for: keys mashed 30 times a frame sent the pile
+        at 440 cells a frame by the tenth frame. (The original's square,
+        kicked frantically, stays under half of it.)
         """
         self._match_velocity_substeps()
         amount = direction * self.params.kick / self.params.substeps
-        old = self.old_ys if vertical else self.old_xs
+        cap = self.MAX_SPEED / self.params.substeps
+        now, old = (self.ys, self.old_ys) if vertical else (self.xs, self.old_xs)
         held = self._held
         for i, w in enumerate(self.inv_mass):
             if w != 0.0 and i != held:
-                old[i] -= amount
+                kicked = old[i] - amount
+                speed = now[i] - kicked
+                old[i] = kicked if -cap <= speed <= cap else now[i] - (cap if speed > 0.0 else -cap)
 
     def nearest_point(self, x: float, y: float, radius: float) -> int | None:
         best, best_d2 = None, radius * radius

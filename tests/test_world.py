@@ -519,6 +519,19 @@ def test_kick_is_cells_per_frame_whatever_the_substeps():
         assert world.ys[0] == pytest.approx(6.0)
 
 
+@pytest.mark.parametrize("n", [1, 4])
+def test_kicks_take_a_point_no_faster_than_max_speed_along_their_axis(n: int):
+    world = lone_point(10, 10, params=Params(gravity=0, damping=1.0, substeps=n, kick=20.0))
+    for _ in range(30):             # 600 cells a frame asked, right and up
+        world.kick(1)
+        world.kick(-1, vertical=True)
+    assert world.xs[0] - world.old_xs[0] == World.MAX_SPEED / n
+    assert world.ys[0] - world.old_ys[0] == -World.MAX_SPEED / n
+    for _ in range(3):
+        world.kick(-1)              # kicked back, it slows at once
+    assert world.xs[0] - world.old_xs[0] == pytest.approx((World.MAX_SPEED - 60.0) / n)
+
+
 def test_kick_leaves_a_held_point_alone():
     world = kick_world()
     world.grab(0)
