@@ -11,8 +11,10 @@ comparing is world A's (the world that was there before B).
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+
+from physics.params import PARAM_SPECS
 
 CAPACITY = 200  # entries kept; the oldest are forgotten first
 
@@ -33,6 +35,31 @@ class Change:
         """The worlds whose choices the change changed (none: it changed nothing)."""
         return [index for index, (before, after) in enumerate(zip(self.before, self.after))
                 if dict(before) != dict(after)]
+
+    def recap(self, undo: bool, defaults: Sequence[Mapping[str, float | int]]) -> str:
+        """What undoing (or redoing) the change does, for its message: each
+        parameter it sets, "iterations 1 → 10", from what it is to what it
+        becomes (`defaults`: each world's value of a parameter it does not
+        choose), led by the world's letter when there are two; more than
+        three, how the user made it and how many ("B reset all: 7
+        parameters"). Not the input's own text: "param iterations 1" read
+        as the value undone as well as the one put back."""
+        if self.swap:
+            return self.what
+        now, then = (self.after, self.before) if undo else (self.before, self.after)
+        letters = len(self.before) > 1
+        parts = []
+        for world in self.worlds():
+            was, becomes, default = now[world], then[world], defaults[world]
+            for spec in PARAM_SPECS:
+                old = was.get(spec.name, default[spec.name])
+                new = becomes.get(spec.name, default[spec.name])
+                if old != new:
+                    parts.append(f"{'AB'[world] + ' ' if letters else ''}{spec.name.replace('_', ' ')} "
+                                 f"{spec.format(old)} → {spec.format(new)}")
+        if len(parts) > 3:
+            return f"{self.what}: {len(parts)} parameters"
+        return ", ".join(parts) or self.what
 
 
 class History:

@@ -597,7 +597,8 @@ class VerletApp(App):
             self._travelling.add(id(item))
             self.submit(item)
         self.query_one(ParamPanel).show_history(self.history.describe())
-        self.notify(f"{done}: {change.what}", timeout=2)
+        defaults = [session.defaults.as_dict() for session in self.loop.sessions]
+        self.notify(f"{done}: {change.recap(verb == 'undo', defaults)}", timeout=2)
 
     # -- compare mode -------------------------------------------------------------
 

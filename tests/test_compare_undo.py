@@ -174,3 +174,16 @@ async def test_undo_and_redo_are_offered_while_comparing():
         assert footer["ctrl+z"] == "undo" and footer["ctrl+y"] == "redo"
         await undo(pilot)
         assert "Nothing to undo" in list(app._notifications)[-1].message
+
+
+async def test_an_undo_says_what_it_put_back_in_which_world():
+    app = make_app("pile")
+    async with app.run_test(size=WIDE) as pilot:
+        await pilot.press("c")
+        app.action_edit_other()
+        await press_slider(app, pilot, "self_collision", "right")     # B: 0 → 1
+        await undo(pilot)
+        await redo(pilot)
+        messages = [str(n.message) for n in app._notifications]
+        assert "Undid: B self collision 1 → 0" in messages
+        assert "Redid: B self collision 0 → 1" in messages

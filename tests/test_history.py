@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from app.history import CAPACITY, Change, History
+from physics.params import Params
 
 
 def change(before: dict, after: dict, **kwargs) -> Change:
@@ -103,3 +104,23 @@ def test_leaving_compare_mode_keeps_the_kept_worlds_part_of_every_entry():
     assert history.undo() == Change(({"g": 1},), ({"g": 2},))
     assert history.undo() == change({}, {"g": 1})
     assert history.undo() is None
+
+
+DEFAULTS = Params().as_dict()
+
+
+def test_an_undo_says_each_parameter_from_what_it_is_to_what_it_becomes():
+    step = change({}, {"iterations": 1}, what="param iterations 1")
+    assert step.recap(True, [DEFAULTS]) == "iterations 1 → 5"
+    assert step.recap(False, [DEFAULTS]) == "iterations 5 → 1"
+    tuned = change({"gravity": 3.0, "friction": 0.5}, {"gravity": 9.0, "friction": 0.25})
+    assert tuned.recap(True, [DEFAULTS]) == "gravity 9 → 3, friction 0.25 → 0.50"
+
+
+def test_in_compare_mode_an_undo_names_the_world_and_a_big_change_counts_its_parameters():
+    b_only = Change(({}, {}), ({}, {"self_collision": 1}), what="B param self_collision 1")
+    assert b_only.recap(True, [DEFAULTS, DEFAULTS]) == "B self collision 1 → 0"
+    tuned = {"damping": 0.5, "gravity": 3.0, "kick": 2.0, "radius": 1.0}
+    reset = Change(({}, tuned), ({}, {}), what="B reset all")
+    assert reset.recap(True, [DEFAULTS, DEFAULTS]) == "B reset all: 4 parameters"
+    assert Change(({}, {}), ({}, {}), what="swap", swap=True).recap(True, [DEFAULTS, DEFAULTS]) == "swap"
