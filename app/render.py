@@ -570,7 +570,9 @@ def _box_cells(view: View, floor_y: float, right_x: float) -> tuple[tuple[int, i
 def _draw_arrows(above: list[tuple[float, int]], row_start: int, G: int,
                  chars: list[str], colours: list[str | None]) -> None:
     """Points above the view: an arrow on its top row in each column they are
-    in, and the height of the highest, in cells above the view, beside its arrow."""
+    in, and the height of the highest, in cells above the view, beside its
+    arrow, whole, over the arrows of the columns it covers: written round
+    them, a heap kicked up read `↑↑3↑0↑`, two numbers or none."""
     for _, column in above:
         chars[row_start + column] = ARROW
         colours[row_start + column] = POINT_COLOUR
@@ -579,9 +581,8 @@ def _draw_arrows(above: list[tuple[float, int]], row_start: int, G: int,
     start = column + 1 if column + 1 + len(label) <= G else column - len(label)
     for offset, digit in enumerate(label):
         c = row_start + start + offset
-        if chars[c] != ARROW:
-            chars[c] = digit
-            colours[c] = POINT_COLOUR
+        chars[c] = digit
+        colours[c] = POINT_COLOUR
 
 
 def braille_rows(world, view: View | None = None, give_way: GiveWay = None) -> list[Row]:

@@ -568,6 +568,15 @@ def test_a_point_above_the_view_is_an_arrow_with_its_height(style):
     assert set(top) - {" ", ARROW, "3", "1"} <= {braille(0x01 | 0x02 | 0x04 | 0x40), braille(0x08 | 0x10 | 0x20 | 0x80)}
 
 
+def test_the_height_label_is_whole_beside_its_arrow_among_the_arrows_of_a_heap_above():
+    world = World(40, 20)
+    for column in range(8, 16):
+        world.add_point(column + 0.5, -3.0)
+    world.add_point(10.5, -30.2)                    # the highest, in column 10
+    top = row_text(render_rows(world, "braille")[0])
+    assert top[8:16] == ARROW * 3 + "31" + ARROW * 3
+
+
 def test_a_point_infinitely_far_up_is_labelled_without_a_crash():
     world = World(40, 20)
     world.add_point(5.0, -math.inf)
