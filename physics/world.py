@@ -531,10 +531,10 @@ class World:
         made of, worked out again only when either changes (the plan is
         dropped with new sticks, pins, holds, obstacles or areas): (params,
         substeps, damping a substep, each point's fall a substep, XPBD's
-        alpha tilde or None, `_bounds`'s arguments, whether there is nothing
-        to solve but the sticks and bounds, the sticks as the solver takes
-        them), and the bounds function `classic_bounce` picks. Worked out
-        every frame, these cost the original's square a tenth of it."""
+        alpha tilde or None, the bounds function `classic_bounce` picks and
+        its arguments, whether there is nothing to solve but the sticks and
+        bounds, the sticks as the solver takes them). Worked out every
+        frame, these cost the original's square a tenth of it."""
         n = params.substeps
         h = substep_time(params)
         damping = params.damping if n == 1 else params.damping ** (1.0 / n)
