@@ -1,7 +1,9 @@
-"""Constraints that keep shapes: one-sided sticks and the area of a closed loop.
+"""Constraints that keep shapes: one-sided sticks, the area of a closed loop,
+and the shape of a closed body.
 
-Both are projections solved in the relaxation loop after the sticks
-(Jakobsen 2001; Müller et al. 2007), each pass, at stiffness 1:
+All are projections (Jakobsen 2001; Müller et al. 2007): the one-sided
+sticks and the air in the relaxation loop, each pass, the shape once a
+substep, before the passes:
 
 - a **rope** only resists stretching: it pulls its ends together when longer
   than its length and is slack otherwise; a **strut** only resists squashing.
@@ -13,6 +15,15 @@ Both are projections solved in the relaxation loop after the sticks
   stiffer the higher its pressure): a soft tyre squashes more on landing, a
   hard one less, and either, squashed flat or turned inside out, is pushed
   back round.
+- a **shape** is a closed body's points as it was built: each substep the
+  body is pulled part of the way to that shape, moved and turned to fit
+  where the body lies now (shape matching, Müller et al. 2005), so a corner
+  folded over its neighbour, which the sticks alone hold as happily as
+  unfolded, is pulled back out. A body lying mirrored as a whole is kept in
+  its mirror image: its sticks do not let a pull turn it back through
+  itself, and a square lying mirrored, pulled to its own shape each substep
+  and put back by its sticks each pass, spun round and round for good (a
+  tyre turned inside out is turned back by its air).
 
 The air aims at the area the loop was built with, never at more or less:
 the rim's sticks allow no more (a regular loop at its sticks' lengths already
@@ -121,3 +132,44 @@ def solve_areas(xs: list[float], ys: list[float], w: list[float],
             wi = w[i] * s
             xs[i] += grads_x[k] * wi
             ys[i] += grads_y[k] * wi
+
+
+def solve_shapes(xs: list[float], ys: list[float], w: list[float],
+                 shapes: list[tuple[list[int], list[float], list[float]]], share: float) -> None:
+    """Move each body's free points `share` of the way to its shape:
+    (points, their x and y at rest about the rest centroid), fitted to the
+    points where they lie by their centroid and the turn that best matches
+    them, or the mirror if that matches better. (In 2D the best turn of the
+    shape's covariance A is one angle, atan2(A10 - A01, A00 + A11), and the
+    best mirror another, atan2(A01 + A10, A00 - A11): the mirror fits better
+    exactly when A's determinant is negative.)"""
+    for points, rest_xs, rest_ys in shapes:
+        n = len(points)
+        cx = sum([xs[i] for i in points]) / n
+        cy = sum([ys[i] for i in points]) / n
+        a00 = a01 = a10 = a11 = 0.0
+        for i, qx, qy in zip(points, rest_xs, rest_ys):
+            px = xs[i] - cx
+            py = ys[i] - cy
+            a00 += px * qx
+            a01 += px * qy
+            a10 += py * qx
+            a11 += py * qy
+        turn = math.hypot(a00 + a11, a10 - a01)
+        mirror = math.hypot(a00 - a11, a01 + a10)
+        if mirror > turn:
+            r00 = (a00 - a11) / mirror
+            r10 = (a01 + a10) / mirror
+            r01, r11 = r10, -r00
+        elif turn > 0.0:
+            r00 = (a00 + a11) / turn
+            r10 = (a10 - a01) / turn
+            r01, r11 = -r10, r00
+        else:
+            # No turn fits better than another (all points at the
+            # centroid): the way it was built.
+            r00, r01, r10, r11 = 1.0, 0.0, 0.0, 1.0
+        for i, qx, qy in zip(points, rest_xs, rest_ys):
+            if w[i]:
+                xs[i] += share * (cx + r00 * qx + r01 * qy - xs[i])
+                ys[i] += share * (cy + r10 * qx + r11 * qy - ys[i])

@@ -111,6 +111,7 @@ PARAM_SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("friction", 0.0, 0.0, 1.0, 0.05, "Friction at every contact: 0 slides freely, 1 grips"),
     ParamSpec("self_collision", 0, 0, 1, 1, "1: a body collides with itself too (a cloth folding onto itself)"),
     ParamSpec("pressure", 1.0, 0.0, 2.0, 0.05, "Air in a closed loop (the tyre): how hard it holds its area; 0 = none, 2 = hardest"),
+    ParamSpec("shape", 0.0, 0.0, 1.0, 0.01, "Share of the way a closed body goes back to the shape it was built in, each frame; 0 = off"),
 )
 
 SPECS_BY_NAME: dict[str, ParamSpec] = {spec.name: spec for spec in PARAM_SPECS}

@@ -19,7 +19,8 @@ from collections.abc import Callable
 from time import perf_counter
 
 from . import contacts
-from .constraints import AIR_COMPLIANCE, KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided
+from .constraints import (AIR_COMPLIANCE, KINDS, ROPE, STICK, signed_area, solve_areas, solve_one_sided,
+                          solve_shapes)
 from .params import SPECS_BY_NAME, Params, alpha_tilde, substep_time
 
 # The phases of a step, in the order `World.phase_seconds` holds them.
@@ -95,6 +96,9 @@ class World:
         self.old_xs: list[float] = []
         self.old_ys: list[float] = []
         self.inv_mass: list[float] = []
+        # Where each point was added: the shape its body keeps (`shapes`).
+        self.home_xs: list[float] = []
+        self.home_ys: list[float] = []
         # Active sticks, in creation order; a torn stick leaves these lists.
         self.stick_a: list[int] = []
         self.stick_b: list[int] = []
@@ -114,6 +118,7 @@ class World:
         self._body_count = 0
         self._joined: list[bool] | None = None
         self._loops: list[list[int] | None] | None = None
+        self._shapes: list[tuple[list[int], list[float], list[float]]] | None = None
         self._plan: tuple | None = None
         self._near: list[frozenset[int]] | None = None
         # The side of a stick each point near it is kept on, by
@@ -141,6 +146,8 @@ class World:
         self.ys.append(float(y))
         self.old_xs.append(float(x))
         self.old_ys.append(float(y))
+        self.home_xs.append(float(x))
+        self.home_ys.append(float(y))
         self.inv_mass.append(0.0 if pinned else 1.0)
         self._changed_sticks()
         return len(self.xs) - 1
@@ -203,6 +210,7 @@ class World:
         self._bodies = None
         self._joined = None
         self._loops = None
+        self._shapes = None
         self._near = None
         self.contact_sides = {}
 
@@ -326,6 +334,24 @@ class World:
                 if len(hull) >= 3 and all((a, b) in joined for a, b in zip(hull, hull[1:] + hull[:1])):
                     self._loops[body] = hull
         return self._loops
+
+    def shapes(self) -> list[tuple[list[int], list[float], list[float]]]:
+        """For every closed body (`loops`), the shape `params.shape` keeps:
+        (its points, their x and y where they were added, about their
+        centroid there)."""
+        if self._shapes is None:
+            members: dict[int, list[int]] = {}
+            for i, body in enumerate(self.bodies()):
+                members.setdefault(body, []).append(i)
+            loops = self.loops()
+            self._shapes = []
+            for body, points in members.items():
+                if loops[body] is not None:
+                    hxs = [self.home_xs[i] for i in points]
+                    hys = [self.home_ys[i] for i in points]
+                    cx, cy = sum(hxs) / len(points), sum(hys) / len(points)
+                    self._shapes.append((points, [x - cx for x in hxs], [y - cy for y in hys]))
+        return self._shapes
 
     @property
     def body_count(self) -> int:
@@ -472,7 +498,7 @@ class World:
         plan = self._plan
         if plan is None or plan[0] is not params:
             plan = self._plan = self._plan_for(params)
-        _, n, damping, gravity, alpha, keep_in, limits, plain, sticks = plan
+        _, n, damping, gravity, alpha, keep_in, limits, plain, sticks, shapes, share = plan
         held = self._held
         if held is not None:
             start_x, start_y = self.xs[held], self.ys[held]
@@ -496,6 +522,12 @@ class World:
             if held is not None:
                 from_x, from_y = self.xs[held], self.ys[held]
             self._integrate(damping, gravity)
+            if shapes:
+                # Before the passes, so the sticks, contacts and bounds have
+                # the last word; before the held point is put on the hand,
+                # which holds it where the hand is; before the contacts are
+                # prepared, so the swept test covers this move too.
+                solve_shapes(self.xs, self.ys, self.inv_mass, shapes, share)
             if held is not None:
                 # Along the drag in equal parts, ending exactly on the target,
                 # so that the speed kept on release is the drag's own.
@@ -532,15 +564,18 @@ class World:
         dropped with new sticks, pins, holds, obstacles or areas): (params,
         substeps, damping a substep, each point's fall a substep, XPBD's
         alpha tilde or None, the bounds function `classic_bounce` picks and
-        its arguments, whether there is nothing to solve but the sticks and
-        bounds, the sticks as the solver takes them). Worked out every
-        frame, these cost the original's square a tenth of it."""
+        its arguments, whether the passes solve nothing but the sticks and
+        bounds, the sticks as the solver takes them, the closed bodies'
+        shapes to keep (empty with `shape` 0) and the share of the way back
+        a substep that makes `shape` a frame's). Worked out every frame,
+        these cost the original's square a tenth of it."""
         n = params.substeps
         h = substep_time(params)
         damping = params.damping if n == 1 else params.damping ** (1.0 / n)
         alpha = alpha_tilde(params) if params.compliance > 0.0 else None
         limits = (self.inv_mass, self.right, self.floor, self.ceiling, params.bounce, params.wall_bounce,
                   self.MAX_SPEED / n, params.friction, self.resting_speed)
+        shapes = self.shapes() if params.shape > 0.0 else []
         plain = not (self._one_sided_sticks() or self._has_air(params) or self._bodies_collide(params)
                      or self.circles or self.segments)
         if plain:
@@ -548,7 +583,9 @@ class World:
         gravity_step = params.gravity * (h * h)
         gravity = [gravity_step * w for w in self.inv_mass]
         keep_in = self._bounds_every_pass if params.classic_bounce == 1 else self._bounds
-        return (params, n, damping, gravity, alpha, keep_in, limits, plain, self._sticks_for_solver())
+        share = 1.0 - (1.0 - params.shape) ** (1.0 / n)
+        return (params, n, damping, gravity, alpha, keep_in, limits, plain, self._sticks_for_solver(),
+                shapes, share)
 
     def _match_velocity_substeps(self) -> None:
         """Rescale stored velocities when the substep count changes, so that a

@@ -34,10 +34,10 @@ needs_mono = pytest.mark.skipif(not MONO, reason="mcs and mono are not installed
 LANGUAGE_MARKS = {"python": [], "javascript": [needs_node], "csharp": [needs_mono]}
 
 # The scenes the programs can express, and what two of them need for it: the
-# wheel no air (its area constraint), the cloth, which tears, no collisions
+# wheel no air (its area constraint) and no shape keeping, the cloth, which tears, no collisions
 # (its torn-off pieces would collide). The rest use ropes, struts, obstacles
 # or colliding bodies, and are refused (test_scenes_with_what_export_lacks_are_refused).
-EXPORTABLE = {"square": {}, "rope": {}, "cloth": {"collisions": 0}, "bridge": {}, "wheel": {"pressure": 0.0}}
+EXPORTABLE = {"square": {}, "rope": {}, "cloth": {"collisions": 0}, "bridge": {}, "wheel": {"pressure": 0.0, "shape": 0.0}}
 
 # (scene, parameters on top of the scene's own, the features the run must reach)
 CASES = {
@@ -54,7 +54,8 @@ CASES = {
     "rope-xpbd-tears": ("rope", {"compliance": 0.1, "tear": 0.3, "substeps": 2, "gravity": 60.0,
                                  "collisions": 0},
                         {"tear"}),
-    "wheel-soft-substeps": ("wheel", {"compliance": 0.01, "substeps": 7, "damping": 0.97, "pressure": 0.0}, set()),
+    "wheel-soft-substeps": ("wheel", {"compliance": 0.01, "substeps": 7, "damping": 0.97, "pressure": 0.0,
+                                      "shape": 0.0}, set()),
     "bridge-tears-in-substeps": ("bridge", {"substeps": 20, "tear": 0.02, "damping": 1.0, "gravity": 100.0,
                                             "collisions": 0},
                                  {"tear"}),
@@ -428,7 +429,7 @@ def world_frames_kicked(scene: str, params: Params) -> list[list[float]]:
 
 # The kicks tear the cloth; its torn-off pieces would collide (collisions = 1).
 KICK_CASES = {"square": ("square", {}), "cloth": ("cloth", {"collisions": 0}),
-              "wheel-7-substeps": ("wheel", {"substeps": 7, "kick": 7.5, "pressure": 0.0})}
+              "wheel-7-substeps": ("wheel", {"substeps": 7, "kick": 7.5, "pressure": 0.0, "shape": 0.0})}
 
 
 def kicked_output(fmt: str, text: str, folder: Path) -> list[str]:

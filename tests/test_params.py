@@ -27,12 +27,13 @@ ORIGINAL = {
     "classic_bounce": 1,
     # Contacts between bodies change nothing in a world of one body; friction
     # and self-collision are off; pressure acts only on areas, which the
-    # square has none of.
+    # square has none of; shape keeping is off.
     "collisions": 1,
     "radius": 0.5,
     "friction": 0.0,
     "self_collision": 0,
     "pressure": 1.0,
+    "shape": 0.0,
 }
 
 

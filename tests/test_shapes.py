@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, Phase, assume, example, given, settings
 from hypothesis import strategies as st
 
 from physics import SCENES, Params, World
-from physics.constraints import ROPE, STRUT, signed_area
+from physics.constraints import ROPE, STRUT, signed_area, solve_shapes
 from physics.metrics import inside_convex, points_inside_other_bodies
 from physics.metrics import kinetic_energy
 from physics.scenes import RAGDOLL_BONES, RAGDOLL_JOINTS, RAMP_SLOPE, add_square, layout_pile
@@ -106,9 +106,103 @@ def test_the_wheel_springs_back_after_200_hard_kicks(kick: float):
 
 
 def test_without_its_air_the_kicked_wheel_stays_flat():
-    # What the area constraint is for (the tyre turned into a line).
-    world, rim = kicked_wheel(kick=20.0, pressure=0.0)
+    # What the area constraint is for (the tyre turned into a line), and
+    # shape keeping too.
+    world, rim = kicked_wheel(kick=20.0, pressure=0.0, shape=0.0)
     assert abs(signed_area(world.xs, world.ys, rim)) < 0.2 * world.areas[0][1]
+
+
+def randomly_kicked_wheel(seed: int, **changes) -> World:
+    """The wheel after 200 kicks, one a frame, each left, right or up at
+    random, and 600 frames of rest."""
+    rng = random.Random(seed)
+    world = SCENES["wheel"](SCENES["wheel"].params().replace(**changes))
+    for _ in range(200):
+        direction = rng.choice("lru")
+        world.kick(-1 if direction != "r" else 1, vertical=direction == "u")
+        world.step()
+    for _ in range(600):
+        world.step()
+    return world
+
+
+# Seeds whose kicks left the wheel without shape keeping folded (one rim
+# point over its neighbour) and driven round by its air for good, or stuck.
+@pytest.mark.parametrize("seed, pressure", [(101, 1.0), (102, 1.0), (111, 1.0), (107, 0.5), (110, 0.5)])
+def test_the_wheel_springs_back_after_200_kicks_in_random_directions(seed: int, pressure: float):
+    world = randomly_kicked_wheel(seed, pressure=pressure)
+    assert max(world.strains()) < 0.15
+    assert kinetic_energy(world) < WHEEL_AT_REST
+
+
+@pytest.mark.parametrize("speed, pressure", [(40, 0.5), (120, 0.5), (80, 1.0), (120, 1.0)])
+def test_the_wheel_dropped_hard_springs_back(speed: float, pressure: float):
+    world = SCENES["wheel"](SCENES["wheel"].params().replace(pressure=pressure))
+    for i in range(world.point_count):
+        world.old_ys[i] = world.ys[i] - speed / world.params.substeps
+    for _ in range(600):
+        world.step()
+    assert max(world.strains()) < 0.15
+    assert kinetic_energy(world) < WHEEL_AT_REST
+
+
+# -- shape keeping ------------------------------------------------------------------
+
+
+def test_a_shape_fitted_at_once_is_its_rest_shape_moved_and_turned_or_mirrored():
+    rest = [(0.0, 0.0), (4.0, 0.0), (4.0, 2.0), (1.0, 3.0)]
+    loop = [0, 1, 2, 3]
+    cx, cy = sum(x for x, _ in rest) / 4, sum(y for _, y in rest) / 4
+    shape = (loop, [x - cx for x, _ in rest], [y - cy for _, y in rest])
+    area = signed_area(*zip(*rest), loop)
+    rng = random.Random(5)
+    for trial in range(60):
+        if trial < 20:      # anywhere
+            xs = [rng.uniform(-10, 10) for _ in rest]
+            ys = [rng.uniform(-10, 10) for _ in rest]
+        else:               # the shape turned, mirrored in half the trials, and nudged
+            turn, flip = rng.uniform(-3, 3), -1.0 if trial % 2 else 1.0
+            xs = [flip * (x * math.cos(turn) - y * math.sin(turn)) + rng.uniform(-0.3, 0.3) for x, y in rest]
+            ys = [x * math.sin(turn) + y * math.cos(turn) + rng.uniform(-0.3, 0.3) for x, y in rest]
+        mean = (sum(xs) / 4, sum(ys) / 4)
+        side = signed_area(xs, ys, loop) > 0
+        solve_shapes(xs, ys, [1.0] * 4, [shape], 1.0)
+        assert (sum(xs) / 4, sum(ys) / 4) == pytest.approx(mean)
+        for a in range(4):
+            for b in range(a):
+                assert math.hypot(xs[a] - xs[b], ys[a] - ys[b]) == pytest.approx(math.dist(rest[a], rest[b]))
+        assert abs(signed_area(xs, ys, loop)) == pytest.approx(area)
+        if trial >= 20:
+            assert (signed_area(xs, ys, loop) > 0) == side
+
+
+def test_shape_keeping_leaves_pinned_points_and_bodies_at_their_shape_alone():
+    rest_x, rest_y = [-1.0, 1.0, 0.0], [-1.0, -1.0, 2.0]     # about their centroid
+    shape = ([0, 1, 2], rest_x, rest_y)
+    turn = 0.7
+    xs = [5 + x * math.cos(turn) - y * math.sin(turn) for x, y in zip(rest_x, rest_y)]
+    ys = [3 + x * math.sin(turn) + y * math.cos(turn) for x, y in zip(rest_x, rest_y)]
+    at_rest = (list(xs), list(ys))
+    solve_shapes(xs, ys, [1.0] * 3, [shape], 0.5)
+    assert xs == pytest.approx(at_rest[0]) and ys == pytest.approx(at_rest[1])
+    xs[2] += 3.0
+    moved = xs[2]
+    solve_shapes(xs, ys, [1.0, 1.0, 0.0], [shape], 0.5)
+    assert xs[2] == moved
+
+
+def test_a_square_lying_mirrored_is_kept_in_its_mirror_image_and_still():
+    # Pulled to its own shape, which its sticks put it back from every
+    # pass, it spun round and round.
+    world = World(params=Params(gravity=0.0, classic_bounce=0, shape=0.3))
+    corners = add_square(world, 15.0, 6.0, 4.0, angle=0.3)
+    for i in corners:
+        world.xs[i] = world.old_xs[i] = 40.0 - world.xs[i]
+    start = world.positions()
+    for _ in range(100):
+        world.step()
+    assert world.positions() == pytest.approx(start)
+    assert max(world.strains()) < 1e-9
 
 
 # -- the wheel's air, over the whole range of pressure ------------------------------
