@@ -184,7 +184,7 @@ class VerletApp(App):
     # Keys with no binding of ours, for the help.
     TEXTUAL_KEYS: ClassVar[tuple[tuple[str, str], ...]] = (
         (key_label(App.COMMAND_PALETTE_BINDING), "the command palette: every command, found by name"),
-        ("tab shift+tab", "the next / previous of the canvas and the sliders"),
+        ("tab shift+tab", "on a slider: the next / previous one"),
     )
 
     class FrameReady(Message):
@@ -748,6 +748,9 @@ class VerletApp(App):
 
     def action_focus_canvas(self) -> None:
         self.canvas.focus()
+
+    def action_focus_panel(self) -> None:
+        self.query_one(ParamPanel).focus_last_slider()
 
     def action_help(self) -> None:
         if not isinstance(self.screen, HelpScreen):

@@ -265,6 +265,20 @@ async def test_first_tab_lands_on_a_slider_so_arrows_adjust_at_once():
         assert app.session.params.damping == 0.98
 
 
+async def test_tab_from_the_canvas_goes_back_to_the_slider_last_used():
+    # A newcomer tuning gravity, back on the canvas to kick, had to walk the
+    # panel from damping down to it again with every tab.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "gravity")
+        await pilot.press("down", "escape")
+        assert app.focused is app.canvas
+        await pilot.press("tab")
+        assert app.focused is slider(app, "iterations")
+        await pilot.press("tab")
+        assert app.focused is slider(app, "timestep")      # on a slider, tab still goes on
+
+
 async def test_tab_walks_through_every_slider_in_table_order():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

@@ -49,6 +49,7 @@ class Canvas(Widget, can_focus=True):
         Binding("right", "app.kick(1)", "kick", group=Binding.Group("kick", compact=True),
                 tooltip="kick every free point left / right (the original's kick)"),
         Binding("up", "app.kick_up", "kick up", show=False, tooltip="kick every free point up"),
+        Binding("tab", "app.focus_panel", "sliders", show=False, tooltip="back to the slider last used"),
     ]
 
     HELP_TITLE = "On the canvas"

@@ -8,6 +8,7 @@ from collections.abc import Collection
 
 from typing import Self
 
+from textual import events
 from textual.app import ComposeResult
 from textual.geometry import Region
 from textual.containers import VerticalScroll
@@ -20,6 +21,7 @@ from ..inputs import SCENE_KEYS_TEXT
 from .convergence import ConvergenceView
 from .line import Line
 from .param_row import ParamRow
+from .slider import Slider
 
 KEYS_HELP = (
     "tab ↑↓ sliders  ←→ adjust  esc back\n"
@@ -42,6 +44,9 @@ class ParamPanel(VerticalScroll, can_focus=False):
         self._params = params
         self._where = ""              # the undo history's position
         self._world: str | None = None  # compare mode: the world edited
+        # Where tab from the canvas comes back to: after esc, the user
+        # returns to the row they were tuning, not to the first.
+        self._last_slider: Slider | None = None
         self.border_title = TITLE
 
     def compose(self) -> ComposeResult:
@@ -53,6 +58,14 @@ class ParamPanel(VerticalScroll, can_focus=False):
                                 classes="param-derived")
         yield ConvergenceView(id="convergence")
         yield Static(KEYS_HELP, id="keys-help")
+
+    def on_descendant_focus(self, event: events.DescendantFocus) -> None:
+        if isinstance(event.widget, Slider):
+            self._last_slider = event.widget
+
+    def focus_last_slider(self) -> None:
+        """Focus the slider focused last, or the first."""
+        (self._last_slider or self.query(Slider).first()).focus()
 
     def show(self, params: Params, defaults: Params, mine: Collection[str],
              other: tuple[str, Params] | None = None) -> None:
