@@ -316,8 +316,11 @@ class World:
     def loops(self) -> list[list[int] | None]:
         """For every body, its outline if it is closed, else None. A body is
         closed when a stick joins each two corners next to each other on
-        its convex hull, as it stands when the sticks last changed (a
-        square, a triangle, the tyre's rim): it has an inside, which no
+        its convex hull as it was built (where its points were added: a
+        square, a triangle, the tyre's rim), whatever shape it is in now
+        (read first with the tyre kicked into a fold, the hull of where it
+        lay then left it open, so shape keeping turned on later missed
+        it): it has an inside, which no
         point of another body may be in. The outline goes round the hull
         with the inside on the left of each edge (y grows down: clockwise
         on the screen: the cross product of an edge with the way to a point
@@ -330,7 +333,7 @@ class World:
             joined |= {(b, a) for a, b in joined}
             self._loops = [None] * self._body_count
             for body, points in members.items():
-                hull = _hull(self.xs, self.ys, points) if len(points) >= 3 else []
+                hull = _hull(self.home_xs, self.home_ys, points) if len(points) >= 3 else []
                 if len(hull) >= 3 and all((a, b) in joined for a, b in zip(hull, hull[1:] + hull[:1])):
                     self._loops[body] = hull
         return self._loops

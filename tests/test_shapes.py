@@ -135,6 +135,17 @@ def test_the_wheel_springs_back_after_200_kicks_in_random_directions(seed: int, 
     assert kinetic_energy(world) < WHEEL_AT_REST
 
 
+def test_shape_keeping_turned_on_under_a_folded_wheel_unfolds_it():
+    # Its outline was read from where it lay, folded: open, so nothing kept it.
+    world = randomly_kicked_wheel(101, shape=0.0)
+    assert max(world.strains()) > 0.3
+    world.params = world.params.replace(shape=0.3)
+    for _ in range(600):
+        world.step()
+    assert max(world.strains()) < 0.15
+    assert kinetic_energy(world) < WHEEL_AT_REST
+
+
 @pytest.mark.parametrize("speed, pressure", [(40, 0.5), (120, 0.5), (80, 1.0), (120, 1.0)])
 def test_the_wheel_dropped_hard_springs_back(speed: float, pressure: float):
     world = SCENES["wheel"](SCENES["wheel"].params().replace(pressure=pressure))
