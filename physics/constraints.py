@@ -35,6 +35,7 @@ at an aim of 0.5 or 1.5 times the area, the wheel never came to rest).
 from __future__ import annotations
 
 import math
+from operator import mul
 
 STICK, ROPE, STRUT = 0, 1, 2
 # The air's compliance at pressure 1, per unit of the area gradient's squared
@@ -142,19 +143,18 @@ def solve_shapes(xs: list[float], ys: list[float], w: list[float],
     them, or the mirror if that matches better. (In 2D the best turn of the
     shape's covariance A is one angle, atan2(A10 - A01, A00 + A11), and the
     best mirror another, atan2(A01 + A10, A00 - A11): the mirror fits better
-    exactly when A's determinant is negative.)"""
+    exactly when A's determinant is negative. The rest offsets sum to 0, so
+    A needs no centroid taken off the points: sums of products, in C.)"""
     for points, rest_xs, rest_ys in shapes:
+        pxs = [xs[i] for i in points]
+        pys = [ys[i] for i in points]
         n = len(points)
-        cx = sum([xs[i] for i in points]) / n
-        cy = sum([ys[i] for i in points]) / n
-        a00 = a01 = a10 = a11 = 0.0
-        for i, qx, qy in zip(points, rest_xs, rest_ys):
-            px = xs[i] - cx
-            py = ys[i] - cy
-            a00 += px * qx
-            a01 += px * qy
-            a10 += py * qx
-            a11 += py * qy
+        cx = sum(pxs) / n
+        cy = sum(pys) / n
+        a00 = sum(map(mul, pxs, rest_xs))
+        a01 = sum(map(mul, pxs, rest_ys))
+        a10 = sum(map(mul, pys, rest_xs))
+        a11 = sum(map(mul, pys, rest_ys))
         turn = math.hypot(a00 + a11, a10 - a01)
         mirror = math.hypot(a00 - a11, a01 + a10)
         if mirror > turn:
@@ -169,7 +169,7 @@ def solve_shapes(xs: list[float], ys: list[float], w: list[float],
             # No turn fits better than another (all points at the
             # centroid): the way it was built.
             r00, r01, r10, r11 = 1.0, 0.0, 0.0, 1.0
-        for i, qx, qy in zip(points, rest_xs, rest_ys):
+        for i, x, y, qx, qy in zip(points, pxs, pys, rest_xs, rest_ys):
             if w[i]:
-                xs[i] += share * (cx + r00 * qx + r01 * qy - xs[i])
-                ys[i] += share * (cy + r10 * qx + r11 * qy - ys[i])
+                xs[i] = x + share * (cx + r00 * qx + r01 * qy - x)
+                ys[i] = y + share * (cy + r10 * qx + r11 * qy - y)

@@ -209,10 +209,10 @@ def test_a_square_lying_mirrored_is_kept_in_its_mirror_image_and_still():
     corners = add_square(world, 15.0, 6.0, 4.0, angle=0.3)
     for i in corners:
         world.xs[i] = world.old_xs[i] = 40.0 - world.xs[i]
-    start = world.positions()
+    start = world.xs + world.ys
     for _ in range(100):
         world.step()
-    assert world.positions() == pytest.approx(start)
+    assert world.xs + world.ys == pytest.approx(start, abs=1e-9)
     assert max(world.strains()) < 1e-9
 
 
