@@ -279,6 +279,20 @@ async def test_tab_from_the_canvas_goes_back_to_the_slider_last_used():
         assert app.focused is slider(app, "timestep")      # on a slider, tab still goes on
 
 
+async def test_a_slider_focused_at_the_foot_of_a_short_panel_is_scrolled_out_from_under_the_convergence_view():
+    from app.widgets.convergence import ConvergenceView
+
+    app = make_app()
+    async with app.run_test(size=(80, 24)) as pilot:
+        await pilot.press("tab", *["down"] * (len(PARAM_SPECS) - 1))
+        await pilot.pause()
+        last = slider(app, PARAM_SPECS[-1].name)
+        assert app.focused is last
+        panel = app.query_one(ParamPanel).region
+        assert panel.contains_region(last.region)
+        assert not last.region.overlaps(app.query_one(ConvergenceView).region)
+
+
 async def test_tab_walks_through_every_slider_in_table_order():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

@@ -62,6 +62,10 @@ class ParamPanel(VerticalScroll, can_focus=False):
     def on_descendant_focus(self, event: events.DescendantFocus) -> None:
         if isinstance(event.widget, Slider):
             self._last_slider = event.widget
+        # Textual's own scroll on focus takes a row under the docked
+        # convergence view for one in view: at 80×24 the shape slider was
+        # focused and moved unseen. This scroll counts the dock.
+        event.widget.scroll_visible(animate=False)
 
     def focus_last_slider(self) -> None:
         """Focus the slider focused last, or the first."""
