@@ -66,28 +66,31 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
     circles, segments = _obstacle_pairs(world, radius, impacts)
+    if circles or segments:
+        circles, segments = _dragged_pairs(world, radius, circles, segments)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
     if not (pairs or outs or overlaps or circles or segments or ends or walls):
         return None
-    impacts.pop(steady, None)
-    rebounds = _rebounds(world, impacts, walls, steady) if walls else []
+    whole, alone = _stops(world, impacts, steady)
+    if alone and circles:
+        circles = _cored(world, radius, alone, circles)
+    rebounds = _rebounds(world, whole, walls, steady) if walls else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
-    # look again, a round for each body in the row. An open body is
-    # stopped once a substep: rewound round after round, a torn cloth froze
-    # where its pieces met.
-    loops = world.loops()
+    # look again, a round for each body in the row. An open body's points
+    # are stopped once a substep: rewound round after round, a torn cloth
+    # froze where its pieces met.
     rounds = IMPACT_ROUNDS
-    while impacts:
-        _rewind(world, impacts)
+    while whole or alone:
+        _rewind(world, whole, alone)
         rounds -= 1
-        if not (pairs and rounds and any(loops[b] is not None for b in impacts)):
+        if not (pairs and rounds and whole):
             break
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
-        impacts.pop(steady, None)
-        impacts = {b: u for b, u in impacts.items() if loops[b] is not None}
+        whole = _stops(world, impacts, steady)[0]
+        alone = {}
     if rebounds:
         _rebound(world, rebounds)
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
@@ -125,26 +128,57 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     return solve
 
 
-# -- the swept test: a body that would pass through something stops at the impact --------
+# -- the swept test: what would pass through something stops at the impact ---------------
 
 
-def _impact(impacts: dict[int, float], body: int, u: float) -> None:
-    """Record that `body` hits something at fraction u of its motion."""
-    if u < impacts.get(body, 1.0):
-        impacts[body] = u if u > 0.0 else 0.0
+def _impact(impacts: dict[int, float], p: int, u: float) -> None:
+    """Record that point `p` hits something at fraction u of its motion."""
+    if u < impacts.get(p, 1.0):
+        impacts[p] = u if u > 0.0 else 0.0
 
 
-def _rewind(world: World, impacts: dict[int, float]) -> None:
-    """Move every body that hit something back along its motion to the moment
-    of its first impact, all its points alike, so it keeps its shape (a point
-    stopped alone would be pulled through by its sticks). Pinned points have
-    no motion to rewind; a held point's is the hand's, kept clear of the
-    obstacles already (`keep_held_out_of_obstacles`), so it is not rewound."""
+def _stops(world: World, impacts: dict[int, float], steady: int | None
+           ) -> tuple[dict[int, float], dict[int, float]]:
+    """Where the points that hit something (`impacts`, by point) stop: each
+    closed body (`World.loops`) whole at the first impact of any of its
+    points, so it keeps its shape (a corner stopped alone is pulled
+    through by its sticks, and a body has an inside to lose); each point of
+    an open body (a cloth, a rope) at its own, the rest of it left to go on
+    and its sticks to pull the stopped points after it, round what they hit.
+    Stopped whole, a cloth draped over the ball and kicked up at twice
+    `kick` stopped dead: its points beside the ball hit the ball's
+    underside at the start of their motion, and the whole cloth with them
+    (moved 0.99 cells by frame 5, kicked once 16.5). (body: u, point: u);
+    `steady`: a body not to stop (`prepare`)."""
+    body = world.bodies()
+    loops = world.loops()
+    whole: dict[int, float] = {}
+    alone: dict[int, float] = {}
+    for p, u in impacts.items():
+        b = body[p]
+        if b == steady:
+            continue
+        if loops[b] is None:
+            alone[p] = u
+        elif u < whole.get(b, 1.0):
+            whole[b] = u
+    return whole, alone
+
+
+def _rewind(world: World, whole: dict[int, float], alone: dict[int, float]) -> None:
+    """Move every body in `whole` back along its motion to fraction u of it,
+    all its points alike, and every point in `alone` back along its own
+    (`_stops`). Pinned points have no motion to rewind; a held point's is
+    the hand's, kept clear of the obstacles already
+    (`keep_held_out_of_obstacles`), so it is not rewound."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
-    get = impacts.get
+    get = whole.get
+    own = alone.get
     held = world.held
     for p, body in enumerate(world.bodies()):
         u = get(body)
+        if u is None:
+            u = own(p)
         if u is not None and p != held:
             ox, oy = oxs[p], oys[p]
             xs[p] = ox + (xs[p] - ox) * u
@@ -551,7 +585,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
                                             outs.append(out)
                         if out is not None:
                             continue
-                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
+                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, impacts, joined,
                                                kept, sides, k * n + p, overlaps)
                         if side:
                             pairs.append((p, a, b, side))
@@ -727,15 +761,16 @@ def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float
 
 
 def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
-                    p: int, a: int, b: int, radius: float, body: list[int], impacts: dict[int, float],
+                    p: int, a: int, b: int, radius: float, impacts: dict[int, float],
                     joined: list[bool], kept: dict[int, float], sides: dict[int, float], key: int,
                     overlaps: _Overlaps) -> float:
     """The side of stick a–b (+1 or -1) point p is to be kept on, and the
-    swept test: if p's motion relative to the stick crossed it, both bodies
-    are to stop short of it. 0 when there is no side to keep (the three were
-    in line at the start), and 0 for a pair that overlapped by more than
-    `overlaps.slop` as the substep began: that one goes into `overlaps`
-    instead, for `_solve_overlaps`. The side is remembered in `sides` under `key`.
+    swept test: if p's motion relative to the stick crossed it, p and the
+    stick's ends are to stop short of it (into `impacts`, for `_stops`). 0
+    when there is no side to keep (the three were in line at the start),
+    and 0 for a pair that overlapped by more than `overlaps.slop` as the
+    substep began: that one goes into `overlaps` instead, for
+    `_solve_overlaps`. The side is remembered in `sides` under `key`.
 
     The side is the one p started the substep on, as the substep's start
     left the three, not as this substep's motion leaves them: the relaxation
@@ -791,8 +826,9 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
         if 0.0 <= s <= 1.0:
             stop = _stop(start, end, math.sqrt(length2), radius)
             if stop is not None:
-                _impact(impacts, body[p], stop)
-                _impact(impacts, body[a], stop)
+                _impact(impacts, p, stop)
+                _impact(impacts, a, stop)
+                _impact(impacts, b, stop)
     if remember:
         sides[key] = side
     reach = overlaps.reach
@@ -863,7 +899,7 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
     circles, segments = _obstacle_pairs(world, world.params.radius, impacts, [p])
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     if impacts:
-        u = impacts[world.bodies()[p]]
+        u = impacts[p]
         xs[p] = oxs[p] + (xs[p] - oxs[p]) * u
         ys[p] = oys[p] + (ys[p] - oys[p]) * u
     # One pass clears one obstacle; where several overlap, each pass pushes
@@ -878,11 +914,13 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
 
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
-                    moving: list[int] | None = None) -> tuple[list, list]:
-    """(point, cx, cy, reach) for every point that may touch a circle, and
+                    moving: list[int] | None = None, margin: float = 0.0) -> tuple[list, list]:
+    """(point, cx, cy, reach, 0) for every point that may touch a circle
+    (`_solve_circles`: 0, no core to keep it out of the way it came), and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
     Crossings go into `impacts`. `moving`: the points to look at, by
-    default every free point.
+    default every free point; `margin`: how much further than its motion
+    a point may be moved (`_dragged_pairs`).
 
     A point is looked at when its motion comes within a radius more than
     contact needs, as `_stick_pairs` widens its boxes: the relaxation moves
@@ -893,12 +931,11 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
     circles, segments = [], []
     if not (world.circles or world.segments):
         return circles, segments
-    body = world.bodies()
     if moving is None:
         moving = [p for p, wp in enumerate(w) if wp != 0.0]
     for cx, cy, r in world.circles:
         reach = r + radius
-        box = reach + radius
+        box = reach + radius + margin
         x0, x1, y0, y1 = cx - box, cx + box, cy - box, cy + box
         for p in moving:
             x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
@@ -906,11 +943,12 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                 continue
             u = _circle_entry(x, y, ox, oy, cx, cy, reach, r)
             if u is not None:
-                _impact(impacts, body[p], u)
-            circles.append((p, cx, cy, reach))
+                _impact(impacts, p, u)
+            circles.append((p, cx, cy, reach, 0.0))
     for sx1, sy1, sx2, sy2 in world.segments:
-        x0, x1 = min(sx1, sx2) - 2.0 * radius, max(sx1, sx2) + 2.0 * radius
-        y0, y1 = min(sy1, sy2) - 2.0 * radius, max(sy1, sy2) + 2.0 * radius
+        box = 2.0 * radius + margin
+        x0, x1 = min(sx1, sx2) - box, max(sx1, sx2) + box
+        y0, y1 = min(sy1, sy2) - box, max(sy1, sy2) + box
         ex, ey = sx2 - sx1, sy2 - sy1
         length = math.hypot(ex, ey)
         for p in moving:
@@ -930,9 +968,57 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                 if 0.0 <= s <= 1.0:
                     stop = _stop(start, end, length, radius)
                     if stop is not None:
-                        _impact(impacts, body[p], stop)
+                        _impact(impacts, p, stop)
             segments.append((p, sx1, sy1, sx2, sy2, 1.0 if start > 0.0 else -1.0))
     return circles, segments
+
+
+def _cored(world: World, radius: float, alone: dict[int, float], circles: list) -> list:
+    """`circles` with the circle's own radius, its core, for every point of
+    a body some of whose points stop alone this substep (`_stops`): the
+    rest of the body goes on, its sticks pull the stopped points on into
+    the circle, and one pulled past the centre goes back out the way it
+    came (`_solve_circles`). Kept so everywhere, the drape at one iteration
+    and friction 1 hung wrapped round the ball, 528% strained, never at
+    rest: its sliding had taken points round both sides, the sticks between
+    them across the ball."""
+    body = world.bodies()
+    stopped = {body[p] for p in alone}
+    return [(p, cx, cy, reach, reach - radius if body[p] in stopped else core)
+            for p, cx, cy, reach, core in circles]
+
+
+def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list]:
+    """`circles` and `segments` (`_obstacle_pairs`) and, when some point
+    moves further than a radius and gravity's sink, every free point of
+    each open body with a point in them paired with every obstacle within
+    the longest motion of its points. An open body stops point by point (`_stops`), so the rest
+    of it goes on while its sticks drag the stopped points after it and it
+    back towards them, further than their own motions reach: paired by its
+    own motion alone, a point of the drape's cloth kicked left at 10 times
+    `kick` was dragged into the ball unseen and ended a frame 2.5 cells from
+    its centre, inside it (at 5 times, 3.2)."""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    # A point at rest moves gravity's sink a substep. (Counted as a motion,
+    # the drape at rest, its points moving 0.51 a substep, paid 10% a frame
+    # for this.) Most substeps nothing moves further: min and max run in C.
+    h = world.substep_time
+    far = radius + abs(world.params.gravity) * h * h
+    if max(map(abs, map(sub, xs, oxs))) <= far and max(map(abs, map(sub, ys, oys))) <= far:
+        return circles, segments
+    body = world.bodies()
+    loops = world.loops()
+    near = {body[pair[0]] for pair in circles} | {body[pair[0]] for pair in segments}
+    dragged = {b for b in near if loops[b] is None}
+    points = [q for q, wq in enumerate(w) if wq != 0.0 and body[q] in dragged]
+    reach = max((math.hypot(xs[q] - oxs[q], ys[q] - oys[q]) for q in points), default=0.0)
+    if reach <= far:
+        return circles, segments
+    more_circles, more_segments = _obstacle_pairs(world, radius, {}, points, reach)
+    paired = set(circles)
+    sided = set(segments)
+    return (circles + [pair for pair in more_circles if pair not in paired],
+            segments + [pair for pair in more_segments if pair not in sided])
 
 
 def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[tuple[int, int, float, float, float]]:
@@ -942,7 +1028,7 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
     sticks off it too: without, a body slid off a segment's end past it,
     its sticks straddling the end (the ramp's square, through the cell
     between the ramp's lower end and the wall, on under the ramp). A stick
-    whose motion carried it across an end stops short, its body with it."""
+    whose motion carried it across an end stops short (`_stops`)."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     # Only the ends within reach of some point's motion (min and max run in C).
     x0 = min(min(xs), min(oxs)) - radius
@@ -953,7 +1039,6 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
             if x0 <= x <= x1 and y0 <= y <= y1]
     if not ends:
         return []
-    body = world.bodies()
     pairs = []
     for a, b in zip(world.stick_a, world.stick_b):
         if w[a] == 0.0 and w[b] == 0.0:
@@ -979,7 +1064,8 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
                 if 0.0 <= s <= 1.0:
                     stop = _stop(start, end, math.sqrt(length2), radius)
                     if stop is not None:
-                        _impact(impacts, body[a], stop)
+                        _impact(impacts, a, stop)
+                        _impact(impacts, b, stop)
             pairs.append((a, b, qx, qy, 1.0 if start > 0.0 else -1.0))
     return pairs
 
@@ -1024,17 +1110,21 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,
                   reach: float, core: float) -> float | None:
     """The fraction of the motion (ox, oy) -> (x, y) at which a point that
-    started outside the circle and passed right through it entered it; None
-    if it did not pass through (it missed, or ends inside: the solve pushes
+    started outside the circle and passed right through it, or into the
+    circle itself past its centre, entered it; None if it did not (it
+    missed, or ends inside nearer its side it came from: the solve pushes
     that out), or only grazed it: its straight path stayed outside `core`,
     the circle itself, within the point's radius round it. A point sliding
     round the circle cuts a sliver off that skin with every move; stopped
     there, its whole body was rewound to where the substep began every
     other frame, and the drape never settled (a cloth hanging over the
-    ball, kinetic energy 35.8 for ever at 5 iterations)."""
+    ball, kinetic energy 35.8 for ever at 5 iterations). Past the centre,
+    the solve's nearest way out is on through: the drape kicked left once
+    went through the ball."""
     fx, fy = ox - cx, oy - cy
     ex, ey = x - cx, y - cy
-    if ex * ex + ey * ey <= reach * reach:
+    end2 = ex * ex + ey * ey
+    if end2 <= reach * reach and (end2 >= core * core or ex * fx + ey * fy >= 0.0):
         return None
     dx, dy = x - ox, y - oy
     a = dx * dx + dy * dy
@@ -1290,18 +1380,52 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
 
 
 def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest, sqrt) -> None:
-    for k, (p, cx, cy, reach) in enumerate(circles):
+    """Push each point out of its circle to `reach` from the centre, the
+    nearest way; but a point inside the circle itself (not just its skin, a
+    radius round it) and past the centre from where it began the substep,
+    out on the side it began on (`_out_the_way_in`)."""
+    for k, (p, cx, cy, reach, core) in enumerate(circles):
         dx = xs[p] - cx
         dy = ys[p] - cy
         d2 = dx * dx + dy * dy
         if d2 >= reach * reach:
             continue
-        d = sqrt(d2)
-        if d == 0.0:
-            nx, ny = 0.0, -1.0
+        if d2 < core * core and dx * (oxs[p] - cx) + dy * (oys[p] - cy) < 0.0:
+            nx, ny, depth = _out_the_way_in(dx, dy, oxs[p] - cx, oys[p] - cy, reach, sqrt)
+            # Carried round the centre to under where it goes out, so that
+            # the push, the bounce and the friction are along that normal.
+            xs[p] = cx + nx * (reach - depth)
+            ys[p] = cy + ny * (reach - depth)
         else:
-            nx, ny = dx / d, dy / d
-        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
+            d = sqrt(d2)
+            if d == 0.0:
+                nx, ny = 0.0, -1.0
+            else:
+                nx, ny = dx / d, dy / d
+            depth = reach - d
+        _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest)
+
+
+def _out_the_way_in(dx, dy, ox, oy, reach, sqrt) -> tuple[float, float, float]:
+    """(nx, ny, depth) for a point (dx, dy) from a circle's centre, inside
+    it past the centre from (ox, oy), where it began the substep: going out
+    along the normal where it began, it reaches `reach` from the centre
+    `depth` on, at the normal (nx, ny). A point that began at the centre
+    goes up.
+
+    Pushed out the nearest way, a point its sticks pulled that deep went on
+    through the circle: the drape's cloth kicked left five times, its
+    points touching the ball stopped there (`_stops`) and the rest going
+    on, had a point 0.05 cells from the ball's centre in a pass. Out the way
+    in from anywhere inside the circle, the drape at one iteration never
+    came to rest (a kinetic energy of 11.8 at friction 0.3): its points the
+    sticks pull a little way in were carried round."""
+    o = sqrt(ox * ox + oy * oy)
+    ux, uy = (ox / o, oy / o) if o > 0.0 else (0.0, -1.0)
+    along = dx * ux + dy * uy
+    depth = sqrt(along * along - (dx * dx + dy * dy) + reach * reach) - along
+    qx, qy = dx + ux * depth, dy + uy * depth
+    return qx / reach, qy / reach, depth
 
 
 def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, rest, sqrt) -> None:

@@ -507,19 +507,32 @@ def flap_over_its_own_sheet(self_collision: int) -> tuple[World, list[int], list
 
 @pytest.mark.parametrize("kick", [0.0, 5.0])
 def test_self_collision_keeps_a_flap_of_cloth_on_its_own_sheet(kick: float):
-    # Dropped, and then kicked along the sheet, the flap stays on it: a
-    # relative motion of a few cells in a substep is no reason to let it in.
-    def lowest(self_collision: int) -> float:
+    # Dropped, the flap rests on the sheet; kicked along it, it slides on it
+    # and off its end (friction 0.3 takes 0.15 cells a frame off its 5 a
+    # frame), never through it: a relative motion of a few cells in a
+    # substep is no reason to let it in. (The swept test once stopped the
+    # whole flap where its first point met the sheet: braked so, it stayed on.)
+    def dropped(self_collision: int) -> tuple[float, bool]:
+        """The lowest point of the flap over the sheet at the end, and
+        whether one went through the sheet in a frame: from above it to
+        below it, between its ends."""
         world, sheet, flap = flap_over_its_own_sheet(self_collision)
+        through = False
         for frame in range(200):
             if frame == 100 and kick:
                 world.params = world.params.replace(kick=kick)
                 world.kick(1)
+            above = [i for i in flap if 8 < world.xs[i] < 26 and world.ys[i] < 12]
             world.step()
-        return max(world.ys[i] for i in flap if 8 < world.xs[i] < 26)
+            through |= any(8 < world.xs[i] < 26 and world.ys[i] > 12 for i in above)
+        return max((world.ys[i] for i in flap if 8 < world.xs[i] < 26), default=0.0), through
 
-    assert lowest(0) > 12.5                 # through its own sheet
-    assert lowest(1) < 12 - 0.4             # resting on it
+    lowest, through = dropped(0)
+    assert through and lowest > 12.5        # through its own sheet
+    lowest, through = dropped(1)
+    assert not through
+    if not kick:
+        assert lowest < 12 - 0.4            # resting on it
 
 
 @pytest.mark.parametrize("switched_on", [0, 100], ids=["from-the-start", "once-it-lies-on-the-ball"])
@@ -678,6 +691,54 @@ def test_a_point_at_max_speed_does_not_tunnel_through_an_obstacle(obstacle: str)
             assert math.dist((world.xs[glancing], world.ys[glancing]), (200, 20)) >= 1.5 - 1e-9
         else:
             assert world.xs[glancing] <= 199.5 + 1e-9
+
+
+def draped(kicks: int, vertical: bool) -> World:
+    """The drape at rest over its ball, kicked up or left `kicks` times."""
+    world = SCENES["drape"]()
+    for _ in range(300):
+        world.step()
+    for _ in range(kicks):
+        world.kick(-1, vertical=vertical)
+    return world
+
+
+@pytest.mark.parametrize("vertical", [True, False], ids=["up", "left"])
+def test_a_cloth_kicked_harder_into_an_obstacle_is_not_stopped_dead(vertical: bool):
+    # Its points beside the ball hit it at the start of their motion, and
+    # the swept test stopped the whole cloth there: kicked once it went on,
+    # twice to thirty times it was left 1.25 cells a frame up, 0.15 left.
+    def speed(kicks: int) -> float:
+        world = draped(kicks, vertical)
+        world.step()
+        return sum(math.hypot(x - ox, y - oy) for x, y, ox, oy
+                   in zip(world.xs, world.ys, world.old_xs, world.old_ys)) / world.point_count
+    once = speed(1)
+    for kicks in (2, 5, 10, 30):
+        assert speed(kicks) >= once
+
+
+def test_a_cloth_kicked_up_harder_off_its_obstacle_goes_further():
+    def risen(kicks: int) -> float:
+        world = draped(kicks, vertical=True)
+        y0 = sum(world.ys) / world.point_count
+        for _ in range(5):
+            world.step()
+        return y0 - sum(world.ys) / world.point_count
+    assert risen(10) >= risen(1) > 0.0
+
+
+def test_a_point_whose_move_ends_past_a_circles_centre_stops_at_it_not_through_it():
+    # Its move ended inside the circle, which the swept test left to the
+    # solve, and the solve's nearest way out was on through the far side.
+    world = World(40, 20, Params(classic_bounce=0, gravity=0.0, damping=1.0, bounce=0.0))
+    world.add_circle(20, 10, 3)
+    p = world.add_point(12, 10)
+    world.old_xs[p] = 12 - 9.0           # to 21 this frame: a cell past the centre
+    for _ in range(10):
+        world.step()
+        assert world.xs[p] <= 20 - 3 - world.params.radius + 1e-9
+        assert clear_of_obstacles(world, p)
 
 
 def clear_of_obstacles(world: World, i: int) -> bool:
