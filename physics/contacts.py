@@ -73,8 +73,9 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     if not (pairs or outs or overlaps or circles or segments or ends or walls):
         return None
     whole, alone = _stops(world, impacts, steady)
+    deep: list[tuple[int, float, float, float, float]] = []
     if alone and circles:
-        circles = _cored(world, radius, alone, circles)
+        circles, deep = _cored(world, radius, alone, circles)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
@@ -99,6 +100,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     rest = world.resting_speed
     # Each contact's pushes and grip over the substep's passes (`_surface`).
     circle_grips = _grips(len(circles)) if friction else None
+    deep_grips = _grips(len(deep)) if friction else None
     segment_grips = _grips(len(segments)) if friction else None
     sqrt = math.sqrt
 
@@ -119,6 +121,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
         if circles:
             _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, rest, sqrt)
+        if deep:
+            _solve_cored_circles(xs, ys, oxs, oys, deep, friction, deep_grips, bounce, cap, rest, sqrt)
         if segments:
             _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, rest,
                             sqrt)
@@ -915,8 +919,7 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                     moving: list[int] | None = None, margin: float = 0.0) -> tuple[list, list]:
-    """(point, cx, cy, reach, 0) for every point that may touch a circle
-    (`_solve_circles`: 0, no core to keep it out of the way it came), and
+    """(point, cx, cy, reach) for every point that may touch a circle, and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
     Crossings go into `impacts`. `moving`: the points to look at, by
     default every free point; `margin`: how much further than its motion
@@ -944,7 +947,7 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
             u = _circle_entry(x, y, ox, oy, cx, cy, reach, r)
             if u is not None:
                 _impact(impacts, p, u)
-            circles.append((p, cx, cy, reach, 0.0))
+            circles.append((p, cx, cy, reach))
     for sx1, sy1, sx2, sy2 in world.segments:
         box = 2.0 * radius + margin
         x0, x1 = min(sx1, sx2) - box, max(sx1, sx2) + box
@@ -973,19 +976,21 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
     return circles, segments
 
 
-def _cored(world: World, radius: float, alone: dict[int, float], circles: list) -> list:
-    """`circles` with the circle's own radius, its core, for every point of
-    a body some of whose points stop alone this substep (`_stops`): the
-    rest of the body goes on, its sticks pull the stopped points on into
-    the circle, and one pulled past the centre goes back out the way it
-    came (`_solve_circles`). Kept so everywhere, the drape at one iteration
-    and friction 1 hung wrapped round the ball, 528% strained, never at
-    rest: its sliding had taken points round both sides, the sticks between
-    them across the ball."""
+def _cored(world: World, radius: float, alone: dict[int, float], circles: list) -> tuple[list, list]:
+    """`circles` less the pairs of every body some of whose points stop
+    alone this substep (`_stops`), and those pairs apart, each with its
+    circle's own radius, its core (`_solve_cored_circles`): the rest of the
+    body goes on, its sticks pull the stopped points on into the circle,
+    and one pulled past the centre goes back out the way it came. Kept so
+    everywhere, the drape at one iteration and friction 1 hung wrapped
+    round the ball, 528% strained, never at rest: its sliding had taken
+    points round both sides, the sticks between them across the ball."""
     body = world.bodies()
     stopped = {body[p] for p in alone}
-    return [(p, cx, cy, reach, reach - radius if body[p] in stopped else core)
-            for p, cx, cy, reach, core in circles]
+    kept = [pair for pair in circles if body[pair[0]] not in stopped]
+    if len(kept) == len(circles):
+        return circles, []
+    return kept, [(p, cx, cy, reach, reach - radius) for p, cx, cy, reach in circles if body[p] in stopped]
 
 
 def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list]:
@@ -1380,10 +1385,26 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
 
 
 def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest, sqrt) -> None:
-    """Push each point out of its circle to `reach` from the centre, the
-    nearest way; but a point inside the circle itself (not just its skin, a
-    radius round it) and past the centre from where it began the substep,
-    out on the side it began on (`_out_the_way_in`)."""
+    for k, (p, cx, cy, reach) in enumerate(circles):
+        dx = xs[p] - cx
+        dy = ys[p] - cy
+        d2 = dx * dx + dy * dy
+        if d2 >= reach * reach:
+            continue
+        d = sqrt(d2)
+        if d == 0.0:
+            nx, ny = 0.0, -1.0
+        else:
+            nx, ny = dx / d, dy / d
+        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
+
+
+def _solve_cored_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest, sqrt) -> None:
+    """As `_solve_circles`, but a point inside the circle itself (its
+    core, not just its skin a radius round it) and past the centre from
+    where it began the substep goes out on the side it began on
+    (`_out_the_way_in`). Apart from `_solve_circles`, whose every contact
+    it would cost 2.7% of the drape's frame as it lands and rests."""
     for k, (p, cx, cy, reach, core) in enumerate(circles):
         dx = xs[p] - cx
         dy = ys[p] - cy
