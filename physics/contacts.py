@@ -66,16 +66,14 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
     circles, segments = _obstacle_pairs(world, radius, impacts)
+    deep: list[tuple[int, float, float, float, float]] = []
     if circles or segments:
-        circles, segments = _dragged_pairs(world, radius, circles, segments)
+        circles, deep, segments = _dragged_pairs(world, radius, circles, segments)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
-    if not (pairs or outs or overlaps or circles or segments or ends or walls):
+    if not (pairs or outs or overlaps or circles or deep or segments or ends or walls):
         return None
     whole, alone = _stops(world, impacts, steady)
-    deep: list[tuple[int, float, float, float, float]] = []
-    if alone and circles:
-        circles, deep = _cored(world, radius, alone, circles)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
@@ -101,6 +99,9 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     # Each contact's pushes and grip over the substep's passes (`_surface`).
     circle_grips = _grips(len(circles)) if friction else None
     deep_grips = _grips(len(deep)) if friction else None
+    # Where each cored contact's point was as the passes began, then after each solve.
+    deep_x = [xs[pair[0]] for pair in deep]
+    deep_y = [ys[pair[0]] for pair in deep]
     segment_grips = _grips(len(segments)) if friction else None
     sqrt = math.sqrt
 
@@ -122,7 +123,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         if circles:
             _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, rest, sqrt)
         if deep:
-            _solve_cored_circles(xs, ys, oxs, oys, deep, friction, deep_grips, bounce, cap, rest, sqrt)
+            _solve_cored_circles(xs, ys, oxs, oys, deep, deep_x, deep_y, friction, deep_grips, bounce, cap, rest,
+                                 sqrt)
         if segments:
             _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, rest,
                             sqrt)
@@ -976,33 +978,21 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
     return circles, segments
 
 
-def _cored(world: World, radius: float, alone: dict[int, float], circles: list) -> tuple[list, list]:
-    """`circles` less the pairs of every body some of whose points stop
-    alone this substep (`_stops`), and those pairs apart, each with its
-    circle's own radius, its core (`_solve_cored_circles`): the rest of the
-    body goes on, its sticks pull the stopped points on into the circle,
-    and one pulled past the centre goes back out the way it came. Kept so
-    everywhere, the drape at one iteration and friction 1 hung wrapped
-    round the ball, 528% strained, never at rest: its sliding had taken
-    points round both sides, the sticks between them across the ball."""
-    body = world.bodies()
-    stopped = {body[p] for p in alone}
-    kept = [pair for pair in circles if body[pair[0]] not in stopped]
-    if len(kept) == len(circles):
-        return circles, []
-    return kept, [(p, cx, cy, reach, reach - radius) for p, cx, cy, reach in circles if body[p] in stopped]
-
-
-def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list]:
+def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list, list]:
     """`circles` and `segments` (`_obstacle_pairs`) and, when some point
     moves further than a radius and gravity's sink, every free point of
     each open body with a point in them paired with every obstacle within
-    the longest motion of its points. An open body stops point by point (`_stops`), so the rest
-    of it goes on while its sticks drag the stopped points after it and it
-    back towards them, further than their own motions reach: paired by its
-    own motion alone, a point of the drape's cloth kicked left at 10 times
-    `kick` was dragged into the ball unseen and ended a frame 2.5 cells from
-    its centre, inside it (at 5 times, 3.2)."""
+    the longest motion of its points; those bodies' circle pairs apart,
+    each with its circle's own radius, its core (`_solve_cored_circles`).
+    (circles, cored circles, segments.) An open body stops point by point
+    (`_stops`), and a point slow beside the rest of it goes on with it
+    only as its sticks pull it, so the rest goes on while its sticks drag
+    such points after it and it back towards them, further than their own
+    motions reach: paired by its own motion alone, a point of the drape's
+    cloth kicked left at 10 times `kick` was dragged into the ball unseen
+    and ended a frame 2.5 cells from its centre, inside it (at 5 times,
+    3.2); dragged in one pass further than the circle is wide, a point goes
+    through it. (Segments keep each point on its side already.)"""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     # A point at rest moves gravity's sink a substep. (Counted as a motion,
     # the drape at rest, its points moving 0.51 a substep, paid 10% a frame
@@ -1010,7 +1000,7 @@ def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -
     h = world.substep_time
     far = radius + abs(world.params.gravity) * h * h
     if max(map(abs, map(sub, xs, oxs))) <= far and max(map(abs, map(sub, ys, oys))) <= far:
-        return circles, segments
+        return circles, [], segments
     body = world.bodies()
     loops = world.loops()
     near = {body[pair[0]] for pair in circles} | {body[pair[0]] for pair in segments}
@@ -1018,11 +1008,11 @@ def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -
     points = [q for q, wq in enumerate(w) if wq != 0.0 and body[q] in dragged]
     reach = max((math.hypot(xs[q] - oxs[q], ys[q] - oys[q]) for q in points), default=0.0)
     if reach <= far:
-        return circles, segments
+        return circles, [], segments
     more_circles, more_segments = _obstacle_pairs(world, radius, {}, points, reach)
-    paired = set(circles)
     sided = set(segments)
-    return (circles + [pair for pair in more_circles if pair not in paired],
+    return ([pair for pair in circles if body[pair[0]] not in dragged],
+            [(p, cx, cy, reach, reach - radius) for p, cx, cy, reach in more_circles],
             segments + [pair for pair in more_segments if pair not in sided])
 
 
@@ -1115,21 +1105,22 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,
                   reach: float, core: float) -> float | None:
     """The fraction of the motion (ox, oy) -> (x, y) at which a point that
-    started outside the circle and passed right through it, or into the
-    circle itself past its centre, entered it; None if it did not (it
-    missed, or ends inside nearer its side it came from: the solve pushes
-    that out), or only grazed it: its straight path stayed outside `core`,
+    started outside the circle and passed right through it, or into it
+    past its centre, entered it; None if it did not (it missed, or ends
+    inside on the side it came from: the solve pushes that out), or only
+    grazed it: its straight path stayed outside `core`,
     the circle itself, within the point's radius round it. A point sliding
     round the circle cuts a sliver off that skin with every move; stopped
     there, its whole body was rewound to where the substep began every
     other frame, and the drape never settled (a cloth hanging over the
     ball, kinetic energy 35.8 for ever at 5 iterations). Past the centre,
     the solve's nearest way out is on through: the drape kicked left once
-    went through the ball."""
+    went through the ball, and its cloth thrown down onto it at 20 cells a
+    frame had a point dragged through it into the skin on its far side."""
     fx, fy = ox - cx, oy - cy
     ex, ey = x - cx, y - cy
     end2 = ex * ex + ey * ey
-    if end2 <= reach * reach and (end2 >= core * core or ex * fx + ey * fy >= 0.0):
+    if end2 <= reach * reach and ex * fx + ey * fy >= 0.0:
         return None
     dx, dy = x - ox, y - oy
     a = dx * dx + dy * dy
@@ -1399,54 +1390,41 @@ def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest
         _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
 
 
-def _solve_cored_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest, sqrt) -> None:
-    """As `_solve_circles`, but a point inside the circle itself (its
-    core, not just its skin a radius round it) and past the centre from
-    where it began the substep goes out on the side it began on
-    (`_out_the_way_in`). Apart from `_solve_circles`, whose every contact
-    it would cost 2.7% of the drape's frame as it lands and rests."""
+def _solve_cored_circles(xs, ys, oxs, oys, circles, last_x, last_y, friction, grips, bounce, cap, rest,
+                         sqrt) -> None:
+    """As `_solve_circles`, with the swept test (`_circle_entry`) pass by
+    pass: a point whose move since this solve last left it (`last_x`,
+    `last_y`, by contact) went through the circle, or into it past its
+    centre, goes back to where it entered: the sticks of a fast open body
+    (`_dragged_pairs`) pull a point stopped on the circle, or slow beside
+    it, after the rest in one pass further than the circle is wide. Swept
+    only where each substep began, the drape's cloth thrown down onto the
+    ball at 50 cells a frame had its points stopped on top of the ball
+    dragged through it to the floor in the first pass (17 cells), and
+    kicked up five times, two from under the ball up through it.
+    Apart from `_solve_circles`, whose every contact it would cost 2.7% of
+    the drape's frame as it lands and rests."""
     for k, (p, cx, cy, reach, core) in enumerate(circles):
-        dx = xs[p] - cx
-        dy = ys[p] - cy
+        x = xs[p]
+        y = ys[p]
+        lx = last_x[k]
+        ly = last_y[k]
+        u = _circle_entry(x, y, lx, ly, cx, cy, reach, core)
+        if u is not None:
+            x = xs[p] = lx + (x - lx) * u
+            y = ys[p] = ly + (y - ly) * u
+        dx = x - cx
+        dy = y - cy
         d2 = dx * dx + dy * dy
-        if d2 >= reach * reach:
-            continue
-        if d2 < core * core and dx * (oxs[p] - cx) + dy * (oys[p] - cy) < 0.0:
-            nx, ny, depth = _out_the_way_in(dx, dy, oxs[p] - cx, oys[p] - cy, reach, sqrt)
-            # Carried round the centre to under where it goes out, so that
-            # the push, the bounce and the friction are along that normal.
-            xs[p] = cx + nx * (reach - depth)
-            ys[p] = cy + ny * (reach - depth)
-        else:
+        if d2 < reach * reach:
             d = sqrt(d2)
             if d == 0.0:
                 nx, ny = 0.0, -1.0
             else:
                 nx, ny = dx / d, dy / d
-            depth = reach - d
-        _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest)
-
-
-def _out_the_way_in(dx, dy, ox, oy, reach, sqrt) -> tuple[float, float, float]:
-    """(nx, ny, depth) for a point (dx, dy) from a circle's centre, inside
-    it past the centre from (ox, oy), where it began the substep: going out
-    along the normal where it began, it reaches `reach` from the centre
-    `depth` on, at the normal (nx, ny). A point that began at the centre
-    goes up.
-
-    Pushed out the nearest way, a point its sticks pulled that deep went on
-    through the circle: the drape's cloth kicked left five times, its
-    points touching the ball stopped there (`_stops`) and the rest going
-    on, had a point 0.05 cells from the ball's centre in a pass. Out the way
-    in from anywhere inside the circle, the drape at one iteration never
-    came to rest (a kinetic energy of 11.8 at friction 0.3): its points the
-    sticks pull a little way in were carried round."""
-    o = sqrt(ox * ox + oy * oy)
-    ux, uy = (ox / o, oy / o) if o > 0.0 else (0.0, -1.0)
-    along = dx * ux + dy * uy
-    depth = sqrt(along * along - (dx * dx + dy * dy) + reach * reach) - along
-    qx, qy = dx + ux * depth, dy + uy * depth
-    return qx / reach, qy / reach, depth
+            _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
+        last_x[k] = xs[p]
+        last_y[k] = ys[p]
 
 
 def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, rest, sqrt) -> None:

@@ -728,6 +728,38 @@ def test_a_cloth_kicked_up_harder_off_its_obstacle_goes_further():
     assert risen(10) >= risen(1) > 0.0
 
 
+@pytest.mark.parametrize("speed", [5.0, 10.0, 20.0, 50.0, 100.0, World.MAX_SPEED])
+def test_a_cloth_thrown_down_onto_a_ball_does_not_go_through_it(speed: float):
+    # Its points over the ball stop on it and the rest of it goes on past
+    # it: their sticks pull the stopped ones after them, in one pass further
+    # than the ball is wide (through it to the floor at 50 cells a frame),
+    # or into the skin on its far side. Over the ball's core (a radius in
+    # from its edges, where no slide round it in one pass reaches), no point
+    # goes from above the ball's centre to below it in a pass, or ends one
+    # inside the ball.
+    world = SCENES["drape"]()
+    (cx, cy, r), = world.circles
+    over = r - world.params.radius
+    for i in range(world.point_count):
+        world.old_ys[i] = world.ys[i] - speed / world.params.substeps
+    above = [False] * world.point_count
+    through: list[int] = []
+    inside: list[int] = []
+
+    def watch() -> None:
+        for i, (x, y) in enumerate(zip(world.xs, world.ys)):
+            if abs(x - cx) < over and y > cy and above[i]:
+                through.append(i)
+            above[i] = abs(x - cx) < over and y < cy
+            if math.hypot(x - cx, y - cy) < r - 1e-9:
+                inside.append(i)
+
+    watch()
+    for _ in range(30):
+        world.step(watch)
+    assert not through and not inside
+
+
 def test_a_point_whose_move_ends_past_a_circles_centre_stops_at_it_not_through_it():
     # Its move ended inside the circle, which the swept test left to the
     # solve, and the solve's nearest way out was on through the far side.
