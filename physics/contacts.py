@@ -1104,30 +1104,28 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
 
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,
                   reach: float, core: float) -> float | None:
-    """The fraction of the motion (ox, oy) -> (x, y) at which a point that
-    started outside the circle and passed right through it, or into it
-    past its centre, entered it; None if it did not (it missed, or ends
-    inside on the side it came from: the solve pushes that out), or only
-    grazed it: its straight path stayed outside `core`,
-    the circle itself, within the point's radius round it. A point sliding
+    """The fraction of the motion (ox, oy) -> (x, y) at which a point whose
+    straight path went through `core`, the circle itself, nearest its
+    centre mid-move, entered the circle with its radius round it (`reach`);
+    None if it did not: it missed, or ends in the circle on the side it
+    came from (the solve pushes that out), or only grazed it, its path
+    outside `core` within the point's radius round it. A point sliding
     round the circle cuts a sliver off that skin with every move; stopped
     there, its whole body was rewound to where the substep began every
     other frame, and the drape never settled (a cloth hanging over the
-    ball, kinetic energy 35.8 for ever at 5 iterations). Past the centre,
-    the solve's nearest way out is on through: the drape kicked left once
-    went through the ball, and its cloth thrown down onto it at 20 cells a
-    frame had a point dragged through it into the skin on its far side."""
+    ball, kinetic energy 35.8 for ever at 5 iterations). Through the
+    circle itself, the solve's nearest way out may be on through, or past
+    where it came in: the drape kicked left once went through the ball,
+    and its cloth thrown down onto it at 20 cells a frame had a point
+    dragged through it into the skin on its far side (at 10 a frame and 3
+    iterations, one through a side of the ball, from above it to below)."""
     fx, fy = ox - cx, oy - cy
-    ex, ey = x - cx, y - cy
-    end2 = ex * ex + ey * ey
-    if end2 <= reach * reach and ex * fx + ey * fy >= 0.0:
-        return None
     dx, dy = x - ox, y - oy
     a = dx * dx + dy * dy
     half_b = fx * dx + fy * dy
-    if a == 0.0 or half_b >= 0.0:
-        return None     # not moving towards the centre
-    if -half_b < a and fx * fx + fy * fy - half_b * half_b / a >= core * core:
+    if not 0.0 < -half_b < a:
+        return None     # nearest the centre where it began or ends: missed, or ends in it on its side
+    if fx * fx + fy * fy - half_b * half_b / a >= core * core:
         return None     # nearest the centre mid-move, and still outside the circle itself
     c = fx * fx + fy * fy - reach * reach
     if c <= 0.0:
