@@ -728,16 +728,19 @@ def test_a_cloth_kicked_up_harder_off_its_obstacle_goes_further():
     assert risen(10) >= risen(1) > 0.0
 
 
+@pytest.mark.parametrize("iterations", [3, 10])
 @pytest.mark.parametrize("speed", [5.0, 10.0, 20.0, 50.0, 100.0, World.MAX_SPEED])
-def test_a_cloth_thrown_down_onto_a_ball_does_not_go_through_it(speed: float):
+def test_a_cloth_thrown_down_onto_a_ball_does_not_go_through_it(speed: float, iterations: int):
     # Its points over the ball stop on it and the rest of it goes on past
     # it: their sticks pull the stopped ones after them, in one pass further
     # than the ball is wide (through it to the floor at 50 cells a frame),
     # or into the skin on its far side. Over the ball's core (a radius in
     # from its edges, where no slide round it in one pass reaches), no point
     # goes from above the ball's centre to below it in a pass, or ends one
-    # inside the ball.
+    # inside the ball. (At one iteration a pass's sticks, strained, still
+    # drag a point of the resting cloth through the ball, unswept.)
     world = SCENES["drape"]()
+    world.params = world.params.replace(iterations=iterations)
     (cx, cy, r), = world.circles
     over = r - world.params.radius
     for i in range(world.point_count):
