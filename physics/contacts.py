@@ -66,28 +66,30 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
     circles, segments = _obstacle_pairs(world, radius, impacts)
+    deep: list[tuple[int, float, float, float, float]] = []
+    if circles or segments:
+        circles, deep, segments = _dragged_pairs(world, radius, circles, segments)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
-    if not (pairs or outs or overlaps or circles or segments or ends or walls):
+    if not (pairs or outs or overlaps or circles or deep or segments or ends or walls):
         return None
-    impacts.pop(steady, None)
-    rebounds = _rebounds(world, impacts, walls, steady) if walls else []
+    whole, alone = _stops(world, impacts, steady)
+    rebounds = _rebounds(world, whole, walls, steady) if walls else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
-    # look again, a round for each body in the row. An open body is
-    # stopped once a substep: rewound round after round, a torn cloth froze
-    # where its pieces met.
-    loops = world.loops()
+    # look again, a round for each body in the row. An open body's points
+    # are stopped once a substep: rewound round after round, a torn cloth
+    # froze where its pieces met.
     rounds = IMPACT_ROUNDS
-    while impacts:
-        _rewind(world, impacts)
+    while whole or alone:
+        _rewind(world, whole, alone)
         rounds -= 1
-        if not (pairs and rounds and any(loops[b] is not None for b in impacts)):
+        if not (pairs and rounds and whole):
             break
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
-        impacts.pop(steady, None)
-        impacts = {b: u for b, u in impacts.items() if loops[b] is not None}
+        whole = _stops(world, impacts, steady)[0]
+        alone = {}
     if rebounds:
         _rebound(world, rebounds)
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
@@ -96,6 +98,10 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     rest = world.resting_speed
     # Each contact's pushes and grip over the substep's passes (`_surface`).
     circle_grips = _grips(len(circles)) if friction else None
+    deep_grips = _grips(len(deep)) if friction else None
+    # Where each cored contact's point was as the passes began, then after each solve.
+    deep_x = [xs[pair[0]] for pair in deep]
+    deep_y = [ys[pair[0]] for pair in deep]
     segment_grips = _grips(len(segments)) if friction else None
     sqrt = math.sqrt
 
@@ -116,6 +122,9 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
         if circles:
             _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, rest, sqrt)
+        if deep:
+            _solve_cored_circles(xs, ys, oxs, oys, deep, deep_x, deep_y, friction, deep_grips, bounce, cap, rest,
+                                 sqrt)
         if segments:
             _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, rest,
                             sqrt)
@@ -125,26 +134,57 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     return solve
 
 
-# -- the swept test: a body that would pass through something stops at the impact --------
+# -- the swept test: what would pass through something stops at the impact ---------------
 
 
-def _impact(impacts: dict[int, float], body: int, u: float) -> None:
-    """Record that `body` hits something at fraction u of its motion."""
-    if u < impacts.get(body, 1.0):
-        impacts[body] = u if u > 0.0 else 0.0
+def _impact(impacts: dict[int, float], p: int, u: float) -> None:
+    """Record that point `p` hits something at fraction u of its motion."""
+    if u < impacts.get(p, 1.0):
+        impacts[p] = u if u > 0.0 else 0.0
 
 
-def _rewind(world: World, impacts: dict[int, float]) -> None:
-    """Move every body that hit something back along its motion to the moment
-    of its first impact, all its points alike, so it keeps its shape (a point
-    stopped alone would be pulled through by its sticks). Pinned points have
-    no motion to rewind; a held point's is the hand's, kept clear of the
-    obstacles already (`keep_held_out_of_obstacles`), so it is not rewound."""
+def _stops(world: World, impacts: dict[int, float], steady: int | None
+           ) -> tuple[dict[int, float], dict[int, float]]:
+    """Where the points that hit something (`impacts`, by point) stop: each
+    closed body (`World.loops`) whole at the first impact of any of its
+    points, so it keeps its shape (a corner stopped alone is pulled
+    through by its sticks, and a body has an inside to lose); each point of
+    an open body (a cloth, a rope) at its own, the rest of it left to go on
+    and its sticks to pull the stopped points after it, round what they hit.
+    Stopped whole, a cloth draped over the ball and kicked up at twice
+    `kick` stopped dead: its points beside the ball hit the ball's
+    underside at the start of their motion, and the whole cloth with them
+    (moved 0.99 cells by frame 5, kicked once 16.5). (body: u, point: u);
+    `steady`: a body not to stop (`prepare`)."""
+    body = world.bodies()
+    loops = world.loops()
+    whole: dict[int, float] = {}
+    alone: dict[int, float] = {}
+    for p, u in impacts.items():
+        b = body[p]
+        if b == steady:
+            continue
+        if loops[b] is None:
+            alone[p] = u
+        elif u < whole.get(b, 1.0):
+            whole[b] = u
+    return whole, alone
+
+
+def _rewind(world: World, whole: dict[int, float], alone: dict[int, float]) -> None:
+    """Move every body in `whole` back along its motion to fraction u of it,
+    all its points alike, and every point in `alone` back along its own
+    (`_stops`). Pinned points have no motion to rewind; a held point's is
+    the hand's, kept clear of the obstacles already
+    (`keep_held_out_of_obstacles`), so it is not rewound."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
-    get = impacts.get
+    get = whole.get
+    own = alone.get
     held = world.held
     for p, body in enumerate(world.bodies()):
         u = get(body)
+        if u is None:
+            u = own(p)
         if u is not None and p != held:
             ox, oy = oxs[p], oys[p]
             xs[p] = ox + (xs[p] - ox) * u
@@ -551,7 +591,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
                                             outs.append(out)
                         if out is not None:
                             continue
-                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, body, impacts, joined,
+                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, impacts, joined,
                                                kept, sides, k * n + p, overlaps)
                         if side:
                             pairs.append((p, a, b, side))
@@ -727,15 +767,16 @@ def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float
 
 
 def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
-                    p: int, a: int, b: int, radius: float, body: list[int], impacts: dict[int, float],
+                    p: int, a: int, b: int, radius: float, impacts: dict[int, float],
                     joined: list[bool], kept: dict[int, float], sides: dict[int, float], key: int,
                     overlaps: _Overlaps) -> float:
     """The side of stick a–b (+1 or -1) point p is to be kept on, and the
-    swept test: if p's motion relative to the stick crossed it, both bodies
-    are to stop short of it. 0 when there is no side to keep (the three were
-    in line at the start), and 0 for a pair that overlapped by more than
-    `overlaps.slop` as the substep began: that one goes into `overlaps`
-    instead, for `_solve_overlaps`. The side is remembered in `sides` under `key`.
+    swept test: if p's motion relative to the stick crossed it, p and the
+    stick's ends are to stop short of it (into `impacts`, for `_stops`). 0
+    when there is no side to keep (the three were in line at the start),
+    and 0 for a pair that overlapped by more than `overlaps.slop` as the
+    substep began: that one goes into `overlaps` instead, for
+    `_solve_overlaps`. The side is remembered in `sides` under `key`.
 
     The side is the one p started the substep on, as the substep's start
     left the three, not as this substep's motion leaves them: the relaxation
@@ -791,8 +832,9 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
         if 0.0 <= s <= 1.0:
             stop = _stop(start, end, math.sqrt(length2), radius)
             if stop is not None:
-                _impact(impacts, body[p], stop)
-                _impact(impacts, body[a], stop)
+                _impact(impacts, p, stop)
+                _impact(impacts, a, stop)
+                _impact(impacts, b, stop)
     if remember:
         sides[key] = side
     reach = overlaps.reach
@@ -863,7 +905,7 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
     circles, segments = _obstacle_pairs(world, world.params.radius, impacts, [p])
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     if impacts:
-        u = impacts[world.bodies()[p]]
+        u = impacts[p]
         xs[p] = oxs[p] + (xs[p] - oxs[p]) * u
         ys[p] = oys[p] + (ys[p] - oys[p]) * u
     # One pass clears one obstacle; where several overlap, each pass pushes
@@ -878,11 +920,12 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
 
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
-                    moving: list[int] | None = None) -> tuple[list, list]:
+                    moving: list[int] | None = None, margin: float = 0.0) -> tuple[list, list]:
     """(point, cx, cy, reach) for every point that may touch a circle, and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
     Crossings go into `impacts`. `moving`: the points to look at, by
-    default every free point.
+    default every free point; `margin`: how much further than its motion
+    a point may be moved (`_dragged_pairs`).
 
     A point is looked at when its motion comes within a radius more than
     contact needs, as `_stick_pairs` widens its boxes: the relaxation moves
@@ -893,12 +936,11 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
     circles, segments = [], []
     if not (world.circles or world.segments):
         return circles, segments
-    body = world.bodies()
     if moving is None:
         moving = [p for p, wp in enumerate(w) if wp != 0.0]
     for cx, cy, r in world.circles:
         reach = r + radius
-        box = reach + radius
+        box = reach + radius + margin
         x0, x1, y0, y1 = cx - box, cx + box, cy - box, cy + box
         for p in moving:
             x, y, ox, oy = xs[p], ys[p], oxs[p], oys[p]
@@ -906,11 +948,12 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                 continue
             u = _circle_entry(x, y, ox, oy, cx, cy, reach, r)
             if u is not None:
-                _impact(impacts, body[p], u)
+                _impact(impacts, p, u)
             circles.append((p, cx, cy, reach))
     for sx1, sy1, sx2, sy2 in world.segments:
-        x0, x1 = min(sx1, sx2) - 2.0 * radius, max(sx1, sx2) + 2.0 * radius
-        y0, y1 = min(sy1, sy2) - 2.0 * radius, max(sy1, sy2) + 2.0 * radius
+        box = 2.0 * radius + margin
+        x0, x1 = min(sx1, sx2) - box, max(sx1, sx2) + box
+        y0, y1 = min(sy1, sy2) - box, max(sy1, sy2) + box
         ex, ey = sx2 - sx1, sy2 - sy1
         length = math.hypot(ex, ey)
         for p in moving:
@@ -930,9 +973,47 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                 if 0.0 <= s <= 1.0:
                     stop = _stop(start, end, length, radius)
                     if stop is not None:
-                        _impact(impacts, body[p], stop)
+                        _impact(impacts, p, stop)
             segments.append((p, sx1, sy1, sx2, sy2, 1.0 if start > 0.0 else -1.0))
     return circles, segments
+
+
+def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list, list]:
+    """`circles` and `segments` (`_obstacle_pairs`) and, when some point
+    moves further than a radius and gravity's sink, every free point of
+    each open body with a point in them paired with every obstacle within
+    the longest motion of its points; those bodies' circle pairs apart,
+    each with its circle's own radius, its core (`_solve_cored_circles`).
+    (circles, cored circles, segments.) An open body stops point by point
+    (`_stops`), and a point slow beside the rest of it goes on with it
+    only as its sticks pull it, so the rest goes on while its sticks drag
+    such points after it and it back towards them, further than their own
+    motions reach: paired by its own motion alone, a point of the drape's
+    cloth kicked left at 10 times `kick` was dragged into the ball unseen
+    and ended a frame 2.5 cells from its centre, inside it (at 5 times,
+    3.2); dragged in one pass further than the circle is wide, a point goes
+    through it. (Segments keep each point on its side already.)"""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    # A point at rest moves gravity's sink a substep. (Counted as a motion,
+    # the drape at rest, its points moving 0.51 a substep, paid 10% a frame
+    # for this.) Most substeps nothing moves further: min and max run in C.
+    h = world.substep_time
+    far = radius + abs(world.params.gravity) * h * h
+    if max(map(abs, map(sub, xs, oxs))) <= far and max(map(abs, map(sub, ys, oys))) <= far:
+        return circles, [], segments
+    body = world.bodies()
+    loops = world.loops()
+    near = {body[pair[0]] for pair in circles} | {body[pair[0]] for pair in segments}
+    dragged = {b for b in near if loops[b] is None}
+    points = [q for q, wq in enumerate(w) if wq != 0.0 and body[q] in dragged]
+    reach = max((math.hypot(xs[q] - oxs[q], ys[q] - oys[q]) for q in points), default=0.0)
+    if reach <= far:
+        return circles, [], segments
+    more_circles, more_segments = _obstacle_pairs(world, radius, {}, points, reach)
+    sided = set(segments)
+    return ([pair for pair in circles if body[pair[0]] not in dragged],
+            [(p, cx, cy, reach, reach - radius) for p, cx, cy, reach in more_circles],
+            segments + [pair for pair in more_segments if pair not in sided])
 
 
 def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[tuple[int, int, float, float, float]]:
@@ -942,7 +1023,7 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
     sticks off it too: without, a body slid off a segment's end past it,
     its sticks straddling the end (the ramp's square, through the cell
     between the ramp's lower end and the wall, on under the ramp). A stick
-    whose motion carried it across an end stops short, its body with it."""
+    whose motion carried it across an end stops short (`_stops`)."""
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     # Only the ends within reach of some point's motion (min and max run in C).
     x0 = min(min(xs), min(oxs)) - radius
@@ -953,7 +1034,6 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
             if x0 <= x <= x1 and y0 <= y <= y1]
     if not ends:
         return []
-    body = world.bodies()
     pairs = []
     for a, b in zip(world.stick_a, world.stick_b):
         if w[a] == 0.0 and w[b] == 0.0:
@@ -979,7 +1059,8 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
                 if 0.0 <= s <= 1.0:
                     stop = _stop(start, end, math.sqrt(length2), radius)
                     if stop is not None:
-                        _impact(impacts, body[a], stop)
+                        _impact(impacts, a, stop)
+                        _impact(impacts, b, stop)
             pairs.append((a, b, qx, qy, 1.0 if start > 0.0 else -1.0))
     return pairs
 
@@ -1023,25 +1104,28 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
 
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,
                   reach: float, core: float) -> float | None:
-    """The fraction of the motion (ox, oy) -> (x, y) at which a point that
-    started outside the circle and passed right through it entered it; None
-    if it did not pass through (it missed, or ends inside: the solve pushes
-    that out), or only grazed it: its straight path stayed outside `core`,
-    the circle itself, within the point's radius round it. A point sliding
+    """The fraction of the motion (ox, oy) -> (x, y) at which a point whose
+    straight path went through `core`, the circle itself, nearest its
+    centre mid-move, entered the circle with its radius round it (`reach`);
+    None if it did not: it missed, or ends in the circle on the side it
+    came from (the solve pushes that out), or only grazed it, its path
+    outside `core` within the point's radius round it. A point sliding
     round the circle cuts a sliver off that skin with every move; stopped
     there, its whole body was rewound to where the substep began every
     other frame, and the drape never settled (a cloth hanging over the
-    ball, kinetic energy 35.8 for ever at 5 iterations)."""
+    ball, kinetic energy 35.8 for ever at 5 iterations). Through the
+    circle itself, the solve's nearest way out may be on through, or past
+    where it came in: the drape kicked left once went through the ball,
+    and its cloth thrown down onto it at 20 cells a frame had a point
+    dragged through it into the skin on its far side (at 10 a frame and 3
+    iterations, one through a side of the ball, from above it to below)."""
     fx, fy = ox - cx, oy - cy
-    ex, ey = x - cx, y - cy
-    if ex * ex + ey * ey <= reach * reach:
-        return None
     dx, dy = x - ox, y - oy
     a = dx * dx + dy * dy
     half_b = fx * dx + fy * dy
-    if a == 0.0 or half_b >= 0.0:
-        return None     # not moving towards the centre
-    if -half_b < a and fx * fx + fy * fy - half_b * half_b / a >= core * core:
+    if not 0.0 < -half_b < a:
+        return None     # nearest the centre where it began or ends: missed, or ends in it on its side
+    if fx * fx + fy * fy - half_b * half_b / a >= core * core:
         return None     # nearest the centre mid-move, and still outside the circle itself
     c = fx * fx + fy * fy - reach * reach
     if c <= 0.0:
@@ -1302,6 +1386,43 @@ def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest
         else:
             nx, ny = dx / d, dy / d
         _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
+
+
+def _solve_cored_circles(xs, ys, oxs, oys, circles, last_x, last_y, friction, grips, bounce, cap, rest,
+                         sqrt) -> None:
+    """As `_solve_circles`, with the swept test (`_circle_entry`) pass by
+    pass: a point whose move since this solve last left it (`last_x`,
+    `last_y`, by contact) went through the circle, or into it past its
+    centre, goes back to where it entered: the sticks of a fast open body
+    (`_dragged_pairs`) pull a point stopped on the circle, or slow beside
+    it, after the rest in one pass further than the circle is wide. Swept
+    only where each substep began, the drape's cloth thrown down onto the
+    ball at 50 cells a frame had its points stopped on top of the ball
+    dragged through it to the floor in the first pass (17 cells), and
+    kicked up five times, two from under the ball up through it.
+    Apart from `_solve_circles`, whose every contact it would cost 2.7% of
+    the drape's frame as it lands and rests."""
+    for k, (p, cx, cy, reach, core) in enumerate(circles):
+        x = xs[p]
+        y = ys[p]
+        lx = last_x[k]
+        ly = last_y[k]
+        u = _circle_entry(x, y, lx, ly, cx, cy, reach, core)
+        if u is not None:
+            x = xs[p] = lx + (x - lx) * u
+            y = ys[p] = ly + (y - ly) * u
+        dx = x - cx
+        dy = y - cy
+        d2 = dx * dx + dy * dy
+        if d2 < reach * reach:
+            d = sqrt(d2)
+            if d == 0.0:
+                nx, ny = 0.0, -1.0
+            else:
+                nx, ny = dx / d, dy / d
+            _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
+        last_x[k] = xs[p]
+        last_y[k] = ys[p]
 
 
 def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, rest, sqrt) -> None:
