@@ -270,7 +270,8 @@ SCENES: dict[str, Scene] = {
               {"classic_bounce": 0, "bounce": 0.5, "tear": 0.9, "iterations": 10}),
         Scene("bridge", "A truss bridge carrying a crate; strain shows the load path", layout_bridge,
               {"classic_bounce": 0, "bounce": 0.5, "iterations": 5, "substeps": 10}),
-        Scene("wheel", "A soft tyre: XPBD compliance squashes it, its air (an area constraint) springs it back", layout_wheel,
+        Scene("wheel", "A soft tyre: XPBD compliance squashes it, its air (an area constraint) springs it back, "
+              "shape keeping unfolds it", layout_wheel,
               {"classic_bounce": 0, "bounce": 0.9, "compliance": 0.0005, "iterations": 5, "substeps": 4,
                "shape": 0.3}),
         # Three substeps of one pass hold its limits better than one of ten
