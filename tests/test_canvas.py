@@ -17,6 +17,7 @@ from app.launch import Launch
 from app.render import render_rows, row_segments
 from app.tui import VerletApp
 from app.widgets import canvas as canvas_module
+from test_worker import wait_until
 
 
 def square_app() -> VerletApp:
@@ -198,8 +199,7 @@ async def test_a_slow_picture_is_painted_whole_when_stepped_by_hand_and_in_slice
         # Live, a slice of rows at each screen update, every row in the end.
         canvas.sliced = True
         canvas.show([[("b" * 40, None)] for _ in range(20)])
-        for _ in range(50):
-            await pilot.pause(0.01)
+        await wait_until(pilot, lambda: sum(update.count("b" * 40) for update in updates) >= 20)
         with_b = [update.count("b" * 40) for update in updates if "b" * 40 in update]
         assert len(with_b) > 2 and sum(with_b) == 20
 
@@ -224,7 +224,8 @@ async def test_a_big_picture_is_painted_a_bounded_slice_at_a_time_as_the_termina
             await pilot.pause(0.01)
         assert sum(update.count("b" * 40) for update in updates) == 3
         output.get()  # taken
-        for _ in range(50):
-            await pilot.pause(0.01)
+        # However long a loaded machine takes to paint them all (a fixed half
+        # second was not always enough while other work ran beside it).
+        await wait_until(pilot, lambda: sum(update.count("b" * 40) for update in updates) >= 20)
         painted = [update.count("b" * 40) for update in updates if "b" * 40 in update]
         assert sum(painted) == 20 and max(painted) == 3
