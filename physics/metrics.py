@@ -61,12 +61,9 @@ def points_inside_other_bodies(world: World) -> int:
     scenes build their squares and triangles."""
     positions = world.positions()
     body_of = world.bodies()
-    bodies: dict[int, list[int]] = {}
-    for i, body in enumerate(body_of):
-        bodies.setdefault(body, []).append(i)
     return sum(
         inside_convex(point, [positions[k] for k in points])
-        for body, points in bodies.items() if len(points) >= 3
+        for body, points in world.body_points().items() if len(points) >= 3
         for point, own in zip(positions, body_of) if own != body
     )
 

@@ -276,6 +276,13 @@ class World:
             self._body_count = len(number)
         return self._bodies
 
+    def body_points(self) -> dict[int, list[int]]:
+        """The points of every body, by body, in body order."""
+        members: dict[int, list[int]] = {}
+        for i, body in enumerate(self.bodies()):
+            members.setdefault(body, []).append(i)
+        return members
+
     def joined(self) -> list[bool]:
         """Whether each point joins two or more sticks: the end of a stick
         that is not joined is a free end, which another body may go round."""
@@ -326,9 +333,7 @@ class World:
         on the screen: the cross product of an edge with the way to a point
         inside is positive). A cloth, a rope or a figure is open."""
         if self._loops is None:
-            members: dict[int, list[int]] = {}
-            for i, body in enumerate(self.bodies()):
-                members.setdefault(body, []).append(i)
+            members = self.body_points()
             joined = set(zip(self.stick_a, self.stick_b))
             joined |= {(b, a) for a, b in joined}
             self._loops = [None] * self._body_count
@@ -343,12 +348,9 @@ class World:
         (its points, their x and y where they were added, about their
         centroid there)."""
         if self._shapes is None:
-            members: dict[int, list[int]] = {}
-            for i, body in enumerate(self.bodies()):
-                members.setdefault(body, []).append(i)
             loops = self.loops()
             self._shapes = []
-            for body, points in members.items():
+            for body, points in self.body_points().items():
                 if loops[body] is not None:
                     hxs = [self.home_xs[i] for i in points]
                     hys = [self.home_ys[i] for i in points]
