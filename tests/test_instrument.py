@@ -249,6 +249,53 @@ async def test_keys_typed_in_the_same_instant_as_enter_reach_the_field():
         assert app.focused is slider(app, "damping")
 
 
+def send_burst(app: VerletApp, keys: tuple[str, ...]) -> None:
+    """The keys queued at once, as a terminal hands over one read of them."""
+    for key in keys:
+        character = {"backspace": "\x7f", "tab": "\t", "escape": "\x1b"}.get(key, key if len(key) == 1 else None)
+        app.post_message(events.Key(key, character))
+
+
+async def settle(pilot) -> None:
+    for _ in range(10):  # the keys are handled in a few cycles; loaded machines take longer
+        await pilot.pause(0.05)
+
+
+async def test_backspaces_and_characters_in_one_burst_are_applied_in_order():
+    # The field's own bindings (backspace) used to run only once the key had
+    # bubbled up to the app; "0.5" typed in the same burst went in first and
+    # the backspaces then erased it: "got ''".
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "damping")
+        await pilot.press("enter")
+        await pilot.pause()
+        field = app.focused
+        assert isinstance(field, Input)
+        send_burst(app, ("end", "backspace", "backspace", "backspace", "backspace", *"0.5"))
+        await settle(pilot)
+        assert field.value == "0.5"
+        send_burst(app, ("left", "delete", "7", "5", "enter"))
+        await settle(pilot)
+        assert not errors(app)
+        assert app.focused is slider(app, "damping") and app.session.params.damping == 0.75
+
+
+async def test_tab_and_arrows_in_one_burst_reach_the_panel_and_esc_and_arrows_the_canvas():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        assert app.focused is app.canvas
+        send_burst(app, ("tab", "down", "down"))
+        await settle(pilot)
+        assert app.focused is slider(app, "wall_bounce")
+        before = app.session.params
+        send_burst(app, ("escape", "left"))
+        await settle(pilot)
+        assert app.focused is app.canvas
+        assert app.session.params == before  # the left arrow kicked, it moved no slider
+
+
 async def test_typed_whole_numbers_and_log_values():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
