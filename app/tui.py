@@ -747,7 +747,9 @@ class VerletApp(App):
             canvas.show(picture, view)
 
     def action_focus_canvas(self) -> None:
-        self.canvas.focus()
+        # At once (as `ParamPanel.focus_last_slider`): esc and an arrow sent
+        # together kick, rather than moving the slider esc left.
+        self.screen.set_focus(self.canvas)
 
     def action_focus_panel(self) -> None:
         self.query_one(ParamPanel).focus_last_slider()

@@ -68,8 +68,10 @@ class ParamPanel(VerticalScroll, can_focus=False):
         event.widget.scroll_visible(animate=False)
 
     def focus_last_slider(self) -> None:
-        """Focus the slider focused last, or the first."""
-        (self._last_slider or self.query(Slider).first()).focus()
+        """Focus the slider focused last, or the first: now, not once the
+        keys already queued are handled (`Widget.focus` waits for those), so
+        tab and the arrows sent in one burst reach the slider, not the canvas."""
+        self.screen.set_focus(self._last_slider or self.query(Slider).first())
 
     def show(self, params: Params, defaults: Params, mine: Collection[str],
              other: tuple[str, Params] | None = None) -> None:

@@ -160,5 +160,5 @@ class ParamRow(Horizontal):
             return
         self.remove_class("-editing")
         if self.screen.focused is field:  # not when the user clicked elsewhere
-            self.slider.focus()
+            self.screen.set_focus(self.slider)  # at once, for keys typed after enter
         field.remove()
