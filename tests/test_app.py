@@ -804,6 +804,20 @@ async def test_the_panel_made_larger_is_the_panel_launched_at_that_size():
     assert await panel_at((100, 30), launched=(80, 24)) == await panel_at((100, 30), launched=(100, 30))
 
 
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 30)])
+async def test_every_line_of_the_key_help_fits_beside_the_panels_scrollbar(terminal):
+    # The panel scrolls at both sizes; a line wider than what the scrollbar
+    # leaves was cut with an ellipsis ("? he…").
+    from app.widgets.param_panel import KEYS_HELP
+    from rich.cells import cell_len
+    app = make_app()
+    async with app.run_test(size=terminal) as pilot:
+        await pilot.pause()
+        assert app.query_one("#panel").show_vertical_scrollbar
+        width = app.query_one("#keys-help").content_size.width
+        assert max(cell_len(line) for line in KEYS_HELP.splitlines()) <= width
+
+
 async def test_shrinking_terminal_shows_the_message():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

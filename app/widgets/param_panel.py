@@ -26,7 +26,7 @@ from .slider import Slider
 KEYS_HELP = (
     "tab ↑↓ sliders  ←→ adjust  esc back\n"
     "enter type value  d default  D all\n"
-    "^z undo  ^y redo  ^p palette  ? help\n"
+    "^z/^y undo/redo  ^p palette  ? help\n"
     f"{SCENE_KEYS_TEXT} scenes  e export  drag pulls\n"
     "right-click pins"
 )
