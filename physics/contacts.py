@@ -1168,6 +1168,11 @@ def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
         depth = radius - ((px - ax) * nx + (py - ay) * ny)
         if depth <= 0.0:
             continue
+        if depth > radius + length:
+            # Further past the stick's line than the stick is long: p went
+            # round an end, not through. Pushed back the whole way, through
+            # whatever lay between, a radius of 3 threw a pile apart.
+            continue
         wp = w[p]
         wa = w[a] * (1.0 - t)
         wb = w[b] * t

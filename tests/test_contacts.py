@@ -305,6 +305,41 @@ def test_a_heap_that_fell_through_itself_while_collisions_were_off_comes_apart_a
     assert kinetic_energy(world) < 0.01
 
 
+@pytest.mark.parametrize("radius", [0.6, 1.0])
+def test_a_pile_crushed_at_one_pass_comes_apart_when_the_passes_are_raised(radius: float):
+    # At 1 substep of 1 pass the heap's weight crushes its bodies (a soft
+    # solve: that is what one pass does). Given back the scene's 2 x 10,
+    # the heap stayed tangled for good: a point left deep past a stick it
+    # was kept beside (it had gone round the stick's end) was pushed back
+    # the whole way, through other bodies: 40 points inside, 147% strain, a
+    # kinetic energy of 2.5e4 at a radius of 0.6, and 5.8e4 at 1.
+    scene = SCENES["pile"]
+    world = scene(params=scene.params().replace(radius=radius, substeps=1, iterations=1))
+    for _ in range(250):
+        world.step()
+    world.params = scene.params().replace(radius=radius)
+    for _ in range(400):
+        world.step()
+    assert points_inside_other_bodies(world) == 0
+    assert max(world.strains()) < 0.15
+    assert kinetic_energy(world) < 1.0
+
+
+def test_a_pile_of_wide_points_at_five_passes_settles_rather_than_blowing_up():
+    # A radius of 3 cells, at 5 passes: one sweep of contacts pushed a
+    # point 13 cells (on through the body it was kept out of, to a stick
+    # it had gone round), and the heap flew apart in its fourth frame:
+    # kinetic energy 8e5, 660% strain, points thrown 20 cells above the view.
+    scene = SCENES["pile"]
+    world = scene(params=scene.params().replace(radius=3.0, iterations=5))
+    for _ in range(300):
+        world.step()
+    assert points_inside_other_bodies(world) == 0
+    assert max(world.strains()) < 0.6
+    assert kinetic_energy(world) < 1.0
+    assert min(world.ys) > 0.0
+
+
 def test_a_pile_kicked_about_ninety_times_is_left_with_no_bodies_interlocked():
     # Kicked at random every third frame, 90 times, the pile had three
     # bodies sunk into each other like stars (one point inside another
