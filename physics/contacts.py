@@ -321,6 +321,8 @@ def _overlap(xs: list[float], ys: list[float], first: list[int],
                 best, best_x, best_y = forward, ux, uy
             if backward < best:
                 best, best_x, best_y = backward, -ux, -uy
+    if best == math.inf:
+        return None  # both crushed to a point: no edge gives a way to part them
     return best, best_x, best_y
 
 

@@ -282,6 +282,31 @@ def test_bodies_left_inside_each_other_while_collisions_were_off_come_apart():
     assert max(world.strains()) < 0.1
 
 
+def test_two_squares_crushed_to_one_spot_stay_finite():
+    # Every edge of both outlines of no length: the parting of sunk bodies
+    # found no axis, took an infinite depth and made every point NaN (the
+    # pile at the table's falling-up corner, radius 3 at one pass).
+    world = SCENES["pile"]()
+    world.step()
+    points = world.body_points()
+    # Two bodies crushed onto one spot, and a third sunk into a fourth, so
+    # that sunk bodies are parted (`_separate`).
+    for p in points[0] + points[1]:
+        world.xs[p] = world.old_xs[p] = 10.0
+        world.ys[p] = world.old_ys[p] = 10.0
+    into, sunk = points[2], points[3]
+    dx = sum(world.xs[p] for p in into) / len(into) - sum(world.xs[p] for p in sunk) / len(sunk) + 0.2
+    dy = sum(world.ys[p] for p in into) / len(into) - sum(world.ys[p] for p in sunk) / len(sunk) + 0.1
+    for p in sunk:
+        world.xs[p] += dx
+        world.old_xs[p] += dx
+        world.ys[p] += dy
+        world.old_ys[p] += dy
+    assert points_inside_other_bodies(world) > 0
+    world.step()
+    assert world.is_finite()
+
+
 @pytest.mark.parametrize("name, off", [("pile", 50), ("pile", 100), ("stack", 100)])
 def test_a_heap_that_fell_through_itself_while_collisions_were_off_comes_apart_and_rests(name: str, off: int):
     # Collisions off, the bodies fall through each other onto the same
