@@ -13,6 +13,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from textual.color import Color
 from textual.widgets import Label, Sparkline, Static
 
 from app import presets
@@ -816,6 +817,26 @@ async def test_every_line_of_the_key_help_fits_beside_the_panels_scrollbar(termi
         assert app.query_one("#panel").show_vertical_scrollbar
         width = app.query_one("#keys-help").content_size.width
         assert max(cell_len(line) for line in KEYS_HELP.splitlines()) <= width
+
+
+async def test_the_panel_is_outlined_while_focus_is_in_it():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        panel = app.query_one("#panel")
+        await pilot.pause()
+        accent = Color.parse(app.current_theme.accent)
+
+        def outlined() -> bool:
+            colour = panel.styles.border_top[1]
+            return max(abs(colour.r - accent.r), abs(colour.g - accent.g), abs(colour.b - accent.b)) <= 2
+
+        assert not outlined()
+        await pilot.press("tab", "down", "down")
+        await pilot.pause()
+        assert outlined()
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not outlined()
 
 
 async def test_shrinking_terminal_shows_the_message():

@@ -60,12 +60,21 @@ class ParamPanel(VerticalScroll, can_focus=False):
         yield Static(KEYS_HELP, id="keys-help")
 
     def on_descendant_focus(self, event: events.DescendantFocus) -> None:
+        self._show_focus_within()
         if isinstance(event.widget, Slider):
             self._last_slider = event.widget
         # Textual's own scroll on focus takes a row under the docked
         # convergence view for one in view: at 80×24 the shape slider was
         # focused and moved unseen. This scroll counts the dock.
         event.widget.scroll_visible(animate=False)
+
+    def on_descendant_blur(self, event: events.DescendantBlur) -> None:
+        self._show_focus_within()
+
+    def _show_focus_within(self) -> None:
+        # Unchanged while focus moves between rows: no restyle (app.tcss).
+        focused = self.screen.focused
+        self.set_class(focused is not None and self in focused.ancestors, "-focus-within")
 
     def focus_last_slider(self) -> None:
         """Focus the slider focused last, or the first: now, not once the
