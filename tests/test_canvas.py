@@ -220,6 +220,9 @@ async def test_a_big_picture_is_painted_a_bounded_slice_at_a_time_as_the_termina
         canvas.sliced = True
         row = [("b", ("#010101", "#020202")[x % 2]) for x in range(40)]
         canvas.show([list(row) for _ in range(20)])
+        # The first slice, however loaded the machine; then no more while
+        # the terminal has not taken it.
+        await wait_until(pilot, lambda: sum(update.count("b" * 40) for update in updates) >= 3)
         for _ in range(10):
             await pilot.pause(0.01)
         assert sum(update.count("b" * 40) for update in updates) == 3
