@@ -229,10 +229,7 @@ def _separate(world: World, kept: dict[int, float]) -> bool:
     body = world.bodies()
     w = world.inv_mass
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
-    members: dict[int, list[int]] = {b: [] for b, loop in enumerate(loops) if loop is not None}
-    for p, b in enumerate(body):
-        if b in members:
-            members[b].append(p)
+    members = {b: points for b, points in world.body_points().items() if loops[b] is not None}
     held = world.held
     mobility = {b: 0.0 if held in points or 0.0 in (w[p] for p in points)
                 else 1.0 / sum(1.0 / w[p] for p in points)

@@ -73,8 +73,7 @@ class ParamPanel(VerticalScroll, can_focus=False):
 
     def _show_focus_within(self) -> None:
         # Unchanged while focus moves between rows: no restyle (app.tcss).
-        focused = self.screen.focused
-        self.set_class(focused is not None and self in focused.ancestors, "-focus-within")
+        self.set_class(self.has_focus_within, "-focus-within")
 
     def focus_last_slider(self) -> None:
         """Focus the slider focused last, or the first: now, not once the
