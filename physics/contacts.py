@@ -66,12 +66,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
     circles, segments = _obstacle_pairs(world, radius, impacts)
-    deep: list[tuple[int, float, float, float, float]] = []
     if circles or segments:
-        circles, deep, segments = _dragged_pairs(world, radius, circles, segments)
+        circles, segments = _dragged_pairs(world, radius, circles, segments)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
-    if not (pairs or outs or overlaps or circles or deep or segments or ends or walls):
+    if not (pairs or outs or overlaps or circles or segments or ends or walls):
         return None
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
@@ -98,11 +97,13 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     rest = world.resting_speed
     # Each contact's pushes and grip over the substep's passes (`_surface`).
     circle_grips = _grips(len(circles)) if friction else None
-    deep_grips = _grips(len(deep)) if friction else None
-    # Where each cored contact's point was as the passes began, then after each solve.
-    deep_x = [xs[pair[0]] for pair in deep]
-    deep_y = [ys[pair[0]] for pair in deep]
+    # Where each circle contact's point was as the passes began, then where it was last swept.
+    circle_x = [xs[pair[0]] for pair in circles]
+    circle_y = [ys[pair[0]] for pair in circles]
+    skin2 = radius * radius
     segment_grips = _grips(len(segments)) if friction else None
+    # Where each point's own motion took it, without what the passes add (`_surface`).
+    began = (world.moved_xs, world.moved_ys)
     sqrt = math.sqrt
 
     passes_left = world.params.iterations
@@ -121,13 +122,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
             for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
                 _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
         if circles:
-            _solve_circles(xs, ys, oxs, oys, circles, friction, circle_grips, bounce, cap, rest, sqrt)
-        if deep:
-            _solve_cored_circles(xs, ys, oxs, oys, deep, deep_x, deep_y, friction, deep_grips, bounce, cap, rest,
-                                 sqrt)
+            _solve_circles(xs, ys, oxs, oys, circles, circle_x, circle_y, skin2, friction, circle_grips, bounce,
+                           cap, rest, began, sqrt)
         if segments:
             _solve_segments(xs, ys, oxs, oys, segments, radius, friction, segment_grips, bounce, cap, rest,
-                            sqrt)
+                            began, sqrt)
         if ends:
             _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt)
 
@@ -900,8 +899,9 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
     its body follows by its sticks and meets the obstacles on its own."""
     if not (world.circles or world.segments):
         return
+    radius = world.params.radius
     impacts: dict[int, float] = {}
-    circles, segments = _obstacle_pairs(world, world.params.radius, impacts, [p])
+    circles, segments = _obstacle_pairs(world, radius, impacts, [p])
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     if impacts:
         u = impacts[p]
@@ -909,13 +909,17 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
         ys[p] = oys[p] + (ys[p] - oys[p]) * u
     # One pass clears one obstacle; where several overlap, each pass pushes
     # the point out of one into another less deep. No bounce, no friction:
-    # the hand sets its speed.
+    # the hand sets its speed, and its motion is all its own (`began`).
+    began = (xs, ys)
+    last_x = [xs[p]] * len(circles)
+    last_y = [ys[p]] * len(circles)
     for _ in range(world.params.iterations):
         if circles:
-            _solve_circles(xs, ys, oxs, oys, circles, 0.0, None, 0.0, 0.0, 0.0, math.sqrt)
+            _solve_circles(xs, ys, oxs, oys, circles, last_x, last_y, radius * radius, 0.0, None, 0.0, 0.0,
+                           0.0, began, math.sqrt)
         if segments:
-            _solve_segments(xs, ys, oxs, oys, segments, world.params.radius, 0.0, None, 0.0, 0.0, 0.0,
-                            math.sqrt)
+            _solve_segments(xs, ys, oxs, oys, segments, radius, 0.0, None, 0.0, 0.0, 0.0,
+                            began, math.sqrt)
 
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
@@ -948,7 +952,7 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
             u = _circle_entry(x, y, ox, oy, cx, cy, reach, r)
             if u is not None:
                 _impact(impacts, p, u)
-            circles.append((p, cx, cy, reach))
+            circles.append((p, cx, cy, reach, r))
     for sx1, sy1, sx2, sy2 in world.segments:
         box = 2.0 * radius + margin
         x0, x1 = min(sx1, sx2) - box, max(sx1, sx2) + box
@@ -977,13 +981,11 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
     return circles, segments
 
 
-def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list, list]:
+def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -> tuple[list, list]:
     """`circles` and `segments` (`_obstacle_pairs`) and, when some point
     moves further than a radius and gravity's sink, every free point of
     each open body with a point in them paired with every obstacle within
-    the longest motion of its points; those bodies' circle pairs apart,
-    each with its circle's own radius, its core (`_solve_cored_circles`).
-    (circles, cored circles, segments.) An open body stops point by point
+    the longest motion of its points. An open body stops point by point
     (`_stops`), and a point slow beside the rest of it goes on with it
     only as its sticks pull it, so the rest goes on while its sticks drag
     such points after it and it back towards them, further than their own
@@ -999,7 +1001,7 @@ def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -
     h = world.substep_time
     far = radius + abs(world.params.gravity) * h * h
     if max(map(abs, map(sub, xs, oxs))) <= far and max(map(abs, map(sub, ys, oys))) <= far:
-        return circles, [], segments
+        return circles, segments
     body = world.bodies()
     loops = world.loops()
     near = {body[pair[0]] for pair in circles} | {body[pair[0]] for pair in segments}
@@ -1007,11 +1009,10 @@ def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -
     points = [q for q, wq in enumerate(w) if wq != 0.0 and body[q] in dragged]
     reach = max((math.hypot(xs[q] - oxs[q], ys[q] - oys[q]) for q in points), default=0.0)
     if reach <= far:
-        return circles, [], segments
+        return circles, segments
     more_circles, more_segments = _obstacle_pairs(world, radius, {}, points, reach)
     sided = set(segments)
-    return ([pair for pair in circles if body[pair[0]] not in dragged],
-            [(p, cx, cy, reach, reach - radius) for p, cx, cy, reach in more_circles],
+    return ([pair for pair in circles if body[pair[0]] not in dragged] + more_circles,
             segments + [pair for pair in more_segments if pair not in sided])
 
 
@@ -1332,11 +1333,19 @@ def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
         ys[q] += nx * wq * mu
 
 
-def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest) -> None:
+def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest, began) -> None:
     """Push point p out of a static surface of normal (nx, ny) by `depth`;
     bounce its normal speed as the floor does (once, while it moves in
     faster than `rest`; slower, it stops), and
     take friction off its tangential slip, contact k's `grips`.
+
+    The speed bounced is the point's own, the lesser of its speed now and
+    to where its integration took it (`began`), as the bounds take it
+    (`World._bounds`): what a pass's sticks pull it in by is pushed out,
+    not thrown back. Bounced, the drape's cloth at 2 passes and
+    friction 0.4 to 0.9 lay still on the ball with points thrown off it
+    each frame and pulled back, a kinetic energy of 0.5 to 1.2 for ever
+    (0.4 at 3 passes, 7.1 at one pass and friction 0.9).
 
     Friction holds to Coulomb's law over the substep, not pass by pass: all
     the slip taken off at a contact over the substep's passes is held to
@@ -1356,13 +1365,16 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
     x += nx * depth
     y += ny * depth
     if vn < -rest:
-        # Next substep's normal speed is -bounce * vn: move the old position.
-        # (Slower, the push alone stops it: PBD's inelastic contact.)
-        out = -vn * bounce
-        out = cap if out > cap else out
-        now = (x - oxs[p]) * nx + (y - oys[p]) * ny
-        oxs[p] -= nx * (out - now)
-        oys[p] -= ny * (out - now)
+        began_x, began_y = began
+        vn = max(vn, (began_x[p] - oxs[p]) * nx + (began_y[p] - oys[p]) * ny)
+        if vn < -rest:
+            # Next substep's normal speed is -bounce * vn: move the old position.
+            # (Slower, the push alone stops it: PBD's inelastic contact.)
+            out = -vn * bounce
+            out = cap if out > cap else out
+            now = (x - oxs[p]) * nx + (y - oys[p]) * ny
+            oxs[p] -= nx * (out - now)
+            oys[p] -= ny * (out - now)
     if friction:
         pushed, taken = grips
         pushed[k] += depth
@@ -1377,44 +1389,39 @@ def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap
     ys[p] = y
 
 
-def _solve_circles(xs, ys, oxs, oys, circles, friction, grips, bounce, cap, rest, sqrt) -> None:
-    for k, (p, cx, cy, reach) in enumerate(circles):
-        dx = xs[p] - cx
-        dy = ys[p] - cy
-        d2 = dx * dx + dy * dy
-        if d2 >= reach * reach:
-            continue
-        d = sqrt(d2)
-        if d == 0.0:
-            nx, ny = 0.0, -1.0
-        else:
-            nx, ny = dx / d, dy / d
-        _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
-
-
-def _solve_cored_circles(xs, ys, oxs, oys, circles, last_x, last_y, friction, grips, bounce, cap, rest,
-                         sqrt) -> None:
-    """As `_solve_circles`, with the swept test (`_circle_entry`) pass by
-    pass: a point whose move since this solve last left it (`last_x`,
-    `last_y`, by contact) went through the circle, or into it past its
-    centre, goes back to where it entered: the sticks of a fast open body
-    (`_dragged_pairs`) pull a point stopped on the circle, or slow beside
-    it, after the rest in one pass further than the circle is wide. Swept
-    only where each substep began, the drape's cloth thrown down onto the
-    ball at 50 cells a frame had its points stopped on top of the ball
-    dragged through it to the floor in the first pass (17 cells), and
-    kicked up five times, two from under the ball up through it.
-    Apart from `_solve_circles`, whose every contact it would cost 2.7% of
-    the drape's frame as it lands and rests."""
+def _solve_circles(xs, ys, oxs, oys, circles, last_x, last_y, skin2, friction, grips, bounce, cap, rest,
+                   began, sqrt) -> None:
+    """Push each contact's point out of its circle, with the swept test
+    (`_circle_entry`) pass by pass: a point whose move since this solve
+    last swept it (`last_x`, `last_y`, by contact) went through the circle,
+    or into it past its centre, goes back to where it entered. The sticks
+    of a fast open body (`_dragged_pairs`) pull a point stopped on the
+    circle, or slow beside it, after the rest in one pass further than the
+    circle is wide: swept only where each substep began, the drape's cloth
+    thrown down onto the ball at 50 cells a frame had its points stopped
+    on top of the ball dragged through it to the floor in the first pass
+    (17 cells), and kicked up five times, two from under the ball up
+    through it. A body at rest is swept too: at one pass, the drape's
+    cloth strained by its fall dragged a point resting on top of the ball
+    8.4 cells through it to its far side in one pass (thrown down at 10
+    cells a frame, 20 frames on)."""
     for k, (p, cx, cy, reach, core) in enumerate(circles):
         x = xs[p]
         y = ys[p]
         lx = last_x[k]
         ly = last_y[k]
-        u = _circle_entry(x, y, lx, ly, cx, cy, reach, core)
-        if u is not None:
-            x = xs[p] = lx + (x - lx) * u
-            y = ys[p] = ly + (y - ly) * u
+        mx = x - lx
+        my = y - ly
+        # Moves shorter than the skin round the circle (a point's radius)
+        # are swept once they add up to more: until then they cut at most a
+        # sliver off its edge, which the push below takes out the way it came.
+        if mx * mx + my * my > skin2:
+            u = _circle_entry(x, y, lx, ly, cx, cy, reach, core)
+            if u is not None:
+                x = xs[p] = lx + mx * u
+                y = ys[p] = ly + my * u
+            last_x[k] = x
+            last_y[k] = y
         dx = x - cx
         dy = y - cy
         d2 = dx * dx + dy * dy
@@ -1424,12 +1431,11 @@ def _solve_cored_circles(xs, ys, oxs, oys, circles, last_x, last_y, friction, gr
                 nx, ny = 0.0, -1.0
             else:
                 nx, ny = dx / d, dy / d
-            _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest)
-        last_x[k] = xs[p]
-        last_y[k] = ys[p]
+            _surface(xs, ys, oxs, oys, p, nx, ny, reach - d, friction, grips, k, bounce, cap, rest, began)
 
 
-def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, rest, sqrt) -> None:
+def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce, cap, rest, began,
+                    sqrt) -> None:
     for k, (p, x1, y1, x2, y2, side) in enumerate(segments):
         ex = x2 - x1
         ey = y2 - y1
@@ -1453,4 +1459,4 @@ def _solve_segments(xs, ys, oxs, oys, segments, radius, friction, grips, bounce,
             nx, ny = dx / d, dy / d
             depth = radius - d
         if depth > 0.0:
-            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest)
+            _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest, began)

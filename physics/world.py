@@ -135,9 +135,9 @@ class World:
         # frame, nothing per point.
         self.phase_seconds = (0.0, 0.0, 0.0, 0.0, 0.0)
         # Where each point's own motion took it in the last integration
-        # (`_integrate`), for `_bounds`.
-        self._moved_xs: list[float] = self.xs
-        self._moved_ys: list[float] = self.ys
+        # (`_integrate`), for the bounces (`_bounds`, `contacts._surface`).
+        self.moved_xs: list[float] = self.xs
+        self.moved_ys: list[float] = self.ys
 
     # -- building ---------------------------------------------------------------
 
@@ -617,8 +617,8 @@ class World:
         oys[:] = ys
         xs[:] = new_xs
         ys[:] = new_ys
-        self._moved_xs = new_xs
-        self._moved_ys = new_ys
+        self.moved_xs = new_xs
+        self.moved_ys = new_ys
 
     def _passes_another_body(self, held: int, x0: float, y0: float, x1: float, y1: float) -> bool:
         """Whether a point of another body than the held point's is within
@@ -846,7 +846,7 @@ class World:
         # Most passes find every point inside; min/max run in C and say so fast.
         if not ys or (max(ys) <= floor and min(ys) >= ceiling and max(xs) <= right and min(xs) >= 0.0):
             return
-        moved_xs, moved_ys = self._moved_xs, self._moved_ys
+        moved_xs, moved_ys = self.moved_xs, self.moved_ys
         for i, wi in enumerate(w):
             if wi == 0.0:
                 continue

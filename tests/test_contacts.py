@@ -788,39 +788,55 @@ def test_a_cloth_kicked_up_harder_off_its_obstacle_goes_further():
     assert risen(10) >= risen(1) > 0.0
 
 
-@pytest.mark.parametrize("iterations", [3, 10])
+@pytest.mark.parametrize("iterations", [1, 3, 10])
 @pytest.mark.parametrize("speed", [5.0, 10.0, 20.0, 50.0, 100.0, World.MAX_SPEED])
 def test_a_cloth_thrown_down_onto_a_ball_does_not_go_through_it(speed: float, iterations: int):
     # Its points over the ball stop on it and the rest of it goes on past
     # it: their sticks pull the stopped ones after them, in one pass further
     # than the ball is wide (through it to the floor at 50 cells a frame),
-    # or into the skin on its far side. Over the ball's core (a radius in
-    # from its edges, where no slide round it in one pass reaches), no point
-    # goes from above the ball's centre to below it in a pass, or ends one
-    # inside the ball. (At one iteration a pass's sticks, strained, still
-    # drag a point of the resting cloth through the ball, unswept.)
+    # or into the skin on its far side; at one pass, strained by its fall,
+    # they pulled one resting on top of the ball through it (at 10, 20 and
+    # 120 cells a frame). No point's path crosses the ball's core (a radius
+    # in from its edge, which no slide round the ball cuts), nor ends a pass
+    # inside the ball. Its path: each pass's end and, before a substep's
+    # first, where its integration took it, unless that move went into the
+    # ball, where the swept test stops it short.
     world = SCENES["drape"]()
     world.params = world.params.replace(iterations=iterations)
     (cx, cy, r), = world.circles
-    over = r - world.params.radius
+    core = r - world.params.radius
     for i in range(world.point_count):
         world.old_ys[i] = world.ys[i] - speed / world.params.substeps
-    above = [False] * world.point_count
+    last = list(zip(world.xs, world.ys))
+    passes = [0]
     through: list[int] = []
     inside: list[int] = []
 
     def watch() -> None:
+        first = passes[0] % iterations == 0
+        passes[0] += 1
         for i, (x, y) in enumerate(zip(world.xs, world.ys)):
-            if abs(x - cx) < over and y > cy and above[i]:
+            lx, ly = last[i]
+            if first and not comes_within(lx, ly, world.moved_xs[i], world.moved_ys[i], cx, cy, r):
+                lx, ly = world.moved_xs[i], world.moved_ys[i]
+            if comes_within(lx, ly, x, y, cx, cy, core):
                 through.append(i)
-            above[i] = abs(x - cx) < over and y < cy
             if math.hypot(x - cx, y - cy) < r - 1e-9:
                 inside.append(i)
+            last[i] = (x, y)
 
-    watch()
     for _ in range(30):
         world.step(watch)
     assert not through and not inside
+
+
+def comes_within(ax: float, ay: float, bx: float, by: float, cx: float, cy: float, reach: float) -> bool:
+    """Whether the straight move from (ax, ay) to (bx, by) comes closer than
+    `reach` to (cx, cy)."""
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0.0 else min(max(((cx - ax) * dx + (cy - ay) * dy) / length2, 0.0), 1.0)
+    return math.hypot(ax + dx * t - cx, ay + dy * t - cy) < reach
 
 
 def test_a_point_whose_move_ends_past_a_circles_centre_stops_at_it_not_through_it():
@@ -834,6 +850,49 @@ def test_a_point_whose_move_ends_past_a_circles_centre_stops_at_it_not_through_i
         world.step()
         assert world.xs[p] <= 20 - 3 - world.params.radius + 1e-9
         assert clear_of_obstacles(world, p)
+
+
+@pytest.mark.parametrize("iterations", [1, 5])
+def test_a_point_resting_on_a_circle_is_not_pulled_through_it_by_a_strained_stick(iterations: int):
+    # A pass's sticks can move a point further than it moves itself: the
+    # drape at one pass, strained by its fall, pulled a point resting on
+    # top of the ball 8.4 cells through it to its far side in one pass.
+    # The swept test looked only at the points' own motions, none moving.
+    world = World(40, 20, Params(classic_bounce=0, gravity=0.0, damping=1.0, bounce=0.0, iterations=iterations))
+    world.add_circle(20, 10, 3)
+    top = world.add_point(20.2, 10 - 3 - world.params.radius)
+    below = world.add_point(20.6, 19, pinned=True)
+    world.add_stick(top, below, length=1.0)   # stretched 11.5 times over, across the ball
+    heights: list[float] = []
+    world.step(lambda: heights.append(world.ys[top]))
+    assert len(heights) == iterations
+    assert max(heights) < 10 - 3    # every pass leaves it above the ball, never through it
+    assert clear_of_obstacles(world, top)
+
+
+def test_a_point_its_stick_pulls_into_a_circle_is_pushed_out_not_bounced_off():
+    # Each frame the stick pulls the point a cell into the ball, and the
+    # push out bounced it back at half that speed: still for ever, at a
+    # speed of half a cell a frame it never moved with.
+    world = World(40, 20, Params(classic_bounce=0, gravity=0.0, damping=1.0, bounce=0.5, iterations=1))
+    world.add_circle(20, 10, 3)
+    top = world.add_point(20, 10 - 3 - world.params.radius)
+    world.add_stick(top, world.add_point(20, 12, pinned=True), length=4.5)
+    for _ in range(20):
+        world.step()
+        assert world.ys[top] == pytest.approx(10 - 3 - world.params.radius)
+    assert kinetic_energy(world) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_point_falling_onto_a_circle_still_bounces():
+    world = World(40, 20, Params(classic_bounce=0, gravity=0.0, damping=1.0, bounce=0.5))
+    world.add_circle(20, 10, 3)
+    p = world.add_point(20, 5)
+    world.old_ys[p] = 5 - 1.0           # falling a cell a frame
+    for _ in range(4):
+        world.step()
+    assert world.ys[p] < world.old_ys[p]  # on its way back up
+    assert world.old_ys[p] - world.ys[p] == pytest.approx(0.5)
 
 
 def clear_of_obstacles(world: World, i: int) -> bool:

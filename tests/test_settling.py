@@ -21,7 +21,7 @@ def moved_in(world: World, frames: int) -> float:
     return farthest
 
 
-@pytest.mark.parametrize("friction", [0.0, 0.3, 1.0])
+@pytest.mark.parametrize("friction", [0.0, 0.3, 0.5, 1.0])
 @pytest.mark.parametrize("iterations", [1, 2, 3, 5, 7, 10, 18, 25, 50])
 def test_the_drape_settles_at_any_iterations_and_friction(iterations: int, friction: float):
     # It jittered for ever: at 5 iterations (friction 0.3, the scene's own)
@@ -32,6 +32,9 @@ def test_the_drape_settles_at_any_iterations_and_friction(iterations: int, frict
     # took for a pass right through, rewinding the whole cloth every other
     # frame; and a point its sticks pulled into the ball after its own move
     # had ended just outside the ball's box was not in contact that frame.
+    # At 2 and 3 passes and friction 0.5 it lay still with a kinetic energy
+    # of 1.0 and 0.4: the sticks pulled points on the ball into it each
+    # frame, and the push out bounced them off as if they had fallen on it.
     world = SCENES["drape"]()
     world.params = world.params.replace(iterations=iterations, friction=friction)
     for _ in range(600):

@@ -52,7 +52,7 @@ _KNOWN_WORLD_STATE = frozenset({
     "xs", "ys", "old_xs", "old_ys", "inv_mass", "stick_a", "stick_b", "rest",
     "broken", "frame", "_solver_sticks", "_held", "_held_mass", "_target", "_velocity_substeps",
     "phase_seconds",  # how long the last step took: a measurement, not state
-    "_moved_xs", "_moved_ys",  # where the last integration took the points (the templates' moved_xs)
+    "moved_xs", "moved_ys",  # where the last integration took the points (the templates' moved_xs)
     "home_xs", "home_ys",  # where the points were added: read only by `shape`, a parameter export refuses
     # Caches of what the sticks make: the one-sided ones and the bodies; and
     # of what a frame reads from the parameters.
