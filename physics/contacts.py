@@ -1394,7 +1394,8 @@ def _solve_circles(xs, ys, oxs, oys, circles, last_x, last_y, skin2, friction, g
     """Push each contact's point out of its circle, with the swept test
     (`_circle_entry`) pass by pass: a point whose move since this solve
     last swept it (`last_x`, `last_y`, by contact) went through the circle,
-    or into it past its centre, goes back to where it entered. The sticks
+    or into it past its centre, is put out on the side it entered from and
+    slides on from there. The sticks
     of a fast open body (`_dragged_pairs`) pull a point stopped on the
     circle, or slow beside it, after the rest in one pass further than the
     circle is wide: swept only where each substep began, the drape's cloth
@@ -1404,7 +1405,9 @@ def _solve_circles(xs, ys, oxs, oys, circles, last_x, last_y, skin2, friction, g
     through it. A body at rest is swept too: at one pass, the drape's
     cloth strained by its fall dragged a point resting on top of the ball
     8.4 cells through it to its far side in one pass (thrown down at 10
-    cells a frame, 20 frames on)."""
+    cells a frame, 20 frames on). Stopped dead where it entered instead,
+    as friction without end, a point on top held the cloth hanging from
+    it at 453% strain (one pass, friction 0.5) where it slides off."""
     for k, (p, cx, cy, reach, core) in enumerate(circles):
         x = xs[p]
         y = ys[p]
@@ -1418,8 +1421,16 @@ def _solve_circles(xs, ys, oxs, oys, circles, last_x, last_y, skin2, friction, g
         if mx * mx + my * my > skin2:
             u = _circle_entry(x, y, lx, ly, cx, cy, reach, core)
             if u is not None:
-                x = xs[p] = lx + mx * u
-                y = ys[p] = ly + my * u
+                # Out onto the plane touching the skin where it entered: the
+                # rest of its move slides along it, less what friction holds.
+                dx = lx + mx * u - cx
+                dy = ly + my * u - cy
+                d = sqrt(dx * dx + dy * dy)
+                nx, ny = (dx / d, dy / d) if d else (0.0, -1.0)
+                _surface(xs, ys, oxs, oys, p, nx, ny, (cx + dx - x) * nx + (cy + dy - y) * ny, friction, grips,
+                         k, bounce, cap, rest, began)
+                x = xs[p]
+                y = ys[p]
             last_x[k] = x
             last_y[k] = y
         dx = x - cx

@@ -858,16 +858,20 @@ def test_a_point_resting_on_a_circle_is_not_pulled_through_it_by_a_strained_stic
     # drape at one pass, strained by its fall, pulled a point resting on
     # top of the ball 8.4 cells through it to its far side in one pass.
     # The swept test looked only at the points' own motions, none moving.
+    # Now it slides off round the ball's side, as a rope would.
     world = World(40, 20, Params(classic_bounce=0, gravity=0.0, damping=1.0, bounce=0.0, iterations=iterations))
     world.add_circle(20, 10, 3)
     top = world.add_point(20.2, 10 - 3 - world.params.radius)
     below = world.add_point(20.6, 19, pinned=True)
     world.add_stick(top, below, length=1.0)   # stretched 11.5 times over, across the ball
-    heights: list[float] = []
-    world.step(lambda: heights.append(world.ys[top]))
-    assert len(heights) == iterations
-    assert max(heights) < 10 - 3    # every pass leaves it above the ball, never through it
+    path = [(world.xs[top], world.ys[top])]
+    for _ in range(20):
+        world.step(lambda: path.append((world.xs[top], world.ys[top])))
+    assert len(path) == 1 + 20 * iterations
+    for (ax, ay), (bx, by) in zip(path, path[1:]):
+        assert not comes_within(ax, ay, bx, by, 20, 10, 3), (ax, ay, bx, by)
     assert clear_of_obstacles(world, top)
+    assert world.ys[top] > 10 + 3       # round the ball and down to where it is pulled
 
 
 def test_a_point_its_stick_pulls_into_a_circle_is_pushed_out_not_bounced_off():
