@@ -1395,19 +1395,21 @@ def _solve_circles(xs, ys, oxs, oys, circles, last_x, last_y, skin2, friction, g
     (`_circle_entry`) pass by pass: a point whose move since this solve
     last swept it (`last_x`, `last_y`, by contact) went through the circle,
     or into it past its centre, is put out on the side it entered from and
-    slides on from there. The sticks
-    of a fast open body (`_dragged_pairs`) pull a point stopped on the
-    circle, or slow beside it, after the rest in one pass further than the
-    circle is wide: swept only where each substep began, the drape's cloth
-    thrown down onto the ball at 50 cells a frame had its points stopped
-    on top of the ball dragged through it to the floor in the first pass
-    (17 cells), and kicked up five times, two from under the ball up
-    through it. A body at rest is swept too: at one pass, the drape's
-    cloth strained by its fall dragged a point resting on top of the ball
-    8.4 cells through it to its far side in one pass (thrown down at 10
-    cells a frame, 20 frames on). Stopped dead where it entered instead,
-    as friction without end, a point on top held the cloth hanging from
-    it at 453% strain (one pass, friction 0.5) where it slides off."""
+    slides on from there.
+
+    The sticks of a fast open body (`_dragged_pairs`) pull a point stopped
+    on the circle, or slow beside it, after the rest in one pass further
+    than the circle is wide: swept only where each substep began, the
+    drape's cloth thrown down onto the ball at 50 cells a frame had its
+    points stopped on top of the ball dragged through it to the floor in
+    the first pass (17 cells), and kicked up five times, two from under the
+    ball up through it. A body at rest is swept too: at one pass, the
+    drape's cloth strained by its fall dragged a point resting on top of
+    the ball 8.4 cells through it to its far side in one pass (thrown down
+    at 10 cells a frame, 20 frames on). Stopped dead where it entered
+    instead, as friction without end, a point on top held the cloth
+    hanging from it at 453% strain (one pass, friction 0.5) where it
+    slides off."""
     for k, (p, cx, cy, reach, core) in enumerate(circles):
         x = xs[p]
         y = ys[p]
