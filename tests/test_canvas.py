@@ -209,6 +209,9 @@ async def test_a_big_picture_is_painted_a_bounded_slice_at_a_time_as_the_termina
     # write), and the next waits until the terminal has begun to take the
     # one before: a key's repaint never queues behind a whole big picture.
     monkeypatch.setattr(canvas_module, "SLICE_RUNS", 100)  # 3 rows of 40 runs
+    # The bound alone, not the time a run took to paint (`PAINT_SLICE`):
+    # measured on a loaded machine, that made the first slice 2 rows or fewer.
+    monkeypatch.setattr(canvas_module, "PAINT_SLICE", float("inf"))
     app = square_app()
     updates = record_updates(app, monkeypatch)
     async with app.run_test(size=(80, 24)) as pilot:
