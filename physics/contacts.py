@@ -924,7 +924,9 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                     moving: list[int] | None = None, margin: float = 0.0) -> tuple[list, list]:
-    """(point, cx, cy, reach) for every point that may touch a circle, and
+    """(point, cx, cy, reach, r) for every point that may touch a circle
+    (reach: r and the point's radius; r: the circle itself, the core the
+    swept test looks for a path through), and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
     Crossings go into `impacts`. `moving`: the points to look at, by
     default every free point; `margin`: how much further than its motion
