@@ -12,6 +12,7 @@ from __future__ import annotations
 import gc
 import sys
 import time
+import weakref
 from collections import deque
 from collections.abc import Callable, Iterable, Mapping
 from datetime import datetime
@@ -29,7 +30,7 @@ from textual.message import Message
 from textual.reactive import reactive
 from textual.screen import Screen
 from textual.widget import Widget
-from textual.widgets import Static
+from textual.widgets import Input as TextField, Static, TextArea
 from textual.worker import get_current_worker
 
 from physics import SCENES, Metrics
@@ -236,6 +237,7 @@ class VerletApp(App):
         self._painted = 0.0  # the canvas's paint time already given to the profile
         self._scene_toast: Notification | None = None
         self._focus_before_small: Widget | None = None
+        self._unbound_on_arrival: weakref.WeakSet[events.Key] = weakref.WeakSet()
 
     @property
     def session(self) -> Session:
@@ -405,7 +407,35 @@ class VerletApp(App):
             # refresh that follows the widgets' handling of it (hence twice).
             self.loop.hold()
             self.call_after_refresh(self.call_after_refresh, self.loop.release)
+        if isinstance(event, events.Key) and not event.is_forwarded and await self._bind_on_arrival(event):
+            return
         await super().on_event(event)
+
+    async def _bind_on_arrival(self, event: events.Key) -> bool:
+        """Run the key's binding, priority or not, as the app takes the key: True if one ran.
+
+        Textual runs a priority binding then, and the others once the key has
+        bubbled back up from the focused widget, a message a level later. Keys
+        read together (tmux send-keys, a fast typist) were resolved out of
+        order: tab, down, enter and 0.5 opened no field, and the 5 switched the
+        scene. Here each key is resolved under the focus the keys before it
+        left. A field taking text still sees its keys first, as in Textual:
+        its characters are not bindings."""
+        if isinstance(self.focused, (TextField, TextArea)):
+            return False
+        self.app_focus = True  # as Textual does for a key (the browser mode)
+        if self.focused is not None:
+            self.screen._clear_tooltip()
+        if await self._check_bindings(event.key, priority=True) or await self._check_bindings(event.key):
+            return True
+        self._unbound_on_arrival.add(event)
+        return False
+
+    async def _on_key(self, event: events.Key) -> None:
+        if event in self._unbound_on_arrival:
+            # Bound to nothing as it came: not bound now to what later keys focused.
+            self._unbound_on_arrival.discard(event)
+            event.prevent_default()
 
     def _hand_over(self, frame: Frame) -> None:
         # On the worker's thread: one message for however many frames the UI

@@ -296,6 +296,46 @@ async def test_tab_and_arrows_in_one_burst_reach_the_panel_and_esc_and_arrows_th
         assert app.session.params == before  # the left arrow kicked, it moved no slider
 
 
+async def test_tab_arrows_enter_and_a_value_in_one_burst_set_the_slider_reached():
+    # Enter was a priority binding, resolved as the app took it: before the tab
+    # and down ahead of it had moved the focus (those resolve once bubbled
+    # back). No field opened and the 5 switched to the wheel scene.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        send_burst(app, ("tab", "down", "enter", *"0.5", "enter"))
+        await settle(pilot)
+        assert app.session.scene == "square"
+        assert app.session.params.bounce == 0.5
+        assert app.focused is slider(app, "bounce")
+        assert not errors(app)
+
+
+async def test_a_step_then_a_move_in_one_burst_steps_the_slider_left():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "damping")
+        before = app.session.params
+        send_burst(app, ("left", "down"))
+        await settle(pilot)
+        assert app.focused is slider(app, "bounce")
+        assert app.session.params.damping < before.damping
+        assert app.session.params.bounce == before.bounce
+
+
+async def test_a_key_bound_nowhere_as_it_came_is_not_bound_by_the_focus_later_keys_move():
+    # d is the slider's reset; on the canvas it is nothing, and tab, read with
+    # it, focuses a slider before the d has bubbled back up.
+    app = make_app(overrides={"damping": 0.9})
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        assert app.focused is app.canvas
+        send_burst(app, ("d", "tab"))
+        await settle(pilot)
+        assert app.focused is slider(app, "damping")
+        assert app.session.params.damping == 0.9
+
+
 async def test_typed_whole_numbers_and_log_values():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

@@ -26,12 +26,7 @@ class ParamRow(Horizontal):
     """Generated from one `ParamSpec`; posts `ParamRow.Changed` when the user moves
     it or types a value (`enter` on the slider opens the field)."""
 
-    BINDINGS: ClassVar[list[BindingType]] = [
-        # A priority binding runs as the app takes the key, before it hands on the
-        # next: keys typed in the same instant as enter then reach the field,
-        # focused by then, rather than the slider (where digits switch scenes).
-        Binding("enter", "edit", "type value", priority=True),
-    ]
+    BINDINGS: ClassVar[list[BindingType]] = [Binding("enter", "edit", "type value")]
 
     class Changed(Message):
         """`gesture` is the slider's (one mouse drag shares one); None for keys and typing."""
@@ -113,10 +108,6 @@ class ParamRow(Horizontal):
         self.post_message(self.Reset(self.spec.name))
 
     # -- typing a value -----------------------------------------------------------
-
-    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        # With the field open, enter is the field's own: it submits.
-        return not (action == "edit" and self._field is not None)
 
     async def action_edit(self) -> None:
         self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
