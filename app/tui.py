@@ -55,6 +55,7 @@ from .widgets.param_row import ParamRow
 from .widgets.profile import Profile
 from .widgets.readout import Readout
 from .widgets.slider import Slider
+from .widgets.value_input import ValueInput
 
 READOUT_RATE = 4
 # The footer's keys left out where they do not all fit, first to last (the
@@ -419,14 +420,23 @@ class VerletApp(App):
         read together (tmux send-keys, a fast typist) were resolved out of
         order: tab, down, enter and 0.5 opened no field, and the 5 switched the
         scene. Here each key is resolved under the focus the keys before it
-        left. A field taking text still sees its keys first, as in Textual:
-        its characters are not bindings."""
-        if isinstance(self.focused, (TextField, TextArea)):
-            return False
+        left. A value field takes its keys at once (`ValueInput.take_key`)
+        before any binding of its row, panel or app but the priority ones: its
+        characters are not bindings. Other text fields (the command
+        palette's) see their keys first, as in Textual."""
+        focused = self.focused
+        if isinstance(focused, (TextField, TextArea)) and not isinstance(focused, ValueInput):
+            return False  # the command palette's
         self.app_focus = True  # as Textual does for a key (the browser mode)
-        if self.focused is not None:
+        if focused is not None:
             self.screen._clear_tooltip()
-        if await self._check_bindings(event.key, priority=True) or await self._check_bindings(event.key):
+        if await self._check_bindings(event.key, priority=True):
+            return True
+        if isinstance(focused, ValueInput):
+            if not await focused.take_key(event):
+                await self._check_bindings(event.key)
+            return True
+        if await self._check_bindings(event.key):
             return True
         self._unbound_on_arrival.add(event)
         return False

@@ -311,6 +311,25 @@ async def test_tab_arrows_enter_and_a_value_in_one_burst_set_the_slider_reached(
         assert not errors(app)
 
 
+@pytest.mark.parametrize(("keys", "values"), [
+    # The field's enter was its own binding, run once the key reached it, and
+    # the row closed the field a message later: the keys after it had gone
+    # to the field already. The 1 went into damping's field (0.51).
+    (("enter", *"0.5", "enter", "down", "enter", "1", "enter"), {"damping": 0.5, "bounce": 1.0}),
+    (("enter", *"0.6", "enter", "down", "enter", *"0.9", "enter"), {"damping": 0.6, "bounce": 0.9}),
+    (("enter", "escape", "down", "enter", *"0.7", "enter"), {"damping": 0.99, "bounce": 0.7}),
+])
+async def test_values_typed_into_two_fields_in_one_burst_each_set_their_own(keys, values):
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "damping")
+        send_burst(app, keys)
+        await settle(pilot)
+        assert not errors(app)
+        assert {name: getattr(app.session.params, name) for name in values} == values
+        assert app.focused is slider(app, "bounce")
+
+
 async def test_a_step_then_a_move_in_one_burst_steps_the_slider_left():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

@@ -9,7 +9,7 @@ from textual.app import ComposeResult
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal
 from textual.message import Message
-from textual.widgets import Input, Label
+from textual.widgets import Label
 
 from physics import ParamSpec
 
@@ -26,7 +26,15 @@ class ParamRow(Horizontal):
     """Generated from one `ParamSpec`; posts `ParamRow.Changed` when the user moves
     it or types a value (`enter` on the slider opens the field)."""
 
-    BINDINGS: ClassVar[list[BindingType]] = [Binding("enter", "edit", "type value")]
+    BINDINGS: ClassVar[list[BindingType]] = [
+        Binding("enter", "edit", "type value"),
+        # The open field's enter and escape run as the app takes the key
+        # (priority), before it hands on the next: keys typed after them
+        # reach the slider, focused by then, not the field on its way out
+        # ("0.5", enter, down, enter, "1" put the 1 in the first field).
+        Binding("enter", "submit", "set value", priority=True),
+        Binding("escape", "cancel", "cancel", priority=True),
+    ]
 
     class Changed(Message):
         """`gesture` is the slider's (one mouse drag shares one); None for keys and typing."""
@@ -109,12 +117,22 @@ class ParamRow(Horizontal):
 
     # -- typing a value -----------------------------------------------------------
 
+    def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
+        return self._field is not None if action in ("submit", "cancel") else True
+
     async def action_edit(self) -> None:
+        # Selected now, not as the focus event comes: the keys typed next are
+        # handed to the field at once (`ValueInput.take_key`), and selected
+        # on focus after them, the field kept only the last.
         self._field = ValueInput(self.spec.format(self.slider.value), id=f"type-{self.spec.name}",
-                                 compact=True)
-        self.add_class("-editing")
+                                 compact=True, select_on_focus=False)
+        # The field in the slider's place. (Hidden by a class, the slider came
+        # back with the next restyle: focused before, as `_close_field` does,
+        # it could not take the focus, which went to the canvas.)
+        self.slider.display = False
         await self.mount(self._field, after=self.slider)
         self.screen.set_focus(self._field)
+        self._field.select_all()
 
     def typed_value(self, text: str) -> float | int:
         """The typed text as this parameter's value, or ValueError naming the range."""
@@ -123,11 +141,9 @@ class ParamRow(Horizontal):
         except ValueError as error:
             raise ValueError(f"{self.spec.name} {error}") from None
 
-    @on(Input.Submitted)
-    def _submitted(self, event: Input.Submitted) -> None:
-        event.stop()
+    def action_submit(self) -> None:
         try:
-            value = self.typed_value(event.value)
+            value = self.typed_value(self._field.value)
         except ValueError as error:
             # The field stays open with the text, to be corrected or abandoned.
             self.notify(str(error), title="Value not set", severity="error")
@@ -140,6 +156,9 @@ class ParamRow(Horizontal):
         self._show(value, mine=True)
         self.post_message(self.Changed(self.spec.name, value))
 
+    def action_cancel(self) -> None:
+        self._close_field()
+
     @on(ValueInput.Cancelled)
     def _cancelled(self, event: ValueInput.Cancelled) -> None:
         event.stop()
@@ -149,7 +168,7 @@ class ParamRow(Horizontal):
         field, self._field = self._field, None
         if field is None:
             return
-        self.remove_class("-editing")
+        self.slider.display = True
         if self.screen.focused is field:  # not when the user clicked elsewhere
             self.screen.set_focus(self.slider)  # at once, for keys typed after enter
         field.remove()

@@ -302,6 +302,15 @@ class Slider(Widget, can_focus=True):
         width = self.content_size.width
         self._user_set(self.scale.at_fraction(x / (width - 1) if width > 1 else 0.0))
 
+    def _on_hide(self, event: events.Hide) -> None:
+        # Textual blurs a widget as its Hide comes, which is as the screen is
+        # next laid out. The field typing this slider's value stands in its
+        # place, and the keys sent with it (enter, "0.5", enter, down) show the
+        # slider again and focus it before that Hide comes: blurred then, it
+        # sent the down to the canvas, a kick.
+        if all(node.display for node in self.ancestors_with_self if isinstance(node, Widget)):
+            event.prevent_default()
+
     def on_mouse_down(self, event: events.MouseDown) -> None:
         if event.button != 1 or self.disabled:
             return

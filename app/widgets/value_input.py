@@ -2,39 +2,32 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
 from textual import events
-from textual.binding import Binding, BindingType
 from textual.message import Message
 from textual.widgets import Input
 
 
 class ValueInput(Input):
-    """An Input that says when the user gives up on it: escape, or focus leaving."""
-
-    BINDINGS: ClassVar[list[BindingType]] = [
-        Binding("escape", "cancel", "cancel"),
-    ]
+    """An Input that says when focus leaves it (its row takes enter and escape)."""
 
     class Cancelled(Message):
-        """The user left without submitting."""
+        """Focus left without submitting."""
 
-    async def _on_key(self, event: events.Key) -> None:
-        # Textual runs a focused widget's bindings once the key has bubbled up
-        # to the app, a message a level, while the field takes a character at
-        # once: keys sent in one burst (tmux send-keys, a fast typist) were
-        # applied out of order, backspace x4 then "0.5" leaving "". So the
-        # field runs its own bindings as each key arrives.
+    async def take_key(self, event: events.Key) -> bool:
+        """Handle the key now, not from the queue: by one of the field's own
+        bindings, or as a character typed. False if it is neither.
+
+        The app hands each key over this way while the field is focused
+        (`VerletApp`), so that the enter closing the field, resolved as the
+        app takes it, finds every character typed before it in the field.
+        From the queue, Textual runs the field's bindings only once the key
+        has bubbled back up to the app, while a character goes in at once:
+        backspace x4 then "0.5" left ""."""
         for binding in self._bindings.key_to_bindings.get(event.key, ()):
             if not binding.priority and await self.app.run_action(binding.action, self):
-                event.stop()
-                event.prevent_default()
-                return
+                return True
         await super()._on_key(event)
-
-    def action_cancel(self) -> None:
-        self.post_message(self.Cancelled())
+        return event.is_printable
 
     def on_blur(self) -> None:
         self.post_message(self.Cancelled())
