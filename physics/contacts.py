@@ -65,7 +65,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     if sunk and _separate(world, kept):
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
-    circles, segments = _obstacle_pairs(world, radius, impacts)
+    hits: dict[int, tuple[float, float, float]] = {}
+    circles, segments = _obstacle_pairs(world, radius, impacts, hits)
     if circles or segments:
         circles, segments = _dragged_pairs(world, radius, circles, segments)
     ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
@@ -74,6 +75,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         return None
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
+    glances = _glances(world, whole, alone, hits, rebounds) if hits else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
     # look again, a round for each body in the row. An open body's points
@@ -91,6 +93,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         alone = {}
     if rebounds:
         _rebound(world, rebounds)
+    if glances:
+        _glance(world, glances)
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     bounce = world.params.bounce
     cap = world.MAX_SPEED / world.params.substeps
@@ -427,6 +431,64 @@ def _rebound(world: World, rebounds: list[tuple[int, float, float, int]]) -> Non
                 out = min(speed * bounce, cap) if speed > rest else 0.0
                 vy = -out if bounds & _FLOOR else out
                 vx = _slowed(vx, friction * speed)
+        oxs[p] = xs[p] - vx
+        oys[p] = ys[p] - vy
+
+
+def _hit(hits: dict[int, tuple[float, float, float]], p: int, u: float, nx: float, ny: float) -> None:
+    """Record that point `p` hits an obstacle of normal (nx, ny) at fraction u
+    of its motion (clamped as `_impact` clamps it), if that is its first hit."""
+    u = u if u > 0.0 else 0.0
+    if u < hits.get(p, (1.0,))[0]:
+        hits[p] = (u, nx, ny)
+
+
+def _glances(world: World, whole: dict[int, float], alone: dict[int, float],
+             hits: dict[int, tuple[float, float, float]], rebounds: list[tuple[int, float, float, int]]
+             ) -> list[tuple[int, float, float, float, float]]:
+    """The motion of each point stopped first by an obstacle (`hits`) as it
+    hit, with the obstacle's normal there, for `_glance`: every point of a
+    body stopped whole (`whole`) at its first point's hit, a point of an
+    open body (`alone`) at its own. Not the points a bound stopped
+    (`rebounds`), which bounce off that."""
+    body = world.bodies()
+    first: dict[int, tuple[float, float, float]] = {}  # the earliest hit of each body
+    for p, hit in hits.items():
+        if hit[0] < first.get(body[p], (1.0,))[0]:
+            first[body[p]] = hit
+    walled = {rebound[0] for rebound in rebounds}
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    held = world.held
+    glances = []
+    for p, b in enumerate(body):
+        if w[p] == 0.0 or p == held or p in walled:
+            continue
+        u, hit = (whole[b], first.get(b)) if b in whole else (alone.get(p), hits.get(p))
+        if hit is not None and hit[0] == u:
+            glances.append((p, xs[p] - oxs[p], ys[p] - oys[p], hit[1], hit[2]))
+    return glances
+
+
+def _glance(world: World, glances: list[tuple[int, float, float, float, float]]) -> None:
+    """Give each point stopped at an obstacle its motion as it hit, off the
+    obstacle as a bound sends it off (`_rebound`): its speed into the
+    obstacle's normal bounced (`bounce`), or stopped below the resting speed,
+    and its slip along it slowed by `friction` times that speed. Rewound
+    and no more, a body kicked up the ramp's slope stopped dead where it
+    was, at friction 0 too: its lower corners, resting on the slope, hit
+    it at once."""
+    params = world.params
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    cap = world.MAX_SPEED / params.substeps
+    rest = world.resting_speed
+    bounce, friction = params.bounce, params.friction
+    for p, vx, vy, nx, ny in glances:
+        speed = -(vx * nx + vy * ny)
+        if speed > 0.0:
+            out = min(speed * bounce, cap) if speed > rest else 0.0
+            slip = _slowed(vy * nx - vx * ny, friction * speed)
+            vx = -ny * slip + nx * out
+            vy = nx * slip + ny * out
         oxs[p] = xs[p] - vx
         oys[p] = ys[p] - vy
 
@@ -901,7 +963,7 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
         return
     radius = world.params.radius
     impacts: dict[int, float] = {}
-    circles, segments = _obstacle_pairs(world, radius, impacts, [p])
+    circles, segments = _obstacle_pairs(world, radius, impacts, moving=[p])
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     if impacts:
         u = impacts[p]
@@ -923,14 +985,16 @@ def keep_held_out_of_obstacles(world: World, p: int) -> None:
 
 
 def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
+                    hits: dict[int, tuple[float, float, float]] | None = None,
                     moving: list[int] | None = None, margin: float = 0.0) -> tuple[list, list]:
     """(point, cx, cy, reach, r) for every point that may touch a circle
     (reach: r and the point's radius; r: the circle itself, the core the
     swept test looks for a path through), and
     (point, x1, y1, x2, y2, side) for every one that may touch a segment.
-    Crossings go into `impacts`. `moving`: the points to look at, by
-    default every free point; `margin`: how much further than its motion
-    a point may be moved (`_dragged_pairs`).
+    Crossings go into `impacts`, and into `hits`, when given, with the
+    surface's normal where each point first hits (`_glances`). `moving`:
+    the points to look at, by default every free point; `margin`: how much
+    further than its motion a point may be moved (`_dragged_pairs`).
 
     A point is looked at when its motion comes within a radius more than
     contact needs, as `_stick_pairs` widens its boxes: the relaxation moves
@@ -954,6 +1018,10 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
             u = _circle_entry(x, y, ox, oy, cx, cy, reach, r)
             if u is not None:
                 _impact(impacts, p, u)
+                if hits is not None:
+                    dx, dy = ox + (x - ox) * u - cx, oy + (y - oy) * u - cy
+                    d = math.hypot(dx, dy)
+                    _hit(hits, p, u, *((dx / d, dy / d) if d else (0.0, -1.0)))
             circles.append((p, cx, cy, reach, r))
     for sx1, sy1, sx2, sy2 in world.segments:
         box = 2.0 * radius + margin
@@ -979,6 +1047,9 @@ def _obstacle_pairs(world: World, radius: float, impacts: dict[int, float],
                     stop = _stop(start, end, length, radius)
                     if stop is not None:
                         _impact(impacts, p, stop)
+                        if hits is not None:
+                            side = 1.0 if start > 0.0 else -1.0
+                            _hit(hits, p, stop, -ey / length * side, ex / length * side)
             segments.append((p, sx1, sy1, sx2, sy2, 1.0 if start > 0.0 else -1.0))
     return circles, segments
 
@@ -1012,7 +1083,7 @@ def _dragged_pairs(world: World, radius: float, circles: list, segments: list) -
     reach = max((math.hypot(xs[q] - oxs[q], ys[q] - oys[q]) for q in points), default=0.0)
     if reach <= far:
         return circles, segments
-    more_circles, more_segments = _obstacle_pairs(world, radius, {}, points, reach)
+    more_circles, more_segments = _obstacle_pairs(world, radius, {}, moving=points, margin=reach)
     sided = set(segments)
     return ([pair for pair in circles if body[pair[0]] not in dragged] + more_circles,
             segments + [pair for pair in more_segments if pair not in sided])
@@ -1058,13 +1129,36 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
             if (end > 0.0) != (start > 0.0):
                 length2 = fx * fx + fy * fy
                 s = ((qx - xa) * fx + (qy - ya) * fy) / length2 if length2 > 0.0 else -1.0
-                if 0.0 <= s <= 1.0:
+                if 0.0 <= s <= 1.0 and not _moved_off(world, a, b, qx, qy, start, end, radius):
                     stop = _stop(start, end, math.sqrt(length2), radius)
                     if stop is not None:
                         _impact(impacts, a, stop)
                         _impact(impacts, b, stop)
             pairs.append((a, b, qx, qy, 1.0 if start > 0.0 else -1.0))
     return pairs
+
+
+def _moved_off(world: World, a: int, b: int, qx: float, qy: float, start: float, end: float,
+               radius: float) -> bool:
+    """Whether the stick a–b, which crossed the end (qx, qy) by `_end_pairs`'
+    test (within its length once it had moved), only moved off it: beyond
+    the stick's ends where its line crossed the end, and left on the side
+    away from the middle of its body. Stopped there, a square resting on the
+    ramp's lower end and kicked up the slope stayed where it was (its side,
+    moved 5 cells off, had the end within its length, 4.5 cells out)."""
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    u = start / (start - end)
+    cxa, cya = oxs[a] + (xs[a] - oxs[a]) * u, oys[a] + (ys[a] - oys[a]) * u
+    gx, gy = oxs[b] + (xs[b] - oxs[b]) * u - cxa, oys[b] + (ys[b] - oys[b]) * u - cya
+    crossing2 = gx * gx + gy * gy
+    if crossing2 == 0.0 or 0.0 <= ((qx - cxa) * gx + (qy - cya) * gy) / crossing2 <= 1.0:
+        return False
+    points = world.body_points()[world.bodies()[a]]
+    mx = sum(xs[p] for p in points) / len(points)
+    my = sum(ys[p] for p in points) / len(points)
+    fx, fy = xs[b] - xs[a], ys[b] - ys[a]
+    middle = (fx * (my - ys[a]) - fy * (mx - xs[a])) / math.sqrt(fx * fx + fy * fy)
+    return abs(middle) > radius and (middle > 0.0) != (end > 0.0)
 
 
 def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:

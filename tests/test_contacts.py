@@ -1041,6 +1041,23 @@ def test_on_the_ramp_friction_holds_the_square_above_the_slope_and_lets_it_slide
     assert all(abs(travelled[friction]) < 0.5 for friction in (0.25, 0.3, 0.5)), travelled
 
 
+@pytest.mark.parametrize("friction", [0.0, 0.5, 1.0])
+def test_a_square_kicked_up_the_ramp_goes_up_it(friction: float):
+    # The swept test stopped the square whole as its lower corners, resting
+    # on the slope, hit it: rewound to where it was, with no speed left, it
+    # moved 0.01 cells, at friction 0 too.
+    world, square = ramp_square(friction)
+    for _ in range(100):  # at friction 0, slid down to rest on the ramp's lower end
+        world.step()
+    x0, y0 = centre(world, square)
+    world.kick(-1)
+    for _ in range(4):
+        world.step()
+    x, y = centre(world, square)
+    assert x0 - x > 4
+    assert y < y0  # up the slope (friction 1 tips it over its lower corner)
+
+
 def test_the_ramp_scene_holds_its_square_from_friction_0_23_as_the_readme_says():
     def travel(friction: float) -> float:
         world = SCENES["ramp"](SCENES["ramp"].params().replace(friction=friction))
