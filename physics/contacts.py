@@ -1244,6 +1244,7 @@ def _grips(count: int) -> Grips:
 
 
 def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
+    radius2 = radius * radius
     for p, a, b, side in pairs:
         ax = xs[a]
         ay = ys[a]
@@ -1256,7 +1257,13 @@ def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
         py = ys[p]
         t = ((px - ax) * ex + (py - ay) * ey) / length2
         if t <= 0.0 or t >= 1.0:
-            _solve_corner(xs, ys, oxs, oys, w, p, a if t <= 0.0 else b, radius, friction, sqrt)
+            # Most points beyond an end are clear of it: tested here, not by a call
+            # (the pile at a radius of 1.2 made 2,100 calls a pass, 4 in 5 of them clear).
+            q = a if t <= 0.0 else b
+            dx = px - xs[q]
+            dy = py - ys[q]
+            if dx * dx + dy * dy < radius2:
+                _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt)
             continue
         length = sqrt(length2)
         nx = -ey / length * side
