@@ -413,7 +413,8 @@ class VerletApp(App):
         await super().on_event(event)
 
     async def _bind_on_arrival(self, event: events.Key) -> bool:
-        """Run the key's binding, priority or not, as the app takes the key: True if one ran.
+        """Run the key's binding, priority or not, as the app takes the key:
+        True if the key was handled here (by a binding, or by a value field).
 
         Textual runs a priority binding then, and the others once the key has
         bubbled back up from the focused widget, a message a level later. Keys
@@ -426,7 +427,7 @@ class VerletApp(App):
         palette's) see their keys first, as in Textual."""
         focused = self.focused
         if isinstance(focused, (TextField, TextArea)) and not isinstance(focused, ValueInput):
-            return False  # the command palette's
+            return False  # another text field, such as the command palette's
         self.app_focus = True  # as Textual does for a key (the browser mode)
         if focused is not None:
             self.screen._clear_tooltip()

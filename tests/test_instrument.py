@@ -330,6 +330,19 @@ async def test_values_typed_into_two_fields_in_one_burst_each_set_their_own(keys
         assert app.focused is slider(app, "bounce")
 
 
+async def test_a_value_typed_twice_into_one_row_in_one_burst_sets_the_second():
+    # The first field's blur, which comes after the second field has opened,
+    # must not close the second one.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "damping")
+        send_burst(app, ("enter", *"0.5", "enter", "enter", *"0.7", "enter"))
+        await settle(pilot)
+        assert not errors(app)
+        assert app.session.params.damping == 0.7
+        assert app.focused is slider(app, "damping")
+
+
 async def test_a_step_then_a_move_in_one_burst_steps_the_slider_left():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:

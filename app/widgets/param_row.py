@@ -28,12 +28,13 @@ class ParamRow(Horizontal):
 
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("enter", "edit", "type value"),
-        # The open field's enter and escape run as the app takes the key
-        # (priority), before it hands on the next: keys typed after them
-        # reach the slider, focused by then, not the field on its way out
-        # ("0.5", enter, down, enter, "1" put the 1 in the first field).
+        # The open field's enter and escape close it here, at once, so that
+        # the keys typed after them reach the slider, not the field on its way
+        # out (the field's own Submitted, a message later, let "0.5", enter,
+        # down, enter, "1" put the 1 in the first field). Enter is priority to
+        # come before the field's own enter (`ValueInput.take_key`).
         Binding("enter", "submit", "set value", priority=True),
-        Binding("escape", "cancel", "cancel", priority=True),
+        Binding("escape", "cancel", "cancel"),
     ]
 
     class Changed(Message):
@@ -162,7 +163,8 @@ class ParamRow(Horizontal):
     @on(ValueInput.Cancelled)
     def _cancelled(self, event: ValueInput.Cancelled) -> None:
         event.stop()
-        self._close_field()
+        if event.field is self._field:  # not a field closed already, whose blur comes late
+            self._close_field()
 
     def _close_field(self) -> None:
         field, self._field = self._field, None

@@ -11,7 +11,12 @@ class ValueInput(Input):
     """An Input that says when focus leaves it (its row takes enter and escape)."""
 
     class Cancelled(Message):
-        """Focus left without submitting."""
+        """Focus left `field` (as the user clicked elsewhere, or as its row
+        closed it and focused the slider)."""
+
+        def __init__(self, field: ValueInput) -> None:
+            super().__init__()
+            self.field = field
 
     async def take_key(self, event: events.Key) -> bool:
         """Handle the key now, not from the queue: by one of the field's own
@@ -30,4 +35,4 @@ class ValueInput(Input):
         return event.is_printable
 
     def on_blur(self) -> None:
-        self.post_message(self.Cancelled())
+        self.post_message(self.Cancelled(self))
