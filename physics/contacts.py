@@ -65,17 +65,19 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     if sunk and _separate(world, kept):
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
+    ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
+    # What stops a point other than an obstacle, for `_glances`: so far, all of it.
+    others = dict(impacts) if world.circles or world.segments else {}
     hits: dict[int, tuple[float, float, float]] = {}
     circles, segments = _obstacle_pairs(world, radius, impacts, hits)
     if circles or segments:
         circles, segments = _dragged_pairs(world, radius, circles, segments)
-    ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
     walls = _bound_impacts(world, radius) if bodies else None
     if not (pairs or outs or overlaps or circles or segments or ends or walls):
         return None
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
-    glances = _glances(world, whole, alone, hits, rebounds) if hits else []
+    glances = _glances(world, whole, alone, hits, others, rebounds) if hits else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
     # look again, a round for each body in the row. An open body's points
@@ -444,18 +446,25 @@ def _hit(hits: dict[int, tuple[float, float, float]], p: int, u: float, nx: floa
 
 
 def _glances(world: World, whole: dict[int, float], alone: dict[int, float],
-             hits: dict[int, tuple[float, float, float]], rebounds: list[tuple[int, float, float, int]]
-             ) -> list[tuple[int, float, float, float, float]]:
-    """The motion of each point stopped first by an obstacle (`hits`) as it
-    hit, with the obstacle's normal there, for `_glance`: every point of a
-    body stopped whole (`whole`) at its first point's hit, a point of an
-    open body (`alone`) at its own. Not the points a bound stopped
-    (`rebounds`), which bounce off that."""
+             hits: dict[int, tuple[float, float, float]], others: dict[int, float],
+             rebounds: list[tuple[int, float, float, int]]) -> list[tuple[int, float, float, float, float]]:
+    """The motion of each point stopped by an obstacle (`hits`) as it hit,
+    with the obstacle's normal there, for `_glance`: every point of a body
+    stopped whole (`whole`) at its first point's hit, a point of an open body
+    (`alone`) at its own. Not where anything else (`others`: another body,
+    a segment's end) stops it as soon: stopped at once by another body as
+    well as by the slope it rests on, a body given its motion back would be
+    stopped again the next substep, and so on, its speed never spent. Nor
+    the points a bound stopped (`rebounds`), which bounce off that."""
     body = world.bodies()
     first: dict[int, tuple[float, float, float]] = {}  # the earliest hit of each body
     for p, hit in hits.items():
         if hit[0] < first.get(body[p], (1.0,))[0]:
             first[body[p]] = hit
+    blocked: dict[int, float] = {}  # the earliest other stop of each body
+    for p, u in others.items():
+        if u < blocked.get(body[p], 1.0):
+            blocked[body[p]] = u
     walled = {rebound[0] for rebound in rebounds}
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     held = world.held
@@ -463,8 +472,11 @@ def _glances(world: World, whole: dict[int, float], alone: dict[int, float],
     for p, b in enumerate(body):
         if w[p] == 0.0 or p == held or p in walled:
             continue
-        u, hit = (whole[b], first.get(b)) if b in whole else (alone.get(p), hits.get(p))
-        if hit is not None and hit[0] == u:
+        if b in whole:
+            u, hit, other = whole[b], first.get(b), blocked.get(b, 1.0)
+        else:
+            u, hit, other = alone.get(p), hits.get(p), others.get(p, 1.0)
+        if hit is not None and hit[0] == u and u < other:
             glances.append((p, xs[p] - oxs[p], ys[p] - oys[p], hit[1], hit[2]))
     return glances
 
@@ -1143,7 +1155,7 @@ def _moved_off(world: World, a: int, b: int, qx: float, qy: float, start: float,
     """Whether the stick a–b, which crossed the end (qx, qy) by `_end_pairs`'
     test (within its length once it had moved), only moved off it: beyond
     the stick's ends where its line crossed the end, and left on the side
-    away from the middle of its body. Stopped there, a square resting on the
+    away from the middle of its closed body. Stopped there, a square resting on the
     ramp's lower end and kicked up the slope stayed where it was (its side,
     moved 5 cells off, had the end within its length, 4.5 cells out)."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
@@ -1153,7 +1165,9 @@ def _moved_off(world: World, a: int, b: int, qx: float, qy: float, start: float,
     crossing2 = gx * gx + gy * gy
     if crossing2 == 0.0 or 0.0 <= ((qx - cxa) * gx + (qy - cya) * gy) / crossing2 <= 1.0:
         return False
-    points = world.body_points()[world.bodies()[a]]
+    points = world.loops()[world.bodies()[a]]
+    if points is None:
+        return False  # an open body (a rope, a cloth) has no middle to be on the side of
     mx = sum(xs[p] for p in points) / len(points)
     my = sum(ys[p] for p in points) / len(points)
     fx, fy = xs[b] - xs[a], ys[b] - ys[a]
