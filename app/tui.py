@@ -30,7 +30,7 @@ from textual.message import Message
 from textual.reactive import reactive
 from textual.screen import Screen
 from textual.widget import Widget
-from textual.widgets import Input as TextField, Static, TextArea
+from textual.widgets import Input as TextField, Static
 from textual.worker import get_current_worker
 
 from physics import SCENES, Metrics
@@ -426,7 +426,7 @@ class VerletApp(App):
         characters are not bindings. Other text fields (the command
         palette's) see their keys first, as in Textual."""
         focused = self.focused
-        if isinstance(focused, (TextField, TextArea)) and not isinstance(focused, ValueInput):
+        if isinstance(focused, TextField) and not isinstance(focused, ValueInput):
             return False  # another text field, such as the command palette's
         self.app_focus = True  # as Textual does for a key (the browser mode)
         if focused is not None:

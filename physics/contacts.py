@@ -423,14 +423,14 @@ def _rebound(world: World, rebounds: list[tuple[int, float, float, int]]) -> Non
         if bounds & (_RIGHT | _LEFT):
             speed = vx if bounds & _RIGHT else -vx
             if speed > 0.0:
-                out = min(speed * params.wall_bounce, cap) if speed > rest else 0.0
+                out = _bounced(speed, params.wall_bounce, cap, rest)
                 vx = -out if bounds & _RIGHT else out
                 vy = _slowed(vy, friction * speed)
         if bounds & (_FLOOR | _CEILING):
             speed = vy if bounds & _FLOOR else -vy
             if speed > 0.0:
                 bounce = params.bounce if bounds & _FLOOR else params.wall_bounce
-                out = min(speed * bounce, cap) if speed > rest else 0.0
+                out = _bounced(speed, bounce, cap, rest)
                 vy = -out if bounds & _FLOOR else out
                 vx = _slowed(vx, friction * speed)
         oxs[p] = xs[p] - vx
@@ -497,12 +497,18 @@ def _glance(world: World, glances: list[tuple[int, float, float, float, float]])
     for p, vx, vy, nx, ny in glances:
         speed = -(vx * nx + vy * ny)
         if speed > 0.0:
-            out = min(speed * bounce, cap) if speed > rest else 0.0
+            out = _bounced(speed, bounce, cap, rest)
             slip = _slowed(vy * nx - vx * ny, friction * speed)
             vx = -ny * slip + nx * out
             vy = nx * slip + ny * out
         oxs[p] = xs[p] - vx
         oys[p] = ys[p] - vy
+
+
+def _bounced(speed: float, bounce: float, cap: float, rest: float) -> float:
+    """The speed out of a surface hit at `speed`: `bounce` times it, at most
+    `cap`, or none below the resting speed `rest` (`World._bounds`' rule)."""
+    return min(speed * bounce, cap) if speed > rest else 0.0
 
 
 def _slowed(slip: float, limit: float) -> float:
@@ -1155,9 +1161,9 @@ def _moved_off(world: World, a: int, b: int, qx: float, qy: float, start: float,
     """Whether the stick a–b, which crossed the end (qx, qy) by `_end_pairs`'
     test (within its length once it had moved), only moved off it: beyond
     the stick's ends where its line crossed the end, and left on the side
-    away from the middle of its closed body. Stopped there, a square resting on the
-    ramp's lower end and kicked up the slope stayed where it was (its side,
-    moved 5 cells off, had the end within its length, 4.5 cells out)."""
+    away from the middle of its closed body. Stopped there, a square resting
+    on the ramp's lower end and kicked up the slope stayed where it was (its
+    side, moved 5 cells off, had the end within its length, 4.5 cells out)."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     u = start / (start - end)
     cxa, cya = oxs[a] + (xs[a] - oxs[a]) * u, oys[a] + (ys[a] - oys[a]) * u
