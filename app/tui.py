@@ -818,6 +818,11 @@ class VerletApp(App):
         self.submit(self._from_panel(ResetAll()))
 
     def action_screenshot(self) -> None:
+        # Keys typed with the s (a value's enter) may have changed the layout
+        # still to be drawn: the slider back in place of its field.
+        self.call_after_refresh(self._save_screenshot)
+
+    def _save_screenshot(self) -> None:
         path = self._stamped_path(self.screenshot_dir, "svg")
         try:
             self.screenshot_dir.mkdir(parents=True, exist_ok=True)

@@ -20,15 +20,15 @@ from app.tui import VerletApp
 from app.widgets.convergence import ConvergenceView, percent
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
-from app.widgets.slider import LogScale, Slider
+from app.widgets.slider import THUMB, LogScale, Slider
 from physics import SCENES, SPECS_BY_NAME
 from physics.metrics import watched_step
 
 SIZE = (80, 24)
 
 
-def make_app(scene: str = "square", overrides: dict | None = None) -> VerletApp:
-    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20)), realtime=False)
+def make_app(scene: str = "square", overrides: dict | None = None, **kwargs) -> VerletApp:
+    return VerletApp(Launch(scene, dict(overrides or {}), "braille", (40, 20)), realtime=False, **kwargs)
 
 
 def slider(app: VerletApp, name: str) -> Slider:
@@ -309,6 +309,21 @@ async def test_tab_arrows_enter_and_a_value_in_one_burst_set_the_slider_reached(
         assert app.session.params.bounce == 0.5
         assert app.focused is slider(app, "bounce")
         assert not errors(app)
+
+
+async def test_a_screenshot_asked_for_as_a_field_closes_shows_the_slider_back(tmp_path):
+    # The screenshot was taken as the s came, before the screen was laid out
+    # again: the row's slider was hidden still and the saved SVG showed none.
+    shots = tmp_path / "shots"
+    app = make_app(screenshot_dir=shots)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        sliders = app.export_screenshot().count(THUMB)
+        send_burst(app, ("tab", "down", "enter", *"0.5", "enter", "s"))
+        await settle(pilot)
+        assert app.session.params.bounce == 0.5
+        (saved,) = shots.glob("*.svg")
+        assert saved.read_text().count(THUMB) == sliders
 
 
 @pytest.mark.parametrize(("keys", "values"), [
