@@ -65,7 +65,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     if sunk and _separate(world, kept):
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
-    ends = _end_pairs(world, radius, impacts) if world.segments and world.stick_a else []
+    # What stops a point other than another body: a segment's end, an obstacle (`_bumps`).
+    ended: dict[int, float] = {}
+    ends = _end_pairs(world, radius, ended) if world.segments and world.stick_a else []
+    for p, u in ended.items():
+        _impact(impacts, p, u)
     # What stops a point other than an obstacle, for `_glances`: so far, all of it.
     others = dict(impacts) if world.circles or world.segments else {}
     hits: dict[int, tuple[float, float, float]] = {}
@@ -78,6 +82,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
     glances = _glances(world, whole, alone, hits, others, rebounds) if hits else []
+    bumps = _bumps(world, whole, overlaps, outs, ended, hits, rebounds) if bodies and overlaps.struck else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
     # look again, a round for each body in the row. An open body's points
@@ -97,6 +102,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         _rebound(world, rebounds)
     if glances:
         _glance(world, glances)
+    if bumps:
+        _give(world, bumps)
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     bounce = world.params.bounce
     cap = world.MAX_SPEED / world.params.substeps
@@ -235,10 +242,7 @@ def _separate(world: World, kept: dict[int, float]) -> bool:
     w = world.inv_mass
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     members = {b: points for b, points in world.body_points().items() if loops[b] is not None}
-    held = world.held
-    mobility = {b: 0.0 if held in points or 0.0 in (w[p] for p in points)
-                else 1.0 / sum(1.0 / w[p] for p in points)
-                for b, points in members.items()}
+    mobility = _mobility(world, members)
     radius = world.params.radius
     parted: set[int] = set()
     for _ in range(SEPARATE_ROUNDS):
@@ -271,6 +275,17 @@ def _separate(world: World, kept: dict[int, float]) -> bool:
             if body[p] in parted or body[stick_a[k]] in parted:
                 del kept[key]
     return bool(parted)
+
+
+def _mobility(world: World, members: dict[int, list[int]]) -> dict[int, float]:
+    """The inverse mass of each body in `members` (body: its points) as a
+    whole: 0 for one with a pinned or held point, which the hand or the
+    pins hold where they are."""
+    w = world.inv_mass
+    held = world.held
+    return {b: 0.0 if held in points or 0.0 in (w[p] for p in points)
+            else 1.0 / sum(1.0 / w[p] for p in points)
+            for b, points in members.items()}
 
 
 def _overlapping_boxes(xs: list[float], ys: list[float], loops: list[list[int] | None],
@@ -505,6 +520,108 @@ def _glance(world: World, glances: list[tuple[int, float, float, float, float]])
         oys[p] = ys[p] - vy
 
 
+def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: list[tuple[int, int, int, float]],
+           ended: dict[int, float], hits: dict[int, tuple[float, float, float]],
+           rebounds: list[tuple[int, float, float, int]]) -> list[tuple[int, float, float]]:
+    """The motion to give each point of a closed body the swept test stopped
+    against another body (`overlaps.struck`), for `_give`: its own as it
+    struck, changed as the two bodies push each other apart at the contact,
+    each as a whole by its mass (`_mobility`). Their speed towards each
+    other there is stopped, as a contact between bodies stops it pass by
+    pass (bodies do not bounce off each other), and their slip along the
+    struck stick is slowed by `friction` times that speed, as at an
+    obstacle (`_glance`). Rewound and no more, a square thrown onto a slab
+    lying on the floor stopped where it landed (33.5 cells across, 34.4
+    fifty frames on; onto the floor it slid on to the wall), and two
+    squares meeting head on at one substep both stopped dead.
+
+    Only a body stopped first by a strike: not one a bound stopped
+    (`rebounds`), nor one an obstacle or a segment's end (`hits`, `ended`)
+    stops as soon, which would stop it again the next substep, its speed
+    never spent. Nor one a strike joins to a body still moving or stopped
+    otherwise (an open body's point is stopped alone, a cloth, a rope):
+    given its motion back, it would go on into that one. Nor one that
+    began the substep inside another or on the wrong side of its stick
+    (`outs`, `overlaps.crossed`): the contacts part those first. A strike
+    no faster than the resting speed changes nothing. A body with a pinned
+    or held point is not moved, and others are stopped against it."""
+    body = world.bodies()
+    loops = world.loops()
+    members = world.body_points()
+    strikes = [strike for strike in overlaps.struck if body[strike[1]] != body[strike[2]]]
+    involved = {body[strike[i]] for strike in strikes for i in (1, 2)}
+    mobility = _mobility(world, {b: members[b] for b in involved})
+    blocked: dict[int, float] = {}  # the earliest other stop of each body
+    for p, u in ended.items():
+        if u < blocked.get(body[p], 1.0):
+            blocked[body[p]] = u
+    for p, hit in hits.items():
+        if hit[0] < blocked.get(body[p], 1.0):
+            blocked[body[p]] = hit[0]
+    walled = {body[rebound[0]] for rebound in rebounds}
+    tangled = {body[i] for pair in (*outs, *overlaps.crossed) for i in pair[:2]}
+    free = {b for b in involved if mobility[b] and loops[b] is not None and b not in walled
+            and b not in tangled and whole.get(b, 1.0) < blocked.get(b, 1.0)}
+    # The strikes at each body's stop; a body struck there by one that
+    # cannot be bumped stays stopped, and so does what struck it, and so on.
+    # A strike on a closed body's brace rather than its outline, at a corner,
+    # has no one surface to push off: the brace's normal threw a square
+    # thrown at a pinned wall of sticks up and down (36 cells a substep).
+    outline = {(a, c) if a < c else (c, a) for loop in (loops[b] for b in involved) if loop is not None
+               for a, c in zip(loop, loop[1:] + loop[:1])}
+    contacts = [(strike, body[p], body[a], loops[body[a]] is None or ((a, c) if a < c else (c, a)) in outline)
+                for strike in strikes for p, a, c in (strike[1:4],)]
+    settled = False
+    while not settled:
+        settled = True
+        for strike, first, second, sound in contacts:
+            u = strike[0]
+            for b, other in ((first, second), (second, first)):
+                if b in free and u == whole[b] and (not sound or mobility[other] and (
+                        other not in free or whole[other] != u)):
+                    free.discard(b)
+                    settled = False
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    friction = world.params.friction
+    rest = world.resting_speed
+    pushed = {b: [0.0, 0.0] for b in free}
+    none = (0.0, 0.0)
+    for (u, p, a, q, s, ex, ey, start), first, second, _ in contacts:
+        if not (first in free or second in free) or (first in free and whole[first] != u) \
+                or (second in free and whole[second] != u):
+            continue
+        length = math.sqrt(ex * ex + ey * ey)
+        if length == 0.0:
+            continue
+        nx, ny = (-ey / length, ex / length) if start > 0.0 else (ey / length, -ex / length)
+        dp, dc = pushed.get(first, none), pushed.get(second, none)
+        rx = xs[p] - oxs[p] + dp[0] - (1.0 - s) * (xs[a] - oxs[a]) - s * (xs[q] - oxs[q]) - dc[0]
+        ry = ys[p] - oys[p] + dp[1] - (1.0 - s) * (ys[a] - oys[a]) - s * (ys[q] - oys[q]) - dc[1]
+        speed = -(rx * nx + ry * ny)
+        if speed <= rest:
+            continue
+        slip = ry * nx - rx * ny
+        push = speed
+        drag = _slowed(slip, friction * speed) - slip
+        jx = nx * push - ny * drag
+        jy = ny * push + nx * drag
+        total = mobility[first] + mobility[second]
+        for b, share in ((first, mobility[first] / total), (second, -mobility[second] / total)):
+            if b in pushed:
+                pushed[b][0] += jx * share
+                pushed[b][1] += jy * share
+    return [(p, xs[p] - oxs[p] + dx, ys[p] - oys[p] + dy)
+            for b, (dx, dy) in pushed.items() if dx or dy for p in members[b]]
+
+
+def _give(world: World, motions: list[tuple[int, float, float]]) -> None:
+    """Set each point's motion (p, vx, vy) where it now is: rewound, it goes on so."""
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+    for p, vx, vy in motions:
+        oxs[p] = xs[p] - vx
+        oys[p] = ys[p] - vy
+
+
 def _bounced(speed: float, bounce: float, cap: float, rest: float) -> float:
     """The speed out of a surface hit at `speed`: `bounce` times it, at most
     `cap`, or none below the resting speed `rest` (`World._bounds`' rule)."""
@@ -547,7 +664,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     self_collision = world.params.self_collision == 1
     stick_a, stick_b = world.stick_a, world.stick_b
     if not stick_a:
-        return [], [], []
+        return [], [], _Overlaps(world, radius)
     cell = max(2.0 * radius, sum(world.rest) / len(world.rest), 0.5)
     inv = 1.0 / cell
     floor = math.floor
@@ -913,6 +1030,7 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
                 _impact(impacts, p, stop)
                 _impact(impacts, a, stop)
                 _impact(impacts, b, stop)
+                overlaps.struck.append((stop if stop > 0.0 else 0.0, p, a, b, s, ex, ey, start))
     if remember:
         sides[key] = side
     reach = overlaps.reach
@@ -937,11 +1055,16 @@ class _Overlaps(list):
     a point in a substep), so an overlap this substep's motion did not make
     (`_solve_overlaps`). And in `crossed`, (p, a) for each point p that
     began the substep on the wrong side of the stick a–b it is kept on,
-    beside it: sunk into its body (`_separate`)."""
+    beside it: sunk into its body (`_separate`). And in `struck`, (u, p,
+    a, b, s, ex, ey, start) for each point p the swept test stops short of
+    the stick a–b, at fraction u of its motion: s where along the stick it
+    crossed, (ex, ey) the stick as the motion ends, `start` the side p came
+    from (signed), for `_bumps`."""
 
     def __init__(self, world: World, radius: float) -> None:
         super().__init__()
         self.crossed: list[tuple[int, int]] = []
+        self.struck: list[tuple[float, int, int, int, float, float, float, float]] = []
         h = world.substep_time
         self.radius = radius
         self.slop = abs(world.params.gravity) * h * h

@@ -1058,6 +1058,56 @@ def test_a_square_kicked_up_the_ramp_goes_up_it(friction: float):
     assert y < y0  # up the slope (friction 1 tips it over its lower corner)
 
 
+def thrown_onto_a_slab(friction: float) -> list[float]:
+    """The centre's x, frame by frame, of a square thrown right at 5 cells a
+    frame as it falls onto a wide slab lying on the floor (a body, not an
+    obstacle): its corners hit the slab's top edge at speed, and the swept
+    test stops it."""
+    world = World(60, 20, Params(bounce=0.0, classic_bounce=0, friction=friction))
+    slab = [world.add_point(x, y) for x, y in ((1, 12), (58, 12), (58, 17.5), (1, 17.5))]
+    for a, b in ((0, 1), (1, 2), (2, 3), (3, 0), (0, 2), (1, 3)):
+        world.add_stick(slab[a], slab[b])
+    square = add_square(world, 5, 0, 3.0)
+    world.kick(1)
+    xs = []
+    for _ in range(40):
+        world.step()
+        xs.append(centre(world, square)[0])
+    assert min(world.ys[p] for p in square) < 12.0 < max(world.ys[p] for p in square) + 1.0  # on the slab
+    return xs
+
+
+def test_a_square_thrown_onto_another_body_slides_on_it_as_friction_allows():
+    # Rewound and no more, it stopped where it landed, at any friction: at
+    # 33.5 cells across by frame 10, 33.9 by frame 40 (onto the floor it
+    # slides on to the wall, 53.8 by frame 10).
+    slides = {friction: thrown_onto_a_slab(friction) for friction in (0.0, 0.3, 1.0)}
+    assert slides[0.0][9] > 50  # at the right wall by frame 10, and back off it
+    assert slides[0.3][-1] > 45
+    assert slides[1.0][-1] < slides[0.3][-1] - 5 and slides[1.0][-1] > 36
+
+
+@pytest.mark.parametrize("substeps", [1, 4])
+@pytest.mark.parametrize("speed", [2.0, 5.0])
+def test_a_square_thrown_at_another_gives_it_half_its_speed(substeps: int, speed: float):
+    # Bodies meet without bounce: the two go on together at half the speed,
+    # as the contacts leave them at 4 substeps. At 1 the swept test stopped
+    # both, and they lost all of it (0.006 cells a frame each way).
+    world = World(800, 20, Params(gravity=0.0, damping=1.0, classic_bounce=0, substeps=substeps))
+    thrown, hit = add_square(world, 10, 8, 4), add_square(world, 40, 8.5, 4)
+    for p in thrown:
+        world.old_xs[p] = world.xs[p] - speed / substeps
+    for _ in range(40):
+        world.step()
+
+    def speed_of(square: list[int]) -> float:
+        return sum(world.xs[p] - world.old_xs[p] for p in square) / len(square) * substeps
+
+    assert min(world.xs[p] for p in hit) > 45  # struck
+    assert speed_of(thrown) == pytest.approx(speed / 2, abs=0.05)
+    assert speed_of(hit) == pytest.approx(speed / 2, abs=0.05)
+
+
 def test_the_ramp_scene_holds_its_square_from_friction_0_23_as_the_readme_says():
     def travel(friction: float) -> float:
         world = SCENES["ramp"](SCENES["ramp"].params().replace(friction=friction))
