@@ -284,7 +284,13 @@ SCENES: dict[str, Scene] = {
               {"classic_bounce": 0, "bounce": 0.1, "friction": 0.3, "iterations": 10}),
         Scene("ramp", "A square on a slope of 0.2: friction decides whether it slides", layout_ramp,
               {"classic_bounce": 0, "bounce": 0.0, "friction": 0.5}),
+        # Shape keeping pops a square crushed flat on the floor back up (at
+        # one pass a frame the heap's weight crushes its bodies): its sticks,
+        # all along the floor, hold it flat for good. At 0.3 a heap of wide
+        # points (radius 3) never came to rest, the pull and the contacts
+        # undoing each other.
         Scene("pile", "Small bodies falling into a heap", layout_pile,
-              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.4, "iterations": 10, "substeps": 2, "radius": 0.3}),
+              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.4, "iterations": 10, "substeps": 2, "radius": 0.3,
+               "shape": 0.1}),
     )
 }

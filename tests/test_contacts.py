@@ -330,14 +330,16 @@ def test_a_heap_that_fell_through_itself_while_collisions_were_off_comes_apart_a
     assert kinetic_energy(world) < 0.01
 
 
-@pytest.mark.parametrize("radius", [0.6, 1.0])
+@pytest.mark.parametrize("radius", [0.25, 0.3, 0.4, 0.6, 1.0])
 def test_a_pile_crushed_at_one_pass_comes_apart_when_the_passes_are_raised(radius: float):
     # At 1 substep of 1 pass the heap's weight crushes its bodies (a soft
     # solve: that is what one pass does). Given back the scene's 2 x 10,
     # the heap stayed tangled for good: a point left deep past a stick it
     # was kept beside (it had gone round the stick's end) was pushed back
     # the whole way, through other bodies: 40 points inside, 147% strain, a
-    # kinetic energy of 2.5e4 at a radius of 0.6, and 5.8e4 at 1.
+    # kinetic energy of 2.5e4 at a radius of 0.6, and 5.8e4 at 1. Without
+    # the scene's shape keeping, at radii of 0.25 to 0.4 a square stayed
+    # crushed flat on the floor (67% to 82% strain), its sticks all along it.
     scene = SCENES["pile"]
     world = scene(params=scene.params().replace(radius=radius, substeps=1, iterations=1))
     for _ in range(250):
