@@ -225,6 +225,7 @@ class VerletApp(App):
         self.set_reactive(VerletApp.zoom_fit, launch.zoom == "fit")
         self.loop.fit = self.zoom_fit
         self.screenshot_dir = screenshot_dir
+        self._screenshots_due = 0
         # Recording and snapshot tests step frames themselves (`advance`), so
         # that what they capture does not depend on the wall clock; inputs are
         # then applied as they come, there being no frame running meanwhile.
@@ -818,9 +819,24 @@ class VerletApp(App):
         self.submit(self._from_panel(ResetAll()))
 
     def action_screenshot(self) -> None:
-        # Keys typed with the s (a value's enter) may have changed the layout
-        # still to be drawn: the slider back in place of its field.
-        self.call_after_refresh(self._save_screenshot)
+        # Keys typed with the s (a value's enter) may have changed what is
+        # still to be drawn: the slider back in place of its field, and the
+        # footer's keys for the focus, composed a few messages later.
+        self._screenshots_due += 1
+        self.call_after_refresh(self._save_screenshots)
+
+    def _save_screenshots(self) -> None:
+        """Each screenshot asked for, once the screen is drawn as the keys before it left it."""
+        footers = self.screen.query(Footer)
+        if footers and footers.first().composing:
+            return  # `on_footer_composed` comes back here
+        while self._screenshots_due:
+            self._screenshots_due -= 1
+            self._save_screenshot()
+
+    def on_footer_composed(self) -> None:
+        if self._screenshots_due:
+            self.call_after_refresh(self._save_screenshots)
 
     def _save_screenshot(self) -> None:
         path = self._stamped_path(self.screenshot_dir, "svg")

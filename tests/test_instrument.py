@@ -313,7 +313,9 @@ async def test_tab_arrows_enter_and_a_value_in_one_burst_set_the_slider_reached(
 
 async def test_a_screenshot_asked_for_as_a_field_closes_shows_the_slider_back(tmp_path):
     # The screenshot was taken as the s came, before the screen was laid out
-    # again: the row's slider was hidden still and the saved SVG showed none.
+    # again: the row's slider was hidden still and the saved SVG showed none;
+    # taken a refresh later, the footer had no keys, composed anew for the
+    # slider's focus a few messages on.
     shots = tmp_path / "shots"
     app = make_app(screenshot_dir=shots)
     async with app.run_test(size=SIZE) as pilot:
@@ -323,7 +325,9 @@ async def test_a_screenshot_asked_for_as_a_field_closes_shows_the_slider_back(tm
         await settle(pilot)
         assert app.session.params.bounce == 0.5
         (saved,) = shots.glob("*.svg")
-        assert saved.read_text().count(THUMB) == sliders
+        svg = saved.read_text().replace("&#160;", " ")
+        assert svg.count(THUMB) == sliders
+        assert "adjust" in svg  # the footer of the slider that has the focus
 
 
 @pytest.mark.parametrize(("keys", "values"), [

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 
 from textual import events
 from textual.geometry import Size
+from textual.message import Message
 from textual.screen import Screen
 from textual.widget import Widget
 from textual.widgets import Footer as TextualFooter
@@ -36,10 +37,15 @@ class Footer(TextualFooter):
     }
     """
 
+    class Composed(Message):
+        """The footer shows the keys in force now."""
+
     def __init__(self, drop: Sequence[str] = ()) -> None:
         super().__init__(compact=True)
         self.drop = tuple(drop)
         self._shown: tuple[tuple[str, str, str], ...] | None = None  # (key, action, description)
+        # How many compositions of changed keys are still to come (a screenshot waits for them).
+        self._pending = 0
 
     def bindings_changed(self, screen: Screen) -> None:
         bindings = [(binding, enabled) for _, binding, enabled, _ in screen.active_bindings.values()
@@ -48,6 +54,9 @@ class Footer(TextualFooter):
         if shown != self._shown or not self.is_attached:
             self._shown = shown
             super().bindings_changed(screen)
+            # Textual's condition for composing them anew, after the next refresh.
+            if self.is_attached and screen is self.screen and screen.app.app_focus:
+                self._pending += 1
             return
         enabled = {binding.key: on for binding, on in bindings}
         # FooterKey keeps its enabled state in `_disabled` and has no public
@@ -60,6 +69,14 @@ class Footer(TextualFooter):
     async def recompose(self) -> None:
         await super().recompose()
         self._fit()
+        self._pending = max(0, self._pending - 1)
+        if not self._pending:
+            self.post_message(self.Composed())
+
+    @property
+    def composing(self) -> bool:
+        """Whether keys changed are still to be shown."""
+        return self._pending > 0
 
     def on_resize(self, event: events.Resize) -> None:
         self._fit()
