@@ -47,6 +47,10 @@ _ROW = 1 << 32
 # test stopped: a row of bodies kicked into a wall stops one body a round.
 IMPACT_ROUNDS = 8
 
+# How many times `_bumps` goes over the strikes: a push at one may send a
+# body on into another it struck.
+BUMP_PASSES = 4
+
 
 def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | None:
     """The contact pass for this substep, or None when nothing can touch.
@@ -61,11 +65,12 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     impacts: dict[int, float] = {}
     kept = world.contact_sides
     sunk: list[int] = []
-    pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept, sunk) if bodies else ([], [], [])
+    pairs, outs, overlaps = (_stick_pairs(world, radius, impacts, kept, sunk) if bodies
+                             else ([], [], _Overlaps(world, radius)))
     if sunk and _separate(world, kept):
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
-    # What stops a point other than another body: a segment's end, an obstacle (`_bumps`).
+    # Where a segment's end stops a point, kept apart for `_bumps`.
     ended: dict[int, float] = {}
     ends = _end_pairs(world, radius, ended) if world.segments and world.stick_a else []
     for p, u in ended.items():
@@ -82,7 +87,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
     glances = _glances(world, whole, alone, hits, others, rebounds) if hits else []
-    bumps = _bumps(world, whole, overlaps, outs, ended, hits, rebounds) if bodies and overlaps.struck else []
+    bumps = _bumps(world, whole, overlaps, outs, ended, hits, rebounds) if overlaps.struck else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
     # look again, a round for each body in the row. An open body's points
@@ -98,6 +103,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
         whole = _stops(world, impacts, steady)[0]
         alone = {}
+        if bumps and whole:
+            bumps = _unstopped(world, bumps, whole, overlaps.struck)
     if rebounds:
         _rebound(world, rebounds)
     if glances:
@@ -476,10 +483,7 @@ def _glances(world: World, whole: dict[int, float], alone: dict[int, float],
     for p, hit in hits.items():
         if hit[0] < first.get(body[p], (1.0,))[0]:
             first[body[p]] = hit
-    blocked: dict[int, float] = {}  # the earliest other stop of each body
-    for p, u in others.items():
-        if u < blocked.get(body[p], 1.0):
-            blocked[body[p]] = u
+    blocked = _earliest(body, others.items())  # the earliest other stop of each body
     walled = {rebound[0] for rebound in rebounds}
     xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
     held = world.held
@@ -543,27 +547,25 @@ def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: lis
     given its motion back, it would go on into that one. Nor one that
     began the substep inside another or on the wrong side of its stick
     (`outs`, `overlaps.crossed`): the contacts part those first. A strike
-    no faster than the resting speed changes nothing. A body with a pinned
-    or held point is not moved, and others are stopped against it."""
+    no faster than the resting speed changes nothing. A body all of whose
+    points are pinned is not moved, and others push off it; one only partly
+    pinned or held is not still, and what strikes it stops as before
+    (pushed off as off a wall, a square thrown at a rope pinned at its top
+    stopped, and the rope's points were only rewound)."""
     body = world.bodies()
     loops = world.loops()
     members = world.body_points()
+    w = world.inv_mass
     strikes = [strike for strike in overlaps.struck if body[strike[1]] != body[strike[2]]]
     involved = {body[strike[i]] for strike in strikes for i in (1, 2)}
     mobility = _mobility(world, {b: members[b] for b in involved})
-    blocked: dict[int, float] = {}  # the earliest other stop of each body
-    for p, u in ended.items():
-        if u < blocked.get(body[p], 1.0):
-            blocked[body[p]] = u
-    for p, hit in hits.items():
-        if hit[0] < blocked.get(body[p], 1.0):
-            blocked[body[p]] = hit[0]
+    # Bodies all of whose points are pinned: the only ones others may push off.
+    still = {b for b in involved if all(w[p] == 0.0 for p in members[b])}
+    blocked = _earliest(body, [*ended.items(), *((p, hit[0]) for p, hit in hits.items())])
     walled = {body[rebound[0]] for rebound in rebounds}
     tangled = {body[i] for pair in (*outs, *overlaps.crossed) for i in pair[:2]}
     free = {b for b in involved if mobility[b] and loops[b] is not None and b not in walled
             and b not in tangled and whole.get(b, 1.0) < blocked.get(b, 1.0)}
-    # The strikes at each body's stop; a body struck there by one that
-    # cannot be bumped stays stopped, and so does what struck it, and so on.
     # A strike on a closed body's brace rather than its outline, at a corner,
     # has no one surface to push off: the brace's normal threw a square
     # thrown at a pinned wall of sticks up and down (36 cells a substep).
@@ -571,25 +573,47 @@ def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: lis
                for a, c in zip(loop, loop[1:] + loop[:1])}
     contacts = [(strike, body[p], body[a], loops[body[a]] is None or ((a, c) if a < c else (c, a)) in outline)
                 for strike in strikes for p, a, c in (strike[1:4],)]
+    _hold_back(contacts, free, still, whole)
+    active = [(strike, first, second) for strike, first, second, _ in contacts
+              if (first in free or second in free)
+              and all(b in still or (b in free and whole[b] == strike[0]) for b in (first, second))]
+    pushed = {b: [0.0, 0.0] for b in free}
+    for _ in range(BUMP_PASSES):
+        if not _push_apart(world, active, mobility, pushed):
+            break
+    return [(p, xs[p] - oxs[p] + dx, ys[p] - oys[p] + dy)
+            for xs, ys, oxs, oys in ((world.xs, world.ys, world.old_xs, world.old_ys),)
+            for b, (dx, dy) in pushed.items() if dx or dy for p in members[b]]
+
+
+def _hold_back(contacts: list, free: set[int], still: set[int], whole: dict[int, float]) -> None:
+    """Take out of `free` each body struck at its stop on a brace (not
+    `sound`), or by a body neither still nor free and stopped then: given
+    its motion back it would go on into that one. Then what struck it,
+    and so on."""
     settled = False
     while not settled:
         settled = True
         for strike, first, second, sound in contacts:
             u = strike[0]
             for b, other in ((first, second), (second, first)):
-                if b in free and u == whole[b] and (not sound or mobility[other] and (
-                        other not in free or whole[other] != u)):
+                if b in free and u == whole[b] and not (sound and (
+                        other in still or other in free and whole[other] == u)):
                     free.discard(b)
                     settled = False
+
+
+def _push_apart(world: World, contacts: list, mobility: dict[int, float], pushed: dict[int, list[float]]) -> bool:
+    """One pass of `_bumps` over the strikes: at each where the two bodies,
+    with what they have been `pushed` so far, still close faster than the
+    resting speed, push them apart by their shares of it. Returns whether
+    any was."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     friction = world.params.friction
     rest = world.resting_speed
-    pushed = {b: [0.0, 0.0] for b in free}
     none = (0.0, 0.0)
-    for (u, p, a, q, s, ex, ey, start), first, second, _ in contacts:
-        if not (first in free or second in free) or (first in free and whole[first] != u) \
-                or (second in free and whole[second] != u):
-            continue
+    moved = False
+    for (_, p, a, q, s, ex, ey, start), first, second in contacts:
         length = math.sqrt(ex * ex + ey * ey)
         if length == 0.0:
             continue
@@ -601,17 +625,37 @@ def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: lis
         if speed <= rest:
             continue
         slip = ry * nx - rx * ny
-        push = speed
         drag = _slowed(slip, friction * speed) - slip
-        jx = nx * push - ny * drag
-        jy = ny * push + nx * drag
+        jx = nx * speed - ny * drag
+        jy = ny * speed + nx * drag
         total = mobility[first] + mobility[second]
         for b, share in ((first, mobility[first] / total), (second, -mobility[second] / total)):
             if b in pushed:
                 pushed[b][0] += jx * share
                 pushed[b][1] += jy * share
-    return [(p, xs[p] - oxs[p] + dx, ys[p] - oys[p] + dy)
-            for b, (dx, dy) in pushed.items() if dx or dy for p in members[b]]
+        moved = True
+    return moved
+
+
+def _unstopped(world: World, motions: list[tuple[int, float, float]], whole: dict[int, float],
+               struck: list[tuple[float, int, int, int, float, float, float, float]]) -> list[tuple[int, float, float]]:
+    """`motions` (`_bumps`) less those of the bodies a later round stopped
+    (`whole`) and of the bodies they struck: given their motion back, they
+    would go on into each other."""
+    body = world.bodies()
+    stopped = set(whole)
+    stopped.update(body[i] for strike in struck if body[strike[1]] in whole or body[strike[2]] in whole
+                   for i in strike[1:3])
+    return [motion for motion in motions if body[motion[0]] not in stopped]
+
+
+def _earliest(body: list[int], stops) -> dict[int, float]:
+    """The earliest of `stops` ((point, u) pairs) of each body."""
+    first: dict[int, float] = {}
+    for p, u in stops:
+        if u < first.get(body[p], 1.0):
+            first[body[p]] = u
+    return first
 
 
 def _give(world: World, motions: list[tuple[int, float, float]]) -> None:
