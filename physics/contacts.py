@@ -437,10 +437,10 @@ def _rebound(world: World, rebounds: list[tuple[int, float, float, int]]) -> Non
     fast one hit a wall near dead, a body landing while sliding lost its
     slide."""
     params = world.params
-    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     cap = world.MAX_SPEED / params.substeps
     rest = world.resting_speed
     friction = params.friction
+    motions = []
     for p, vx, vy, bounds in rebounds:
         if bounds & (_RIGHT | _LEFT):
             speed = vx if bounds & _RIGHT else -vx
@@ -455,8 +455,8 @@ def _rebound(world: World, rebounds: list[tuple[int, float, float, int]]) -> Non
                 out = _bounced(speed, bounce, cap, rest)
                 vy = -out if bounds & _FLOOR else out
                 vx = _slowed(vx, friction * speed)
-        oxs[p] = xs[p] - vx
-        oys[p] = ys[p] - vy
+        motions.append((p, vx, vy))
+    _give(world, motions)
 
 
 def _hit(hits: dict[int, tuple[float, float, float]], p: int, u: float, nx: float, ny: float) -> None:
@@ -509,10 +509,10 @@ def _glance(world: World, glances: list[tuple[int, float, float, float, float]])
     was, at friction 0 too: its lower corners, resting on the slope, hit
     it at once."""
     params = world.params
-    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     cap = world.MAX_SPEED / params.substeps
     rest = world.resting_speed
     bounce, friction = params.bounce, params.friction
+    motions = []
     for p, vx, vy, nx, ny in glances:
         speed = -(vx * nx + vy * ny)
         if speed > 0.0:
@@ -520,8 +520,8 @@ def _glance(world: World, glances: list[tuple[int, float, float, float, float]])
             slip = _slowed(vy * nx - vx * ny, friction * speed)
             vx = -ny * slip + nx * out
             vy = nx * slip + ny * out
-        oxs[p] = xs[p] - vx
-        oys[p] = ys[p] - vy
+        motions.append((p, vx, vy))
+    _give(world, motions)
 
 
 def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: list[tuple[int, int, int, float]],
@@ -569,21 +569,31 @@ def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: lis
     # A strike on a closed body's brace rather than its outline, at a corner,
     # has no one surface to push off: the brace's normal threw a square
     # thrown at a pinned wall of sticks up and down (36 cells a substep).
-    outline = {(a, c) if a < c else (c, a) for loop in (loops[b] for b in involved) if loop is not None
+    outline = {_edge(a, c) for loop in (loops[b] for b in involved) if loop is not None
                for a, c in zip(loop, loop[1:] + loop[:1])}
-    contacts = [(strike, body[p], body[a], loops[body[a]] is None or ((a, c) if a < c else (c, a)) in outline)
-                for strike in strikes for p, a, c in (strike[1:4],)]
+    contacts = [(strike, body[strike[1]], body[strike[2]],
+                 loops[body[strike[2]]] is None or _edge(strike[2], strike[3]) in outline)
+                for strike in strikes]
     _hold_back(contacts, free, still, whole)
-    active = [(strike, first, second) for strike, first, second, _ in contacts
-              if (first in free or second in free)
-              and all(b in still or (b in free and whole[b] == strike[0]) for b in (first, second))]
+    active = []  # (p, a, q, s, nx, ny, first, second): the strikes to push apart at
+    for (u, p, a, q, s, ex, ey, start), first, second, _ in contacts:
+        length = math.sqrt(ex * ex + ey * ey)
+        if length and (first in free or second in free) and all(
+                b in still or (b in free and whole[b] == u) for b in (first, second)):
+            side = 1.0 if start > 0.0 else -1.0  # the normal points to where p came from
+            active.append((p, a, q, s, -ey / length * side, ex / length * side, first, second))
     pushed = {b: [0.0, 0.0] for b in free}
     for _ in range(BUMP_PASSES):
         if not _push_apart(world, active, mobility, pushed):
             break
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     return [(p, xs[p] - oxs[p] + dx, ys[p] - oys[p] + dy)
-            for xs, ys, oxs, oys in ((world.xs, world.ys, world.old_xs, world.old_ys),)
             for b, (dx, dy) in pushed.items() if dx or dy for p in members[b]]
+
+
+def _edge(a: int, b: int) -> tuple[int, int]:
+    """The stick between points a and b, whichever way round."""
+    return (a, b) if a < b else (b, a)
 
 
 def _hold_back(contacts: list, free: set[int], still: set[int], whole: dict[int, float]) -> None:
@@ -613,11 +623,7 @@ def _push_apart(world: World, contacts: list, mobility: dict[int, float], pushed
     rest = world.resting_speed
     none = (0.0, 0.0)
     moved = False
-    for (_, p, a, q, s, ex, ey, start), first, second in contacts:
-        length = math.sqrt(ex * ex + ey * ey)
-        if length == 0.0:
-            continue
-        nx, ny = (-ey / length, ex / length) if start > 0.0 else (ey / length, -ex / length)
+    for p, a, q, s, nx, ny, first, second in contacts:
         dp, dc = pushed.get(first, none), pushed.get(second, none)
         rx = xs[p] - oxs[p] + dp[0] - (1.0 - s) * (xs[a] - oxs[a]) - s * (xs[q] - oxs[q]) - dc[0]
         ry = ys[p] - oys[p] + dp[1] - (1.0 - s) * (ys[a] - oys[a]) - s * (ys[q] - oys[q]) - dc[1]

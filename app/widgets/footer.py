@@ -69,6 +69,7 @@ class Footer(TextualFooter):
     async def recompose(self) -> None:
         await super().recompose()
         self._fit()
+        # Not below 0: Textual also recomposes it of its own accord (its `compact`).
         self._pending = max(0, self._pending - 1)
         if not self._pending:
             self.post_message(self.Composed())
