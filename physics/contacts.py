@@ -87,7 +87,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
     glances = _glances(world, whole, alone, hits, others, rebounds) if hits else []
-    bumps = _bumps(world, whole, overlaps, outs, ended, hits, rebounds) if overlaps.struck else []
+    bumps = _bumps(world, whole, alone, overlaps, outs, ended, hits, rebounds) if overlaps.struck else []
     # A closed body stopped short may now be run into by one that was
     # following it (a heap kicked into a wall), and that one by the next:
     # look again, a round for each body in the row. An open body's points
@@ -524,71 +524,162 @@ def _glance(world: World, glances: list[tuple[int, float, float, float, float]])
     _give(world, motions)
 
 
-def _bumps(world: World, whole: dict[int, float], overlaps: _Overlaps, outs: list[tuple[int, int, int, float]],
-           ended: dict[int, float], hits: dict[int, tuple[float, float, float]],
+def _bumps(world: World, whole: dict[int, float], alone: dict[int, float], overlaps: _Overlaps,
+           outs: list[tuple[int, int, int, float]], ended: dict[int, float],
+           hits: dict[int, tuple[float, float, float]],
            rebounds: list[tuple[int, float, float, int]]) -> list[tuple[int, float, float]]:
-    """The motion to give each point of a closed body the swept test stopped
-    against another body (`overlaps.struck`), for `_give`: its own as it
-    struck, changed as the two bodies push each other apart at the contact,
-    each as a whole by its mass (`_mobility`). Their speed towards each
-    other there is stopped, as a contact between bodies stops it pass by
-    pass (bodies do not bounce off each other), and their slip along the
-    struck stick is slowed by `friction` times that speed, as at an
-    obstacle (`_glance`). Rewound and no more, a square thrown onto a slab
-    lying on the floor stopped where it landed (33.5 cells across, 34.4
-    fifty frames on; onto the floor it slid on to the wall), and two
-    squares meeting head on at one substep both stopped dead.
+    """The motion to give each point the swept test stopped at a strike on
+    another body (`overlaps.struck`), for `_give`: its own as it struck,
+    changed as the two push each other apart at the contact by their
+    masses. Their speed towards each other there is stopped, as a contact
+    between bodies stops it pass by pass (bodies do not bounce off each
+    other), and their slip along the struck stick is slowed by `friction`
+    times that speed, as at an obstacle (`_glance`). Rewound and no more, a
+    square thrown onto a slab lying on the floor stopped where it landed
+    (33.5 cells across, 34.4 fifty frames on; onto the floor it slid on to
+    the wall), two squares meeting head on at one substep both stopped
+    dead, and a square thrown at a hanging rope stopped against it, the
+    rope unmoved.
 
-    Only a body stopped first by a strike: not one a bound stopped
-    (`rebounds`), nor one an obstacle or a segment's end (`hits`, `ended`)
-    stops as soon, which would stop it again the next substep, its speed
-    never spent. Nor one a strike joins to a body still moving or stopped
-    otherwise (an open body's point is stopped alone, a cloth, a rope):
-    given its motion back, it would go on into that one. Nor one that
-    began the substep inside another or on the wrong side of its stick
-    (`outs`, `overlaps.crossed`): the contacts part those first. A strike
-    no faster than the resting speed changes nothing. A body all of whose
-    points are pinned is not moved, and others push off it; one only partly
-    pinned or held is not still, and what strikes it stops as before
-    (pushed off as off a wall, a square thrown at a rope pinned at its top
-    stopped, and the rope's points were only rewound)."""
+    A closed body free to move goes as a whole, by its mass (`_mobility`);
+    any other (a cloth, a rope, a body pinned or held at some points) is
+    pushed point by point at the struck points, by their own masses, and
+    its sticks carry the push on (`_units`). Pinned and held points are
+    not moved, and others push off them. Only what a strike stopped first
+    is pushed: not a body a bound stopped (`rebounds`), nor a point an
+    obstacle or a segment's end (`hits`, `ended`) stops as soon, which would
+    stop it again the next substep, its speed never spent. Nor what a
+    strike joins to something stopped otherwise (`_hold_back`): given its
+    motion back, it would go on into that. Nor a body that began the
+    substep inside another or on the wrong side of its stick (`outs`,
+    `overlaps.crossed`): the contacts part those first. A strike no faster
+    than the resting speed changes nothing."""
     body = world.bodies()
     loops = world.loops()
     members = world.body_points()
-    w = world.inv_mass
     strikes = [strike for strike in overlaps.struck if body[strike[1]] != body[strike[2]]]
     involved = {body[strike[i]] for strike in strikes for i in (1, 2)}
     mobility = _mobility(world, {b: members[b] for b in involved})
-    # Bodies all of whose points are pinned: the only ones others may push off.
-    still = {b for b in involved if all(w[p] == 0.0 for p in members[b])}
-    blocked = _earliest(body, [*ended.items(), *((p, hit[0]) for p, hit in hits.items())])
+    whole_units = {b for b in involved if mobility[b] and loops[b] is not None}
+    mass: dict[int, float] = {}     # each unit's inverse mass (`_units`)
+    stopped: dict[int, float] = {}  # where the swept test stopped each unit's motion
+    blocked = dict(ended)
+    for p, hit in hits.items():
+        blocked[p] = min(blocked.get(p, 1.0), hit[0])
+    body_blocked = _earliest(body, blocked.items())
     walled = {body[rebound[0]] for rebound in rebounds}
     tangled = {body[i] for pair in (*outs, *overlaps.crossed) for i in pair[:2]}
-    free = {b for b in involved if mobility[b] and loops[b] is not None and b not in walled
-            and b not in tangled and whole.get(b, 1.0) < blocked.get(b, 1.0)}
-    # A strike on a closed body's brace rather than its outline, at a corner,
-    # has no one surface to push off: the brace's normal threw a square
-    # thrown at a pinned wall of sticks up and down (36 cells a substep).
     outline = {_edge(a, c) for loop in (loops[b] for b in involved) if loop is not None
                for a, c in zip(loop, loop[1:] + loop[:1])}
-    contacts = [(strike, body[strike[1]], body[strike[2]],
-                 loops[body[strike[2]]] is None or _edge(strike[2], strike[3]) in outline)
-                for strike in strikes]
-    _hold_back(contacts, free, still, whole)
-    active = []  # (p, a, q, s, nx, ny, first, second): the strikes to push apart at
-    for (u, p, a, q, s, ex, ey, start), first, second, _ in contacts:
+    contacts = []  # (u, terms, units: [(unit, its share of the contact's motion)], normal or None)
+    for u, p, a, q, s, ex, ey, start in strikes:
+        terms = ((p, 1.0), (a, s - 1.0), (q, -s))
+        shares = _units(world, terms, whole_units, mobility, mass, stopped, whole, alone)
+        struck = body[q]
         length = math.sqrt(ex * ex + ey * ey)
-        if length and (first in free or second in free) and all(
-                b in still or (b in free and whole[b] == u) for b in (first, second)):
+        if loops[struck] is None or _edge(a, q) in outline:
             side = 1.0 if start > 0.0 else -1.0  # the normal points to where p came from
-            active.append((p, a, q, s, -ey / length * side, ex / length * side, first, second))
-    pushed = {b: [0.0, 0.0] for b in free}
+            normal = (-ey / length * side, ex / length * side) if length else None
+        elif struck in whole_units:
+            normal = _corner_normal(world, p, a if s < 0.5 else q, loops[struck], u)
+        else:
+            # Pushed point by point off a brace, the body would be pushed at
+            # the brace's far end, inside it.
+            normal = None
+        contacts.append((u, terms, shares, normal))
+    free = set()
+    for unit, stop in stopped.items():
+        b = -1 - unit if unit < 0 else body[unit]
+        # A closed body stops whole, so whatever stops any point of it.
+        until = body_blocked.get(b, 1.0) if loops[b] is not None else blocked.get(unit, 1.0)
+        if mass[unit] and b not in walled and b not in tangled and stop < until:
+            free.add(unit)
+    _hold_back(contacts, free, mass, stopped)
+    active = []  # (terms, shares, nx, ny): the strikes to push apart at
+    for u, terms, shares, normal in contacts:
+        if normal and any(unit in free for unit, _ in shares) and all(
+                _settles(unit, u, free, mass, stopped) for unit, _ in shares):
+            active.append((terms, shares, *normal))
+    pushed = {unit: [0.0, 0.0] for unit in free}
     for _ in range(BUMP_PASSES):
-        if not _push_apart(world, active, mobility, pushed):
+        if not _push_apart(world, active, mass, pushed):
             break
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     return [(p, xs[p] - oxs[p] + dx, ys[p] - oys[p] + dy)
-            for b, (dx, dy) in pushed.items() if dx or dy for p in members[b]]
+            for unit, (dx, dy) in pushed.items() if dx or dy
+            for p in (members[-1 - unit] if unit < 0 else (unit,))]
+
+
+def _units(world: World, terms, whole_units: set[int], mobility: dict[int, float], mass: dict[int, float],
+           stopped: dict[int, float], whole: dict[int, float], alone: dict[int, float]) -> list[tuple[int, float]]:
+    """(unit, its share of the contact's motion) for the units that `terms`
+    ((point, its share)) move as: a body in `whole_units` as one, numbered
+    -1 - its number, any other point by point, numbered as the point.
+    Records each one's inverse mass in `mass` (a pinned or held point's 0)
+    and where the swept test stopped it in `stopped` (a closed body stops
+    whole, an open one's points alone: `_stops`)."""
+    body = world.bodies()
+    w = world.inv_mass
+    held = world.held
+    shares: dict[int, float] = {}
+    for p, share in terms:
+        b = body[p]
+        unit = -1 - b if b in whole_units else p
+        if unit not in mass:
+            mass[unit] = mobility[b] if unit < 0 else 0.0 if p == held else w[p]
+            stopped[unit] = whole.get(b, 1.0) if unit < 0 or b in whole else alone.get(p, 1.0)
+        shares[unit] = shares.get(unit, 0.0) + share
+    return list(shares.items())
+
+
+def _corner_normal(world: World, p: int, corner: int, loop: list[int], u: float) -> tuple[float, float] | None:
+    """The way out of a closed body's outline (`loop`) to point p, from the
+    nearest point of it beside `corner`, where each was at fraction u of its
+    motion: for a strike on a brace near its end at `corner`. Radius short
+    of the brace, a point the swept test stops there is still outside the
+    outline, short of its edges. The brace's own normal, across the corner,
+    threw a square thrown at a pinned wall of sticks up and down (36 cells
+    a substep). None when p was inside, or the corner not on the outline."""
+    if corner not in loop:
+        return None
+    xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
+
+    def at(i: int) -> tuple[float, float]:
+        return oxs[i] + (xs[i] - oxs[i]) * u, oys[i] + (ys[i] - oys[i]) * u
+
+    k = loop.index(corner)
+    px, py = at(p)
+    cx, cy = at(corner)
+    area = 0.0  # twice the outline's signed area: which way round it goes
+    for i, j in zip(loop, loop[1:] + loop[:1]):
+        (ix, iy), (jx, jy) = at(i), at(j)
+        area += ix * jy - jx * iy
+    best = None
+    outside = False
+    for other, turn in ((loop[k - 1], -1.0), (loop[(k + 1) % len(loop)], 1.0)):
+        ox, oy = at(other)
+        ex, ey = ox - cx, oy - cy
+        length2 = ex * ex + ey * ey
+        t = ((px - cx) * ex + (py - cy) * ey) / length2 if length2 else 0.0
+        t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+        dx, dy = px - cx - ex * t, py - cy - ey * t
+        d2 = dx * dx + dy * dy
+        if best is None or d2 < best[0]:
+            best = (d2, dx, dy)
+        # Outward of this edge, for the outline going round as `area` says.
+        if (ey * (px - cx) - ex * (py - cy)) * turn * area > 0.0:
+            outside = True
+    d2, dx, dy = best
+    if not outside or not d2:
+        return None
+    d = math.sqrt(d2)
+    return dx / d, dy / d
+
+
+def _settles(unit: int, u: float, free: set[int], mass: dict[int, float], stopped: dict[int, float]) -> bool:
+    """Whether `unit` may take part in a push at a strike at u: not moved
+    (pinned or held), or free and stopped there."""
+    return not mass[unit] or unit in free and stopped[unit] == u
 
 
 def _edge(a: int, b: int) -> tuple[int, int]:
@@ -596,49 +687,56 @@ def _edge(a: int, b: int) -> tuple[int, int]:
     return (a, b) if a < b else (b, a)
 
 
-def _hold_back(contacts: list, free: set[int], still: set[int], whole: dict[int, float]) -> None:
-    """Take out of `free` each body struck at its stop on a brace (not
-    `sound`), or by a body neither still nor free and stopped then: given
-    its motion back it would go on into that one. Then what struck it,
-    and so on."""
+def _hold_back(contacts: list, free: set[int], mass: dict[int, float], stopped: dict[int, float]) -> None:
+    """Take out of `free` each unit stopped at a strike on a brace (not
+    `sound`), or at one with a unit that may not take part (`_settles`):
+    given its motion back it would go on into that one. Then what struck
+    it, and so on."""
     settled = False
     while not settled:
         settled = True
-        for strike, first, second, sound in contacts:
-            u = strike[0]
-            for b, other in ((first, second), (second, first)):
-                if b in free and u == whole[b] and not (sound and (
-                        other in still or other in free and whole[other] == u)):
-                    free.discard(b)
+        for u, _, shares, normal in contacts:
+            if normal and all(_settles(unit, u, free, mass, stopped) for unit, _ in shares):
+                continue
+            for unit, _ in shares:
+                if unit in free and stopped[unit] == u:
+                    free.discard(unit)
                     settled = False
 
 
-def _push_apart(world: World, contacts: list, mobility: dict[int, float], pushed: dict[int, list[float]]) -> bool:
-    """One pass of `_bumps` over the strikes: at each where the two bodies,
+def _push_apart(world: World, contacts: list, mass: dict[int, float], pushed: dict[int, list[float]]) -> bool:
+    """One pass of `_bumps` over the strikes: at each where the two sides,
     with what they have been `pushed` so far, still close faster than the
-    resting speed, push them apart by their shares of it. Returns whether
-    any was."""
+    resting speed, push their units apart, each by its inverse mass times
+    its share of the contact's motion. Returns whether any was."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     friction = world.params.friction
     rest = world.resting_speed
     none = (0.0, 0.0)
     moved = False
-    for p, a, q, s, nx, ny, first, second in contacts:
-        dp, dc = pushed.get(first, none), pushed.get(second, none)
-        rx = xs[p] - oxs[p] + dp[0] - (1.0 - s) * (xs[a] - oxs[a]) - s * (xs[q] - oxs[q]) - dc[0]
-        ry = ys[p] - oys[p] + dp[1] - (1.0 - s) * (ys[a] - oys[a]) - s * (ys[q] - oys[q]) - dc[1]
+    for terms, shares, nx, ny in contacts:
+        rx = ry = 0.0
+        for p, share in terms:
+            rx += share * (xs[p] - oxs[p])
+            ry += share * (ys[p] - oys[p])
+        give = 0.0  # how readily the contact's motion changes: sum of mass times share squared
+        for unit, share in shares:
+            d = pushed.get(unit, none)
+            rx += share * d[0]
+            ry += share * d[1]
+            give += mass[unit] * share * share
         speed = -(rx * nx + ry * ny)
-        if speed <= rest:
+        if speed <= rest or not give:
             continue
         slip = ry * nx - rx * ny
         drag = _slowed(slip, friction * speed) - slip
-        jx = nx * speed - ny * drag
-        jy = ny * speed + nx * drag
-        total = mobility[first] + mobility[second]
-        for b, share in ((first, mobility[first] / total), (second, -mobility[second] / total)):
-            if b in pushed:
-                pushed[b][0] += jx * share
-                pushed[b][1] += jy * share
+        jx = (nx * speed - ny * drag) / give
+        jy = (ny * speed + nx * drag) / give
+        for unit, share in shares:
+            if unit in pushed:
+                k = mass[unit] * share
+                pushed[unit][0] += jx * k
+                pushed[unit][1] += jy * k
         moved = True
     return moved
 

@@ -1110,6 +1110,56 @@ def test_a_square_thrown_at_another_gives_it_half_its_speed(substeps: int, speed
     assert speed_of(hit) == pytest.approx(speed / 2, abs=0.05)
 
 
+@pytest.mark.parametrize("offset", [0.0, 3.9])
+@pytest.mark.parametrize("speed", [5.0, 10.0])
+def test_squares_meeting_corner_to_corner_go_on_together(offset: float, speed: float):
+    # Corners level, or the thrown one's top corner just under the other's
+    # bottom one: the swept test stops a corner short of the other's brace
+    # before its edges, and the brace has no one surface to push off. Both
+    # stopped dead (0.14 and 0.15 cells a frame of 5; 0.20 and 0.20 with the
+    # corners 3.9 apart).
+    world = World(800, 20, Params(gravity=0.0, damping=1.0, classic_bounce=0, substeps=1))
+    thrown, hit = add_square(world, 10, 8, 4), add_square(world, 40, 8 + offset, 4)
+    for p in thrown:
+        world.old_xs[p] = world.xs[p] - speed
+    for _ in range(40):
+        world.step()
+    for square in (thrown, hit):
+        assert sum(world.xs[p] - world.old_xs[p] for p in square) / 4 == pytest.approx(speed / 2, abs=0.1)
+
+
+def thrown_at_a_rope(substeps: int, speed: float) -> tuple[float, float, float]:
+    """A square thrown right at `speed` cells a frame, in zero gravity, at a
+    rope of 12 points pinned at its top: the furthest right the rope swung
+    over 20 frames, and the square's speed and centre's x after them."""
+    world = World(100, 20, Params(gravity=0.0, bounce=0.0, classic_bounce=0, substeps=substeps))
+    rope = [world.add_point(30, 2 + i, pinned=i == 0) for i in range(12)]
+    for a, b in zip(rope, rope[1:]):
+        world.add_stick(a, b)
+    square = add_square(world, 10, 8, 3)
+    for p in square:
+        world.old_xs[p] = world.xs[p] - speed / substeps
+    swung = 30.0
+    for _ in range(20):
+        world.step()
+        swung = max(swung, *(world.xs[p] for p in rope))
+    speed_after = sum(world.xs[p] - world.old_xs[p] for p in square) / 4 * substeps
+    return swung, speed_after, centre(world, square)[0]
+
+
+@pytest.mark.parametrize("substeps", [1, 2, 4])
+@pytest.mark.parametrize("speed", [5.0, 10.0])
+def test_a_square_thrown_at_a_hanging_rope_swings_it_and_goes_on(substeps: int, speed: float):
+    # The rope is pushed at the points struck, by their own masses, and its
+    # sticks carry the push on. Pushed as a whole, it is held by its pin; so
+    # the square stopped dead against it, and the rope did not swing (its
+    # furthest right 30.0, the square's speed 0.00 after).
+    swung, speed_after, x = thrown_at_a_rope(substeps, speed)
+    assert swung > 35
+    assert 0.1 * speed < speed_after < 0.6 * speed
+    assert x > 35   # past where the rope hung
+
+
 def test_the_ramp_scene_holds_its_square_from_friction_0_23_as_the_readme_says():
     def travel(friction: float) -> float:
         world = SCENES["ramp"](SCENES["ramp"].params().replace(friction=friction))
