@@ -64,6 +64,10 @@ READOUT_RATE = 4
 # and the palette.
 FOOTER_DROP = ("cycle_style", "screenshot", "undo", "command_palette", "restart", "step_once")
 GIL_SWITCH_INTERVAL = 0.001  # seconds
+# How many times over a screenshot waits for the messages queued as it is
+# asked for (`VerletApp._after_messages`): a row's Changed bubbles through
+# the panel and the screen up to the app, a queue each.
+MESSAGE_ROUNDS = 8
 # Inputs after which the panel shows the session's parameters again.
 PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene, FromWorld, CompareOn, CompareOff,
                 CopyParams, Swap)
@@ -226,6 +230,7 @@ class VerletApp(App):
         self.loop.fit = self.zoom_fit
         self.screenshot_dir = screenshot_dir
         self._screenshots_due = 0
+        self._screenshots_after = 0  # the inputs pushed the shown frame must have taken before they are saved
         # Recording and snapshot tests step frames themselves (`advance`), so
         # that what they capture does not depend on the wall clock; inputs are
         # then applied as they come, there being no frame running meanwhile.
@@ -487,6 +492,9 @@ class VerletApp(App):
                 self._latest_metrics = frame.metrics
             self._profile_frame(frame, last=frame is frames[-1])
         self._latest = frames[-1]
+        if self._screenshots_after and self._latest.taken >= self._screenshots_after:
+            self._screenshots_after = 0
+            self.call_after_refresh(self._save_screenshots)
         # Entering or leaving compare mode lays the canvases out again and
         # draws the frame again for the new layout.
         relaid = self.comparing != (len(self._latest.rows) > 1)
@@ -820,10 +828,40 @@ class VerletApp(App):
 
     def action_screenshot(self) -> None:
         # Keys typed with the s (a value's enter) may have changed what is
-        # still to be drawn: the slider back in place of its field, and the
-        # footer's keys for the focus, composed a few messages later.
+        # still to be drawn: their messages still on their way up to the app
+        # (the row's Changed), their inputs still to be applied by the loop,
+        # the slider back in place of its field, and the footer's keys for
+        # the focus, composed a few messages later. Taken as the s came, the
+        # SVG showed the panel's undo count and h one change behind.
         self._screenshots_due += 1
-        self.call_after_refresh(self._save_screenshots)
+        self._after_messages(self._after_inputs)
+
+    def _after_messages(self, then: Callable[[], None], rounds: int = MESSAGE_ROUNDS) -> None:
+        """Call `then` once the messages now queued in the app and the
+        screen's widgets are handled, and those they post on, up to `rounds`
+        times over (one for each widget a message bubbles through)."""
+        busy = [node for node in (self, *self.screen.walk_children(with_self=True)) if node.message_queue_size]
+        left = 0
+
+        def handled() -> None:
+            nonlocal left
+            left -= 1
+            if not left:
+                self._after_messages(then, rounds - 1)
+
+        if rounds:
+            for node in busy:
+                left += node.call_later(handled)
+        if not left:
+            then()
+
+    def _after_inputs(self) -> None:
+        """Save the screenshots due once the loop has applied, and the app
+        shown, every input pushed so far."""
+        if self.realtime and self._latest.taken < self.loop.pushed:
+            self._screenshots_after = self.loop.pushed  # `_show` comes back
+        else:
+            self.call_after_refresh(self._save_screenshots)
 
     def _save_screenshots(self) -> None:
         """Each screenshot asked for, once the screen is drawn as the keys before it left it."""

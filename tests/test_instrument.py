@@ -330,6 +330,28 @@ async def test_a_screenshot_asked_for_as_a_field_closes_shows_the_slider_back(tm
         assert "adjust" in svg  # the footer of the slider that has the focus
 
 
+@pytest.mark.parametrize("realtime", [False, True])
+async def test_a_screenshot_asked_for_with_a_value_shows_what_the_value_changed(tmp_path, realtime):
+    # The s ran as the app took it, before the row's Changed had come up
+    # to the app: the value was not yet even pushed to the world, and the
+    # SVG showed the title's undo count and the substep's length one change
+    # behind (no "undo 1/1", h = 1/60 / 2 still).
+    shots = tmp_path / "shots"
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=realtime, screenshot_dir=shots)
+    async with app.run_test(size=(100, 30)) as pilot:
+        await focus_slider(app, pilot, "substeps")
+        send_burst(app, ("enter", "backspace", "4", "enter", "s"))
+        for _ in range(40):
+            await pilot.pause(0.05)
+            if list(shots.glob("*.svg")):
+                break
+        assert app.session.params.substeps == 4
+        (saved,) = shots.glob("*.svg")
+        svg = saved.read_text().replace("&#160;", " ")
+        assert "undo 1/1" in svg
+        assert "h = timestep / substeps = 0.04" in svg   # 0.16 in 4 substeps
+
+
 @pytest.mark.parametrize(("keys", "values"), [
     # The field's enter was its own binding, run once the key reached it, and
     # the row closed the field a message later: the keys after it had gone
