@@ -854,6 +854,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     # cell of its own body whose sticks all lie near it (`World.near`).
     ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
             for key, found in grid.items()} if self_collision else None
+    knotted = _knotted(world, near) if self_collision else {}
     pairs = []
     overlaps = _Overlaps(world, radius)
     get = grid.get
@@ -887,6 +888,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
             seen = None if cx0 == cx1 and cy0 == cy1 else set()
         mine = body[p]
         mine_near = near[p] if near is not None else ()
+        loose = knotted.get(p, ())
         wp = w[p]
         last = -1       # the body of the last stick looked at, and whether p is inside it
         out = None
@@ -901,7 +903,8 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
                     for k in found:
                         a = stick_a[k]
                         b = stick_b[k]
-                        if body[a] == mine and (not self_collision or a in mine_near or b in mine_near):
+                        if body[a] == mine and (not self_collision or a in mine_near or b in mine_near
+                                                or a in loose or b in loose):
                             continue
                         if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
                             continue
@@ -942,6 +945,56 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     if sunk is not None:
         sunk.extend(p for p, a in overlaps.crossed if body[p] != body[a] and closed[body[p]] and closed[body[a]])
     return pairs, outs, overlaps
+
+
+def _knotted(world: World, near: list[frozenset[int]]) -> dict[int, set[int]]:
+    """Where a body is folded through itself: for each end of two of its
+    sticks that crossed as the substep began, not near each other
+    (`World.near`), the points near the other stick's ends, whose sticks it
+    is let through (`_stick_pairs`). Held off them, the drape kicked up as
+    it fell lay knotted for good, each point held on the side of the sticks
+    it had gone through, its own sticks stretched across (572 crossings,
+    260% strain at frame 600, never at rest); let through, its sticks pull
+    it back. Let through the crossing sticks alone, some heaps kept
+    stirring (55% strain). Found on a grid of its own, of the sticks where
+    they lie: the contacts' grid, widened round each motion, paired each
+    stick with four times as many (instructions a frame of the drape
+    with self-collision: +93%, now +17%)."""
+    xs, ys = world.old_xs, world.old_ys
+    stick_a, stick_b = world.stick_a, world.stick_b
+    body = world.bodies()
+    inv = 1.0 / max(sum(world.rest) / len(world.rest), 0.5)
+    floor = math.floor
+    grid: dict[int, list[int]] = {}
+    knotted: dict[int, set[int]] = {}
+    for k, (a, b) in enumerate(zip(stick_a, stick_b)):
+        ax, ay, bx, by = xs[a], ys[a], xs[b], ys[b]
+        cx0, cx1 = floor(min(ax, bx) * inv), floor(max(ax, bx) * inv)
+        cy0, cy1 = floor(min(ay, by) * inv), floor(max(ay, by) * inv)
+        ex, ey = bx - ax, by - ay
+        near_a, near_b, mine = near[a], near[b], body[a]
+        seen = set()
+        for cx in range(cx0, cx1 + 1):
+            base = cx * _ROW
+            for cy in range(cy0, cy1 + 1):
+                found = grid.get(base + cy)
+                if found is None:
+                    grid[base + cy] = [k]
+                    continue
+                for m in found:
+                    c, d = stick_a[m], stick_b[m]
+                    if m in seen or body[c] != mine or c in near_a or c in near_b or d in near_a or d in near_b:
+                        continue
+                    seen.add(m)
+                    px, py, qx, qy = xs[c], ys[c], xs[d], ys[d]
+                    if ((ex * (py - ay) - ey * (px - ax) > 0.0) != (ex * (qy - ay) - ey * (qx - ax) > 0.0)
+                            and ((qx - px) * (ay - py) - (qy - py) * (ax - px) > 0.0)
+                            != ((qx - px) * (by - py) - (qy - py) * (bx - px) > 0.0)):
+                        for p, q in ((a, c), (a, d), (b, c), (b, d)):
+                            knotted.setdefault(p, set()).update(near[q])
+                            knotted.setdefault(q, set()).update(near[p])
+                found.append(k)
+    return knotted
 
 
 def _broad_ends(xs: list[float], ys: list[float], oxs: list[float], oys: list[float], w: list[float],

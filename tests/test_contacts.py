@@ -612,6 +612,25 @@ def test_the_drape_with_self_collision_comes_to_rest_as_it_drapes_without(switch
     assert max(world.strains()) < 0.25      # 20% as without self-collision
 
 
+@pytest.mark.parametrize(("frame", "kicks"), [(60, 2), (60, 4), (200, 4)])
+def test_the_drape_kicked_up_as_it_falls_with_self_collision_comes_unknotted(frame: int, kicks: int):
+    # Kicked up as it fell, the cloth sheared into a line, landed folded
+    # through itself, and lay knotted: each point held off the sticks it had
+    # gone through, its own sticks stretched across them. At frame 600:
+    # 260%, 281% and 63% strain; kinetic energy 42, 85 and 1e-26; 572, 729
+    # and 28 far sticks crossing. Let through where they cross, its sticks
+    # pull it back: 20%, 21%, 14%; 0, 0 and 23 crossings.
+    world = SCENES["drape"](SCENES["drape"].params().replace(self_collision=1))
+    for _ in range(frame):
+        world.step()
+    for _ in range(kicks):
+        world.kick(-1, vertical=True)
+    for _ in range(600):
+        world.step()
+    assert max(world.strains()) < 0.3
+    assert kinetic_energy(world) < 0.01
+
+
 def links_apart(world: World, fewest: int) -> list[tuple[int, int]]:
     """(point, stick) for every point and stick of one body at least
     `fewest` sticks apart."""
