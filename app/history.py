@@ -106,6 +106,12 @@ class History:
                 done += position < self._done
         self._changes, self._done = kept, done
 
+    def clear(self) -> None:
+        """Forget every change: a new scene's history starts with nothing to
+        undo or redo (the choices themselves stay in force)."""
+        self._changes.clear()
+        self._done = 0
+
     def undo(self) -> Change | None:
         """The change to take back (restore its `before`), or None at the start."""
         if self._done == 0:

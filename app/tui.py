@@ -474,9 +474,12 @@ class VerletApp(App):
                             title="Scene reset", severity="warning")
                 for index in frame.reset:
                     self.readouts[index].clear_history()
-            for change in frame.changes:
-                self._record(change)
+            # In the order applied: a preset's scene switch starts the history
+            # anew before its parameters become the new history's first step.
+            changes = deque(frame.changes)
             for stamped in frame.applied:
+                if changes and changes[0].input is stamped.input:
+                    self._record(changes.popleft())
                 self._merge_keys.pop(id(stamped.input), None)
                 self._travelling.discard(id(stamped.input))
                 self._follow_up(stamped.input)
@@ -513,12 +516,16 @@ class VerletApp(App):
     def _follow_up(self, item: Input) -> None:
         """What the UI says or resets after the worker applied an input."""
         if isinstance(item, SwitchScene):
+            # A new start: the changes made in the scene left are not steps to
+            # undo in this one; the choices they made stay in force (d, D).
             self._clear_histories()
+            self.history.clear()
+            self._show_history()
             self._notify_scene(item.name)
         elif isinstance(item, CompareOff):
             self._clear_histories()
             self.history.keep_world(item.keep)
-            self.query_one(ParamPanel).show_history(self.history.describe())
+            self._show_history()
         elif isinstance(item, (Restart, Swap)):
             self._clear_histories()
         elif isinstance(item, ResetAll) and not self.replaying:
@@ -613,6 +620,9 @@ class VerletApp(App):
         self.history.record(Change(change.before, change.after, what=change.input.text(),
                                    merge_key=self._merge_keys.get(id(change.input)),
                                    swap=isinstance(change.input, Swap)))
+        self._show_history()
+
+    def _show_history(self) -> None:
         self.query_one(ParamPanel).show_history(self.history.describe())
 
     def action_undo(self) -> None:
@@ -638,7 +648,7 @@ class VerletApp(App):
         for item in items:
             self._travelling.add(id(item))
             self.submit(item)
-        self.query_one(ParamPanel).show_history(self.history.describe())
+        self._show_history()
         defaults = [session.defaults.as_dict() for session in self.loop.sessions]
         self.notify(f"{done}: {change.recap(verb == 'undo', defaults)}", timeout=2)
 

@@ -15,6 +15,7 @@ from textual.widgets import Input, Label, Sparkline
 
 from app.commands import VerletCommands
 from app.history import CAPACITY
+from app.inputs import SetParams, SwitchScene
 from app.launch import Launch
 from app.tui import VerletApp
 from app.widgets.convergence import ConvergenceView, percent
@@ -176,17 +177,44 @@ async def test_a_hundred_steps_back():
         assert app.session.params.iterations == values[-1]
 
 
-async def test_undo_keeps_the_users_choices_across_a_scene_switch():
+async def test_a_scene_switch_starts_the_undo_history_anew_and_keeps_the_choices():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await focus_slider(app, pilot, "gravity")
-        await pilot.press("end")
-        await pilot.press("escape", "3")
-        assert app.session.scene == "cloth" and app.session.params.gravity == 100.0
+        await pilot.press("end", "left", "left")
+        await undo(pilot, 2)
+        assert panel_title(app) == "parameters · undo 1/3"
+        await pilot.press("escape", "7")
+        assert app.session.scene == "stack"
+        assert panel_title(app) == "parameters" and app.history.describe() == ""
+        assert app.session.params.gravity == 100.0  # the choice followed into the stack
         await undo(pilot)
-        assert app.session.scene == "cloth"
-        assert app.session.params == SCENES["cloth"].params()
-        assert slider(app, "tear").value == 0.9
+        assert "Nothing to undo" in list(app._notifications)[-1].message
+        await redo(pilot)
+        assert "Nothing to redo" in list(app._notifications)[-1].message
+        assert app.session.params.gravity == 100.0
+        await focus_slider(app, pilot, "tear")
+        await pilot.press("right")
+        assert panel_title(app) == "parameters · undo 1/1"
+        await undo(pilot)
+        assert app.session.params == SCENES["stack"].params().replace(gravity=100.0)
+
+
+async def test_a_scene_switch_and_a_change_applied_in_one_frame_keep_the_change_as_a_step():
+    # As a preset naming a scene queues them for the live worker, which
+    # applies both at one frame's start.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, "kick")
+        await pilot.press("right")
+        app.loop.push(SwitchScene("cloth"))
+        app.loop.push(SetParams((("gravity", 5.0),)))
+        app.advance()
+        await pilot.pause()
+        assert app.session.scene == "cloth" and app.session.params.gravity == 5.0
+        assert panel_title(app) == "parameters · undo 1/1"
+        await undo(pilot)
+        assert app.session.params == SCENES["cloth"].params().replace(kick=5.5)
 
 
 async def test_undo_and_redo_are_in_the_footer_and_the_palette():
