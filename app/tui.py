@@ -59,10 +59,12 @@ from .widgets.value_input import ValueInput
 
 READOUT_RATE = 4
 # The footer's keys left out where they do not all fit, first to last (the
-# actions): at 80 columns it keeps kick, pause, step, restart, compare (and
-# in compare mode edit A/B), help and quit; the panel's own lines name undo
-# and the palette.
-FOOTER_DROP = ("cycle_style", "screenshot", "undo", "command_palette", "restart", "step_once")
+# actions). The screenshot goes last: it works wherever the footer is (but in
+# a value field, which takes the s), and no line of the panel names it, as
+# the panel's key help names undo, the palette and a slider's d. At 80
+# columns the canvas's footer keeps step and restart too; a slider's, its
+# own keys but step and restart; in compare mode a slider's leaves out its d.
+FOOTER_DROP = ("cycle_style", "undo", "command_palette", "restart", "step_once", "reset", "screenshot")
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # Inputs after which the panel shows the session's parameters again.
 PANEL_INPUTS = (SetParam, SetParams, Choose, ResetParam, ResetAll, SwitchScene, FromWorld, CompareOn, CompareOff,

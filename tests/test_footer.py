@@ -53,6 +53,21 @@ async def test_the_important_keys_are_shown_whole_and_the_rest_where_they_fit(si
             assert shown != every
 
 
+@pytest.mark.parametrize("size, compare", [((80, 24), False), ((80, 50), True)])
+async def test_the_screenshot_key_is_shown_wherever_it_works_at_80_columns(size, compare):
+    app = make_app(compare)
+    async with app.run_test(size=size) as pilot:
+        await pilot.pause()
+        assert "s svg" in footer_row(app)  # the canvas
+        await pilot.press("tab")
+        await pilot.pause()
+        row = footer_row(app)
+        assert "←→ adjust" in row and "⏎ type value" in row and "s svg" in row  # a slider
+        await pilot.press("enter")
+        await pilot.pause()
+        assert "s svg" not in footer_row(app)  # a value field, which the s is typed into
+
+
 async def test_pausing_lights_step_without_a_new_footer():
     app = make_app()
     async with app.run_test(size=(130, 30)) as pilot:
