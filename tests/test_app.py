@@ -819,6 +819,25 @@ async def test_every_line_of_the_key_help_fits_beside_the_panels_scrollbar(termi
         assert max(cell_len(line) for line in KEYS_HELP.splitlines()) <= width
 
 
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 30)])
+async def test_a_free_column_parts_the_panels_scrollbar_from_what_the_panel_shows(terminal):
+    # At 80x24 the thumb was drawn right after a value ("0.60▂"), as one more digit.
+    app = make_app()
+    async with app.run_test(size=terminal) as pilot:
+        await pilot.pause()
+        panel = app.query_one("#panel")
+        assert panel.show_vertical_scrollbar
+        bar = panel.vertical_scrollbar.region
+        for scrolled in (0, panel.max_scroll_y):  # the thumb at the top, then at the foot
+            panel.scroll_to(y=scrolled, animate=False)
+            await pilot.pause()
+            shown = [child for child in panel.children if child.region.area]
+            assert shown and all(child.region.right < bar.x for child in shown)
+            lines = app.screen._compositor.render_strips()
+            beside = ["".join(segment.text for segment in lines[y])[bar.x - 1] for y in bar.line_range]
+            assert beside == [" "] * bar.height
+
+
 async def test_the_panel_is_outlined_while_focus_is_in_it():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
