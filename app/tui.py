@@ -59,10 +59,12 @@ from .widgets.value_input import ValueInput
 
 READOUT_RATE = 4
 # The footer's keys left out where they do not all fit, first to last (the
-# actions): at 80 columns it keeps kick, pause, step, restart, compare (and
-# in compare mode edit A/B), help and quit; the panel's own lines name undo
-# and the palette.
-FOOTER_DROP = ("cycle_style", "screenshot", "undo", "command_palette", "restart", "step_once")
+# actions). The screenshot goes last: it works wherever the footer is (but in
+# a value field, which takes the s), and no line of the panel names it, as
+# the panel's key help names undo, the palette and a slider's d. At 80
+# columns the canvas's footer keeps step and restart too; a slider's, its
+# own keys but step and restart; in compare mode a slider's leaves out its d.
+FOOTER_DROP = ("cycle_style", "undo", "command_palette", "restart", "step_once", "reset", "screenshot")
 GIL_SWITCH_INTERVAL = 0.001  # seconds
 # How many times over a screenshot waits for the messages queued as it is
 # asked for (`VerletApp._after_messages`): a row's Changed bubbles through
@@ -479,9 +481,12 @@ class VerletApp(App):
                             title="Scene reset", severity="warning")
                 for index in frame.reset:
                     self.readouts[index].clear_history()
-            for change in frame.changes:
-                self._record(change)
+            # In the order applied: a preset's scene switch starts the history
+            # anew before its parameters become the new history's first step.
+            changes = deque(frame.changes)
             for stamped in frame.applied:
+                if changes and changes[0].input is stamped.input:
+                    self._record(changes.popleft())
                 self._merge_keys.pop(id(stamped.input), None)
                 self._travelling.discard(id(stamped.input))
                 self._follow_up(stamped.input)
@@ -521,12 +526,16 @@ class VerletApp(App):
     def _follow_up(self, item: Input) -> None:
         """What the UI says or resets after the worker applied an input."""
         if isinstance(item, SwitchScene):
+            # A new start: the changes made in the scene left are not steps to
+            # undo in this one; the choices they made stay in force (d, D).
             self._clear_histories()
+            self.history.clear()
+            self._show_history()
             self._notify_scene(item.name)
         elif isinstance(item, CompareOff):
             self._clear_histories()
             self.history.keep_world(item.keep)
-            self.query_one(ParamPanel).show_history(self.history.describe())
+            self._show_history()
         elif isinstance(item, (Restart, Swap)):
             self._clear_histories()
         elif isinstance(item, ResetAll) and not self.replaying:
@@ -621,6 +630,9 @@ class VerletApp(App):
         self.history.record(Change(change.before, change.after, what=change.input.text(),
                                    merge_key=self._merge_keys.get(id(change.input)),
                                    swap=isinstance(change.input, Swap)))
+        self._show_history()
+
+    def _show_history(self) -> None:
         self.query_one(ParamPanel).show_history(self.history.describe())
 
     def action_undo(self) -> None:
@@ -646,7 +658,7 @@ class VerletApp(App):
         for item in items:
             self._travelling.add(id(item))
             self.submit(item)
-        self.query_one(ParamPanel).show_history(self.history.describe())
+        self._show_history()
         defaults = [session.defaults.as_dict() for session in self.loop.sessions]
         self.notify(f"{done}: {change.recap(verb == 'undo', defaults)}", timeout=2)
 
