@@ -989,12 +989,25 @@ def _knotted(world: World, near: list[frozenset[int]]) -> dict[int, set[int]]:
                     px, py, qx, qy = xs[c], ys[c], xs[d], ys[d]
                     if ((ex * (py - ay) - ey * (px - ax) > 0.0) != (ex * (qy - ay) - ey * (qx - ax) > 0.0)
                             and ((qx - px) * (ay - py) - (qy - py) * (ax - px) > 0.0)
-                            != ((qx - px) * (by - py) - (qy - py) * (bx - px) > 0.0)):
+                            != ((qx - px) * (by - py) - (qy - py) * (bx - px) > 0.0)
+                            and not _crossed_as_built(world, a, b, c, d)):
                         for p, q in ((a, c), (a, d), (b, c), (b, d)):
                             knotted.setdefault(p, set()).update(near[q])
                             knotted.setdefault(q, set()).update(near[p])
                 found.append(k)
     return knotted
+
+
+def _crossed_as_built(world: World, a: int, b: int, c: int, d: int) -> bool:
+    """Whether the sticks a–b and c–d crossed where their points were added
+    (`World.home_xs`): a big square's braces, further apart along it than
+    `World.SELF_REACH`, cross by design, not folded through."""
+    xs, ys = world.home_xs, world.home_ys
+
+    def turn(p: int, q: int, r: int) -> bool:
+        return (xs[q] - xs[p]) * (ys[r] - ys[p]) - (ys[q] - ys[p]) * (xs[r] - xs[p]) > 0.0
+
+    return turn(a, b, c) != turn(a, b, d) and turn(c, d, a) != turn(c, d, b)
 
 
 def _broad_ends(xs: list[float], ys: list[float], oxs: list[float], oys: list[float], w: list[float],
