@@ -232,7 +232,8 @@ class VerletApp(App):
         self.loop.fit = self.zoom_fit
         self.screenshot_dir = screenshot_dir
         self._screenshots_due = 0
-        self._screenshots_after = 0  # the inputs pushed the shown frame must have taken before they are saved
+        # (inputs pushed, what to do once the shown frame has taken them): `_after_inputs`.
+        self._after_frame: list[tuple[int, Callable[[], None]]] = []
         # Recording and snapshot tests step frames themselves (`advance`), so
         # that what they capture does not depend on the wall clock; inputs are
         # then applied as they come, there being no frame running meanwhile.
@@ -497,9 +498,6 @@ class VerletApp(App):
                 self._latest_metrics = frame.metrics
             self._profile_frame(frame, last=frame is frames[-1])
         self._latest = frames[-1]
-        if self._screenshots_after and self._latest.taken >= self._screenshots_after:
-            self._screenshots_after = 0
-            self.call_after_refresh(self._save_screenshots)
         # Entering or leaving compare mode lays the canvases out again and
         # draws the frame again for the new layout.
         relaid = self.comparing != (len(self._latest.rows) > 1)
@@ -522,6 +520,12 @@ class VerletApp(App):
             # Stepped by hand, the readout samples each new frame (and a new
             # start), as it samples the live app's frames at its own rate.
             self._update_readout()
+        if self._after_frame:
+            taken = self._latest.taken
+            due = [then for pushed, then in self._after_frame if taken >= pushed]
+            self._after_frame = [(pushed, then) for pushed, then in self._after_frame if taken < pushed]
+            for then in due:
+                then()
 
     def _follow_up(self, item: Input) -> None:
         """What the UI says or resets after the worker applied an input."""
@@ -636,10 +640,13 @@ class VerletApp(App):
         self.query_one(ParamPanel).show_history(self.history.describe())
 
     def action_undo(self) -> None:
-        self._travel(self.history.undo(), lambda change: change.before, "undo", "Undid")
+        # After the keys before it: a value typed and entered with the
+        # ctrl+z is recorded only once the loop has applied it. Undone as the
+        # key came, the step before it was undone, and the value stayed.
+        self._after_inputs(lambda: self._travel(self.history.undo(), lambda change: change.before, "undo", "Undid"))
 
     def action_redo(self) -> None:
-        self._travel(self.history.redo(), lambda change: change.after, "redo", "Redid")
+        self._after_inputs(lambda: self._travel(self.history.redo(), lambda change: change.after, "redo", "Redid"))
 
     def _travel(self, change: Change | None, choices: Callable[[Change], tuple[Mapping[str, float | int], ...]],
                 verb: str, done: str) -> None:
@@ -846,7 +853,7 @@ class VerletApp(App):
         # the focus, composed a few messages later. Taken as the s came, the
         # SVG showed the panel's undo count and h one change behind.
         self._screenshots_due += 1
-        self._after_messages(self._after_inputs)
+        self._after_inputs(lambda: self.call_after_refresh(self._save_screenshots))
 
     def _after_messages(self, then: Callable[[], None], rounds: int = MESSAGE_ROUNDS) -> None:
         """Call `then` once the messages now queued in the app and the
@@ -867,13 +874,17 @@ class VerletApp(App):
         if not left:
             then()
 
-    def _after_inputs(self) -> None:
-        """Save the screenshots due once the loop has applied, and the app
-        shown, every input pushed so far."""
-        if self.realtime and self._latest.taken < self.loop.pushed:
-            self._screenshots_after = self.loop.pushed  # `_show` comes back
-        else:
-            self.call_after_refresh(self._save_screenshots)
+    def _after_inputs(self, then: Callable[[], None]) -> None:
+        """Call `then` once the keys and messages before it have had their
+        effect: the messages now queued handled (`_after_messages`), and
+        every input they pushed applied by the loop and shown."""
+        def pushed() -> None:
+            if self.realtime and self._latest.taken < self.loop.pushed:
+                self._after_frame.append((self.loop.pushed, then))  # `_show` calls it
+            else:
+                then()
+
+        self._after_messages(pushed)
 
     def _save_screenshots(self) -> None:
         """Each screenshot asked for, once the screen is drawn as the keys before it left it."""

@@ -380,6 +380,38 @@ async def test_a_screenshot_asked_for_with_a_value_shows_what_the_value_changed(
         assert "h = timestep / substeps = 0.04" in svg   # 0.16 in 4 substeps
 
 
+async def until(pilot, done) -> None:
+    """Let the app run (its worker too) until `done()`, for a few seconds at most."""
+    for _ in range(60):
+        if done():
+            return
+        await pilot.pause(0.05)
+
+
+@pytest.mark.parametrize("realtime", [False, True])
+@pytest.mark.parametrize(("first", "key", "bounce", "title", "said"), [
+    # Undone as the key came, before the value had even been pushed to the
+    # world: the bounce step was undone, then 0.9 set ("undo 1/1", bounce
+    # back at 1.25, the bounce step lost for redo).
+    ((), "ctrl+z", 1.3, "undo 1/2", "Undid: damping"),
+    # Redone first: bounce 1.3 came back, then 0.9 ("undo 2/2").
+    (("ctrl+z",), "ctrl+y", 1.25, "undo 1/1", "Nothing to redo"),
+])
+async def test_undo_and_redo_with_a_value_in_one_burst_act_after_it(realtime, first, key, bounce, title, said):
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=realtime)
+    async with app.run_test(size=(100, 30)) as pilot:
+        await focus_slider(app, pilot, "bounce")
+        await pilot.press("right", *first)
+        await until(pilot, lambda: app.history.describe() == ("undo 0/1" if first else "undo 1/1"))
+        await focus_slider(app, pilot, "damping")
+        send_burst(app, ("enter", "backspace", *"0.9", "enter", key))
+        await until(pilot, lambda: title in panel_title(app) and any(said in n.message for n in app._notifications))
+        assert title in panel_title(app)
+        assert any(said in n.message for n in app._notifications)
+        assert app.session.params.bounce == bounce
+        assert app.session.params.damping == (0.99 if key == "ctrl+z" else 0.9)
+
+
 @pytest.mark.parametrize(("keys", "values"), [
     # The field's enter was its own binding, run once the key reached it, and
     # the row closed the field a message later: the keys after it had gone
