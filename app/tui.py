@@ -918,7 +918,7 @@ class VerletApp(App):
             self.notify(f"Could not write {path}: {error.strerror or error}",
                         title="Export failed", severity="error")
             return
-        self.notify(str(path), title="Parameters exported")
+        self.notify(str(path), title=f"Parameters{self._of_world()} exported")
 
     def action_export(self) -> None:
         """Ask how: a TOML preset, or a program in one of the export formats."""
@@ -948,7 +948,12 @@ class VerletApp(App):
                         title="Export failed", severity="error")
             return
         run = language.RUN.format(path=path.name, exe=path.with_suffix(".exe").name)
-        self.notify(f"{path}\nRun it: {run}", title=f"{language.LABEL} program exported")
+        self.notify(f"{path}\nRun it: {run}", title=f"{language.LABEL} program{self._of_world()} exported")
+
+    def _of_world(self) -> str:
+        """Which world an export took, in compare mode: the panel's, which
+        the user may not have in mind (" of world B")."""
+        return f" of world {compare.NAMES[self.editing]}" if self.comparing else ""
 
     def load_preset(self, path: Path) -> None:
         """Apply a preset file, all or nothing: a bad one changes nothing."""

@@ -90,3 +90,21 @@ async def test_a_refused_export_notifies_and_writes_nothing(tmp_path, monkeypatc
         assert any("tear" in text and "collisions" in text and "cannot express" in text
                    for text in messages(app, "error"))
         assert list(tmp_path.iterdir()) == []
+
+
+async def test_an_export_in_compare_mode_says_which_world_it_took(tmp_path, monkeypatch):
+    # It took the world the panel edits, B here, and said only "Parameters
+    # exported" (a newcomer's report).
+    monkeypatch.chdir(tmp_path)
+    app = VerletApp(Launch("square", {}, "braille", (40, 20), compare={"gravity": 30.0}), realtime=False)
+    async with app.run_test(size=(130, 30)) as pilot:
+        await pilot.press("b")
+        await pilot.pause()
+        app.action_export_params()
+        app.export_program("python")
+        await pilot.pause()
+        titles = [n.title for n in app._notifications]
+        assert "Parameters of world B exported" in titles
+        assert "Python program of world B exported" in titles
+        (preset,) = tmp_path.glob("*.toml")
+        assert "gravity = 30" in preset.read_text()
