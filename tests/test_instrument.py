@@ -581,6 +581,22 @@ def test_an_error_is_shown_short_enough_for_the_panel_and_rounding_as_0(fraction
     assert len(f"error  mean {shown}  worst {shown}") <= 34
 
 
+async def test_passes_left_at_rounding_draw_no_bars():
+    # The wheel's first frames: its sticks at rest length to the float's
+    # rounding, each pass's worst error 1e-15 or so, stretched from least to
+    # greatest into full bars beside "worst 0%".
+    app = make_app("wheel")
+    async with app.run_test(size=SIZE) as pilot:
+        for _ in range(3):
+            app.advance()
+        await pilot.pause()
+        view = app.query_one(ConvergenceView)
+        assert 0.0 < max(view.convergence.passes) < 1e-10
+        assert app.query_one("#error-sparkline", Sparkline).data == [0.0] * len(view.convergence.passes)
+        line = app.query_one("#error-sparkline", Sparkline).render_line(0).text
+        assert set(line) <= {"▁"}
+
+
 async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
     app = make_app("cloth")
     async with app.run_test(size=SIZE) as pilot:

@@ -31,7 +31,9 @@ class ConvergenceView(Vertical):
             return
         self.query_one("#error-figures", Line).show(
             f"error  mean {percent(convergence.mean)}  worst {percent(convergence.worst)}")
-        self.query_one(Sparkline).data = list(convergence.passes)
+        # Stretched from least to greatest, passes all left at rounding drew
+        # full bars beside "worst 0%" (a newcomer's report): rounding is none.
+        self.query_one(Sparkline).data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
 
 
 # A relative error below this is the rounding of floats, not the solver's:
