@@ -852,8 +852,13 @@ class VerletApp(App):
         # the slider back in place of its field, and the footer's keys for
         # the focus, composed a few messages later. Taken as the s came, the
         # SVG showed the panel's undo count and h one change behind.
+        self._after_inputs(self._screenshot_due)
+
+    def _screenshot_due(self) -> None:
+        # Counted only now: a footer composed meanwhile (`on_footer_composed`)
+        # saves the screenshots due, and this one's inputs were not yet shown.
         self._screenshots_due += 1
-        self._after_inputs(lambda: self.call_after_refresh(self._save_screenshots))
+        self.call_after_refresh(self._save_screenshots)
 
     def _after_messages(self, then: Callable[[], None], rounds: int = MESSAGE_ROUNDS) -> None:
         """Call `then` once the messages now queued in the app and the

@@ -688,8 +688,8 @@ def _edge(a: int, b: int) -> tuple[int, int]:
 
 
 def _hold_back(contacts: list, free: set[int], mass: dict[int, float], stopped: dict[int, float]) -> None:
-    """Take out of `free` each unit stopped at a strike on a brace (not
-    `sound`), or at one with a unit that may not take part (`_settles`):
+    """Take out of `free` each unit stopped at a strike with no surface to
+    push off (no normal), or at one with a unit that may not take part (`_settles`):
     given its motion back it would go on into that one. Then what struck
     it, and so on."""
     settled = False
@@ -961,6 +961,7 @@ def _knotted(world: World, near: list[frozenset[int]]) -> dict[int, set[int]]:
     stick with four times as many (instructions a frame of the drape
     with self-collision: +93%, now +17%)."""
     xs, ys = world.old_xs, world.old_ys
+    home_xs, home_ys = world.home_xs, world.home_ys
     stick_a, stick_b = world.stick_a, world.stick_b
     body = world.bodies()
     inv = 1.0 / max(sum(world.rest) / len(world.rest), 0.5)
@@ -971,7 +972,6 @@ def _knotted(world: World, near: list[frozenset[int]]) -> dict[int, set[int]]:
         ax, ay, bx, by = xs[a], ys[a], xs[b], ys[b]
         cx0, cx1 = floor(min(ax, bx) * inv), floor(max(ax, bx) * inv)
         cy0, cy1 = floor(min(ay, by) * inv), floor(max(ay, by) * inv)
-        ex, ey = bx - ax, by - ay
         near_a, near_b, mine = near[a], near[b], body[a]
         seen = set()
         for cx in range(cx0, cx1 + 1):
@@ -986,11 +986,10 @@ def _knotted(world: World, near: list[frozenset[int]]) -> dict[int, set[int]]:
                     if m in seen or body[c] != mine or c in near_a or c in near_b or d in near_a or d in near_b:
                         continue
                     seen.add(m)
-                    px, py, qx, qy = xs[c], ys[c], xs[d], ys[d]
-                    if ((ex * (py - ay) - ey * (px - ax) > 0.0) != (ex * (qy - ay) - ey * (qx - ax) > 0.0)
-                            and ((qx - px) * (ay - py) - (qy - py) * (ax - px) > 0.0)
-                            != ((qx - px) * (by - py) - (qy - py) * (bx - px) > 0.0)
-                            and not _crossed_as_built(world, a, b, c, d)):
+                    # Not sticks that crossed where their points were added
+                    # (`World.home_xs`): a big square's braces, further apart
+                    # along it than `World.SELF_REACH`, cross by design.
+                    if _sticks_cross(xs, ys, a, b, c, d) and not _sticks_cross(home_xs, home_ys, a, b, c, d):
                         for p, q in ((a, c), (a, d), (b, c), (b, d)):
                             knotted.setdefault(p, set()).update(near[q])
                             knotted.setdefault(q, set()).update(near[p])
@@ -998,11 +997,8 @@ def _knotted(world: World, near: list[frozenset[int]]) -> dict[int, set[int]]:
     return knotted
 
 
-def _crossed_as_built(world: World, a: int, b: int, c: int, d: int) -> bool:
-    """Whether the sticks a–b and c–d crossed where their points were added
-    (`World.home_xs`): a big square's braces, further apart along it than
-    `World.SELF_REACH`, cross by design, not folded through."""
-    xs, ys = world.home_xs, world.home_ys
+def _sticks_cross(xs: list[float], ys: list[float], a: int, b: int, c: int, d: int) -> bool:
+    """Whether the sticks a–b and c–d cross, their points at (xs, ys)."""
 
     def turn(p: int, q: int, r: int) -> bool:
         return (xs[q] - xs[p]) * (ys[r] - ys[p]) - (ys[q] - ys[p]) * (xs[r] - xs[p]) > 0.0
