@@ -349,6 +349,10 @@ def largest_cloth_at(fps: float, frames: int) -> tuple[World, tuple[float, float
 # Scenes timed again with self_collision on: a cloth hanging, one draping.
 SELF_COLLIDING = ("cloth", "drape")
 
+# Radii the pile is timed again at: its broad phase pairs each point with
+# every stick within two radii of it, most of them clear in every pass.
+PILE_RADII = (1.2, 3.0)
+
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="python -m physics.bench", description=__doc__.splitlines()[0])
@@ -364,6 +368,10 @@ def main(argv: list[str] | None = None) -> None:
         world = scene(scene.params().replace(self_collision=1))
         print(f"{name + '+self':<10}{world.point_count:>8}{world.stick_count:>8}"
               f"{ms_per_frame(world.step, frames * 4):>10.3f}   (self_collision 1)")
+    for radius in PILE_RADII:
+        world = SCENES["pile"](SCENES["pile"].params().replace(radius=radius))
+        print(f"{'pile':<10}{world.point_count:>8}{world.stick_count:>8}"
+              f"{ms_per_frame(world.step, frames * 4):>10.3f}   (radius {radius:g})")
 
     print()
     print(f"{'cloth':<10}{'points':>8}{'sticks':>8}{'ms/frame':>10}{'us/elem':>9}"

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from functools import partial
 from operator import sub
 from typing import Any
 
@@ -46,6 +47,10 @@ _ROW = 1 << 32
 # How many times a substep looks again for bodies crossing ones the swept
 # test stopped: a row of bodies kicked into a wall stops one body a round.
 IMPACT_ROUNDS = 8
+
+# Fewer pairs than this in a substep are swept whole: noting which are
+# clear (`_Sweeps`) cost the stack (32 pairs, settling) 4% of its frame.
+NOTED_PAIRS = 64
 
 # How many times `_bumps` goes over the strikes: a push at one may send a
 # body on into another it struck.
@@ -130,6 +135,8 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     # What of each overlap's depth at the substep's start is still to be
     # moved out rather than thrown (`_solve_overlaps`).
     unmoved = [overlap[5] for overlap in overlaps]
+    sweep = (None if not pairs else _Sweeps(world, pairs, radius, friction).sweep if len(pairs) >= NOTED_PAIRS
+             else partial(_solve_sticks, xs, ys, oxs, oys, w, pairs, radius, friction, None, math.inf))
 
     def solve() -> None:
         nonlocal passes_left
@@ -140,7 +147,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
             _solve_overlaps(xs, ys, oxs, oys, w, overlaps, unmoved, radius, sqrt)
         if pairs:
             for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
-                _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt)
+                sweep()
         if circles:
             _solve_circles(xs, ys, oxs, oys, circles, circle_x, circle_y, skin2, friction, circle_grips, bounce,
                            cap, rest, began, sqrt)
@@ -799,10 +806,10 @@ def _stop(start: float, end: float, length: float, radius: float) -> float | Non
 
 def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: dict[int, float],
                  sunk: list[int] | None = None
-                 ) -> tuple[list[tuple[int, int, int, float]], list[tuple[int, int, int, float]], _Overlaps]:
-    """(point, a, b, side) for every point that may touch the stick a–b this
-    substep: a stick of another body (or of its own, not its own stick, with
-    self_collision). Crossings go into `impacts`. `kept`: the sides the last
+                 ) -> tuple[list[tuple[int, int, int, float, int]], list[tuple[int, int, int, float]], _Overlaps]:
+    """(point, a, b, side, index in the list) for every point that may
+    touch the stick a–b this substep: a stick of another body (or of its
+    own, not its own stick, with self_collision). Crossings go into `impacts`. `kept`: the sides the last
     substep kept (`_side_and_sweep`). And, apart, the same for every point
     inside another body, with the edge it is to leave it by (`_way_out`).
     `sunk`, when given, gets each point of a closed body that began the
@@ -940,7 +947,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
                         side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, impacts, joined,
                                                kept, sides, k * n + p, overlaps)
                         if side:
-                            pairs.append((p, a, b, side))
+                            pairs.append((p, a, b, side, len(pairs)))
     world.contact_sides = sides
     if sunk is not None:
         sunk.extend(p for p, a in overlaps.crossed if body[p] != body[a] and closed[body[p]] and closed[body[a]])
@@ -1596,9 +1603,125 @@ def _grips(count: int) -> Grips:
     return [0.0] * count, [0.0] * count
 
 
-def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
+class _Sweeps:
+    """The passes' sweeps over a substep's stick pairs, each pair looked at
+    only while it can touch.
+
+    Most pairs are clear by far: the broad phase takes every stick within
+    two radii of each motion. A pair whose point is clear of its stick by a
+    skin more than contact, on the side kept, stays clear until one of the
+    three has moved half a skin: its distance falls by at most what its
+    point and its stick's two ends move, and to come to the wrong side
+    beside the stick its point must swing 90 degrees round an end, further
+    than such moves can turn it if the stick is not short (`_near`). So a
+    sweep looks only at the pairs not clear as last noted, in the same
+    order, and each pair is solved exactly as a sweep over them all would
+    solve it. They are noted afresh once a sweep might move a point the
+    rest of half a skin (going by the last); one that does is finished over
+    every pair (`_solve_sticks` stops where the budget ran out)."""
+
+    def __init__(self, world: World, pairs: list[tuple[int, int, int, float, int]], radius: float,
+                 friction: float) -> None:
+        self.world = world
+        self.pairs = pairs
+        self.radius = radius
+        self.friction = friction
+        rest = world.rest
+        # As wide as contact, but at most half a typical stick, so that such a stick is not short (`_near`).
+        self.skin = min(radius, 0.5 * sum(rest) / len(rest)) if rest else radius
+        # The pairs not clear as last noted, and where every point was then.
+        self.near: list[tuple[int, int, int, float, int]] | None = None
+        self.noted_xs: list[float] = []
+        self.noted_ys: list[float] = []
+        # The most a sweep moved a point, the last time; sweeps since the note; whether notes pay.
+        self.last_moved = 0.0
+        self.swept = 0
+        self.noting = True
+
+    def sweep(self) -> None:
+        world = self.world
+        args = (world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass)
+        since = self._since_noted() if self.noting else None
+        if since is None:
+            _solve_sticks(*args, self.pairs, self.radius, self.friction, None, math.inf)
+            return
+        moved = [0.0] * len(world.xs)
+        stopped = _solve_sticks(*args, self.near, self.radius, self.friction, moved, 0.5 * self.skin - since)
+        self.swept += 1
+        self.last_moved = max(moved)
+        if stopped >= 0:
+            _solve_sticks(*args, self.pairs[stopped + 1:], self.radius, self.friction, None, math.inf)
+
+    def _since_noted(self) -> float | None:
+        """How far a point may have moved since the note, noting afresh
+        first if a sweep that moves as much as the last could take it
+        half a skin; None, and no more notes, if the last lasted one sweep."""
+        xs, ys = self.world.xs, self.world.ys
+        if self.near is not None:
+            # At most this far: the largest move along x and along y, found in C.
+            dx = max(map(abs, map(sub, xs, self.noted_xs)))
+            dy = max(map(abs, map(sub, ys, self.noted_ys)))
+            since = math.sqrt(dx * dx + dy * dy)
+            if since + self.last_moved < 0.5 * self.skin:
+                return since
+            if self.swept == 1:
+                # Such a note did not pay: the points move too far a sweep
+                # (a stack settling) for notes, this substep.
+                self.noting = False
+                return None
+        self.near = _near(xs, ys, self.pairs, self.radius, self.skin)
+        self.noted_xs = xs[:]
+        self.noted_ys = ys[:]
+        self.swept = 0
+        return 0.0
+
+
+def _near(xs, ys, pairs, radius, skin) -> list[tuple[int, int, int, float, int]]:
+    """Each pair whose point is not clear of its stick by `skin` beyond
+    `radius` on the side kept, or whose stick is short: one whose turn,
+    with its point's round an end, could take the point 90 degrees round
+    while none of the three moves half a skin. (Its ends' moves turn the
+    stick by up to asin(skin / length), the point's moves turn it round an
+    end by up to asin(skin / (radius + skin)).)"""
+    clear2 = (radius + skin) * (radius + skin)
+    short2 = skin * skin * clear2 / (radius * radius + 2.0 * radius * skin)
+    near = []
+    for pair in pairs:
+        p, a, b, side, _ = pair
+        ax = xs[a]
+        ay = ys[a]
+        ex = xs[b] - ax
+        ey = ys[b] - ay
+        length2 = ex * ex + ey * ey
+        qx = xs[p] - ax
+        qy = ys[p] - ay
+        across = (qy * ex - qx * ey) * side
+        if across < 0.0 or length2 <= short2:
+            near.append(pair)
+            continue
+        along = qx * ex + qy * ey
+        if along <= 0.0:
+            d2 = qx * qx + qy * qy
+        elif along >= length2:
+            qx -= ex
+            qy -= ey
+            d2 = qx * qx + qy * qy
+        else:
+            d2 = across * across / length2
+        if d2 < clear2:
+            near.append(pair)
+    return near
+
+
+def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, moved, budget) -> int:
+    """Solve the `pairs`, in turn (`_Sweeps`): each point kept
+    `radius` out from the stick on its side. Each correction is added to
+    what its points have `moved` (unless None); once one has moved more
+    than `budget`, stops and returns the pair's index (-1 when all are
+    solved)."""
+    sqrt = math.sqrt
     radius2 = radius * radius
-    for p, a, b, side in pairs:
+    for p, a, b, side, i in pairs:
         ax = xs[a]
         ay = ys[a]
         ex = xs[b] - ax
@@ -1615,8 +1738,9 @@ def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
             q = a if t <= 0.0 else b
             dx = px - xs[q]
             dy = py - ys[q]
-            if dx * dx + dy * dy < radius2:
-                _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt)
+            if dx * dx + dy * dy < radius2 and _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt,
+                                                             moved) > budget:
+                return i
             continue
         length = sqrt(length2)
         nx = -ey / length * side
@@ -1657,6 +1781,19 @@ def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, sqrt) -> None:
             ys[a] += ty * wa * mu
             xs[b] += tx * wb * mu
             ys[b] += ty * wb * mu
+            lam += mu if mu > 0.0 else -mu
+        if moved is None:
+            continue
+        # Each point moved at most its share of the push and the grip.
+        m = moved[p] + wp * lam
+        moved[p] = m
+        ma = moved[a] + wa * lam
+        moved[a] = ma
+        mb = moved[b] + wb * lam
+        moved[b] = mb
+        if m > budget or ma > budget or mb > budget:
+            return i
+    return -1
 
 
 def _push_out(xs, ys, oxs, oys, w, outs, radius, sqrt) -> None:
@@ -1757,18 +1894,19 @@ def _move(xs, ys, oxs, oys, w, p, a, b, t, nx, ny, depth, moved) -> bool:
     return True
 
 
-def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
-    """Point p against the end q of another body's stick: keep them `radius` apart."""
+def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt, moved) -> float:
+    """Point p against the end q of another body's stick: keep them `radius`
+    apart. Adds what each moves to `moved` (unless None); returns the greater."""
     dx = xs[p] - xs[q]
     dy = ys[p] - ys[q]
     d2 = dx * dx + dy * dy
     if d2 >= radius * radius or d2 == 0.0:
-        return
+        return 0.0
     wp = w[p]
     wq = w[q]
     total = wp + wq
     if total == 0.0:
-        return
+        return 0.0
     d = sqrt(d2)
     nx = dx / d
     ny = dy / d
@@ -1787,6 +1925,14 @@ def _solve_corner(xs, ys, oxs, oys, w, p, q, radius, friction, sqrt) -> None:
         ys[p] -= nx * wp * mu
         xs[q] -= ny * wq * mu
         ys[q] += nx * wq * mu
+        lam += mu if mu > 0.0 else -mu
+    if moved is None:
+        return 0.0
+    mp = moved[p] + wp * lam
+    moved[p] = mp
+    mq = moved[q] + wq * lam
+    moved[q] = mq
+    return mp if mp > mq else mq
 
 
 def _surface(xs, ys, oxs, oys, p, nx, ny, depth, friction, grips, k, bounce, cap, rest, began) -> None:

@@ -1219,3 +1219,88 @@ def test_friction_at_the_walls_slows_a_sliding_point():
         return world.ys[0]
 
     assert fall(0.0) > fall(0.5) > 0.0
+
+
+# -- the passes skip the pairs that are clear ----------------------------------------
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+import physics.contacts as contacts  # noqa: E402
+
+COORD = st.floats(-6.0, 6.0)
+MOVE = st.tuples(st.floats(0.0, 0.4999), st.floats(0.0, 2 * math.pi))
+
+
+@settings(max_examples=3000, deadline=None, derandomize=True)
+@given(radius=st.floats(0.1, 3.0), skin=st.floats(0.05, 3.0), side=st.sampled_from([1.0, -1.0]),
+       points=st.tuples(COORD, COORD, COORD, COORD, COORD, COORD), moves=st.tuples(MOVE, MOVE, MOVE),
+       friction=st.sampled_from([0.0, 1.0]))
+def test_a_pair_noted_clear_stays_clear_while_no_point_moves_half_a_skin(radius, skin, side, points, moves,
+                                                                        friction):
+    xs, ys = list(points[::2]), list(points[1::2])
+    pairs = [(0, 1, 2, side, 0)]
+    if contacts._near(xs, ys, pairs, radius, skin):
+        return
+    for q, (fraction, angle) in enumerate(moves):
+        xs[q] += fraction * skin * math.cos(angle)
+        ys[q] += fraction * skin * math.sin(angle)
+    moved_xs, moved_ys = xs[:], ys[:]
+    contacts._solve_sticks(xs, ys, moved_xs[:], moved_ys[:], [1.0] * 3, pairs, radius, friction, [0.0] * 3,
+                           math.inf)
+    assert (xs, ys) == (moved_xs, moved_ys)
+
+
+@pytest.mark.parametrize("scene, changes, kicks", [
+    ("pile", {"radius": 1.2}, 0), ("pile", {"radius": 3.0, "iterations": 1}, 0), ("pile", {}, 2),
+    ("pile", {"radius": 0.8, "friction": 0.6, "substeps": 4, "iterations": 3}, 2),
+    ("stack", {"radius": 1.5, "friction": 1.0}, 2), ("drape", {"self_collision": 1}, 2)])
+def test_the_passes_solve_each_pair_as_a_sweep_over_every_pair_would(monkeypatch, scene, changes, kicks):
+    def run() -> tuple[list[float], list[float]]:
+        world = SCENES[scene](SCENES[scene].params().replace(**changes))
+        for frame in range(160):
+            if frame in (60, 100):
+                for _ in range(kicks):
+                    world.kick(-1, vertical=True)
+                    world.kick(1)
+            world.step()
+        return world.xs, world.ys
+
+    looked = []
+    noted = contacts._near
+
+    def counted(xs, ys, pairs, radius, skin):
+        near = noted(xs, ys, pairs, radius, skin)
+        looked.append((len(near), len(pairs)))
+        return near
+
+    monkeypatch.setattr(contacts, "_near", counted)
+    skipping = run()
+    monkeypatch.setattr(contacts, "_near", lambda xs, ys, pairs, radius, skin: pairs)
+    assert run() == skipping
+    # And pairs were skipped: else this compares a sweep over every pair with itself.
+    assert sum(near for near, _ in looked) < 0.8 * sum(pairs for _, pairs in looked)
+
+
+def test_the_pile_at_a_large_radius_looks_at_few_of_its_pairs(monkeypatch):
+    looked, every = [], []
+    solve, sweep = contacts._solve_sticks, contacts._Sweeps.sweep
+
+    def counted_solve(xs, ys, oxs, oys, w, pairs, *rest):
+        looked.append(len(pairs))
+        return solve(xs, ys, oxs, oys, w, pairs, *rest)
+
+    def counted_sweep(self):
+        every.append(len(self.pairs))
+        sweep(self)
+
+    monkeypatch.setattr(contacts, "_solve_sticks", counted_solve)
+    monkeypatch.setattr(contacts._Sweeps, "sweep", counted_sweep)
+    world = SCENES["pile"](SCENES["pile"].params().replace(radius=1.2))
+    for _ in range(100):
+        world.step()
+    looked.clear()
+    every.clear()
+    for _ in range(100):
+        world.step()
+    assert sum(looked) < 0.35 * sum(every)
