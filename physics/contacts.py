@@ -908,6 +908,13 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
                                          and (ends is None or ends[base + cy] <= mine_near)):
                         continue
                     for k in found:
+                        if seen is not None:
+                            # A stick in several of the point's cells: what follows
+                            # decides the same for it each time, so once will do
+                            # (of the pile's 11,800 looks at a radius of 1.2, 9,600).
+                            if k in seen:
+                                continue
+                            seen.add(k)
                         a = stick_a[k]
                         b = stick_b[k]
                         if body[a] == mine and (not self_collision or a in mine_near or b in mine_near
@@ -918,10 +925,6 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
                         x0, x1, y0, y1 = boxes[k]
                         if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
                             continue
-                        if seen is not None:
-                            if k in seen:
-                                continue
-                            seen.add(k)
                         other = body[a]
                         if other != last:
                             # A point inside another closed body is pushed out of
