@@ -1629,9 +1629,8 @@ class _Sweeps:
         self.pairs = pairs
         self.radius = radius
         self.friction = friction
-        rest = world.rest
         # As wide as contact, but at most half a typical stick, so that such a stick is not short (`_near`).
-        self.skin = min(radius, 0.5 * sum(rest) / len(rest)) if rest else radius
+        self.skin = min(radius, 0.5 * sum(world.rest) / len(world.rest))
         # The pairs not clear as last noted, and where every point was then.
         self.near: list[tuple[int, int, int, float, int]] | None = None
         self.noted_xs: list[float] = []
