@@ -245,6 +245,7 @@ class VerletApp(App):
         # fps and CPU are over a second, steady enough at a few frames a second.
         self._samples: deque[tuple[float, int, float]] = deque(maxlen=READOUT_RATE + 1)
         self._painted = 0.0  # the canvas's paint time already given to the profile
+        self._slider_before_profile = False  # whether a slider had focus as the profile showed
         self._scene_toast: Notification | None = None
         self._focus_before_small: Widget | None = None
         self._unbound_on_arrival: weakref.WeakSet[events.Key] = weakref.WeakSet()
@@ -797,8 +798,18 @@ class VerletApp(App):
         mounted; only which one shows changes (a class on the screen would
         restyle every widget on it: about 100 ms)."""
         profile = self.profile
-        profile.display = not profile.display
-        self.query_one(ParamPanel).display = not profile.display
+        panel = self.query_one(ParamPanel)
+        showing = not profile.display
+        # Hidden, a focused slider leaves focus nowhere: the arrows neither
+        # kicked nor adjusted. The canvas takes it, and gives it back after.
+        handed = showing and panel.has_focus_within
+        if handed:
+            self.screen.set_focus(self.canvas)
+        profile.display = showing
+        panel.display = not showing
+        if not showing and self._slider_before_profile:
+            panel.focus_last_slider()
+        self._slider_before_profile = handed
         self._update_readout()
 
     def action_toggle_zoom(self) -> None:

@@ -163,6 +163,29 @@ async def test_p_shows_the_profile_with_every_phase_and_the_cpu():
         assert app.query_one("#panel").display and not profile.display
 
 
+async def test_the_profile_shown_from_a_slider_keeps_the_keys_working_and_gives_the_slider_back():
+    # Hidden under the profile, a focused slider left focus nowhere: the
+    # arrows neither kicked nor adjusted, then or after `p` again.
+    app = VerletApp(Launch("square", {}, "braille", (40, 20)), realtime=False)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("tab")
+        damping = app.focused
+        assert isinstance(damping, Slider)
+        await pilot.press("p")
+        assert app.focused is app.canvas
+        x = app.session.world.xs[0] - app.session.world.old_xs[0]
+        await pilot.press("right")
+        await pilot.pause()
+        app.advance()
+        assert app.session.world.xs[0] - app.session.world.old_xs[0] > x  # kicked
+        await pilot.press("p")
+        assert app.focused is damping
+        before = damping.value
+        await pilot.press("left")
+        await pilot.pause()
+        assert damping.value < before
+
+
 def slow_paint(monkeypatch, seconds_per_row: float) -> None:
     """Building each row's Strip takes this long, on the UI thread."""
     row_segments = canvas_module.row_segments
