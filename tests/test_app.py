@@ -1206,6 +1206,14 @@ def test_every_section_of_the_help_starts_its_descriptions_in_one_column():
     assert len(starts) == 1
 
 
+def test_an_energy_under_ten_shows_its_tenths():
+    from app.widgets.readout import _compact
+
+    # "max 0" read as nothing above a sparkline that was not flat (a cloth lying still, E 0.3).
+    assert [_compact(v) for v in (0.3, 4.27, -0.01, 0.0, 9.96, 812.0, 20_040.0, -3.1e6)] == \
+        ["0.3", "4.3", "0.0", "0.0", "10", "812", "20.0k", "-3.1M"]
+
+
 async def test_the_energy_sparkline_shows_its_max():
     from app.widgets.readout import _compact
 

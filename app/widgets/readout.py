@@ -93,8 +93,11 @@ class Readout(Vertical):
 
 
 def _compact(value: float) -> str:
-    """A number in at most six characters, seven if negative: 812, 20.0k, 3.1M."""
+    """A number in at most six characters, seven if negative: 0.3, 812, 20.0k, 3.1M."""
     for limit, suffix in ((1e6, "M"), (1e3, "k")):
         if abs(value) >= limit:
             return f"{value / limit:.1f}{suffix}"
+    if abs(value) < 9.95:
+        # Tenths, so that a still heap's 0.3 is not "0" above a sparkline with a shape.
+        return f"{abs(value) if value > -0.05 else value:.1f}"
     return f"{value:.0f}"
