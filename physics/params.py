@@ -76,7 +76,8 @@ class ParamSpec:
         """A value typed as text (a flag, an inputs file), or ValueError saying
         what is allowed ("must be ..., got '1.5'")."""
         try:
-            value: Any = float(text)
+            # Python's own digit groups ("1_0" is 10) are no number a person types.
+            value: Any = float(text) if "_" not in text else text
         except ValueError:
             value = text
         problem = self.problem(value)

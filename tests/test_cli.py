@@ -64,6 +64,12 @@ def test_bad_parameter_flag_names_flag_and_range(capsys, argv, expected):
         assert fragment in line
 
 
+def test_a_number_with_an_underscore_is_not_a_number(capsys):
+    # Python's float() reads "1_0" as 10: typed for 1.0, it was refused as out of range.
+    line = run_main_expecting_usage_error(capsys, ["--radius", "1_0"])
+    assert "--radius: must be a number from 0.10 to 3.00, got '1_0'" in line
+
+
 @pytest.mark.parametrize("value", ["nan", "inf", "-inf"])
 def test_timestep_not_finite(capsys, value):
     if value == "nan":
