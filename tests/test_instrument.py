@@ -405,11 +405,16 @@ async def test_undo_and_redo_with_a_value_in_one_burst_act_after_it(realtime, fi
         await until(pilot, lambda: app.history.describe() == ("undo 0/1" if first else "undo 1/1"))
         await focus_slider(app, pilot, "damping")
         send_burst(app, ("enter", "backspace", *"0.9", "enter", key))
-        await until(pilot, lambda: title in panel_title(app) and any(said in n.message for n in app._notifications))
+        damping = 0.99 if key == "ctrl+z" else 0.9
+        # In real time the undo's values are queued for the next frame's
+        # start, so the title can show before the session has them.
+        await until(pilot, lambda: title in panel_title(app)
+                    and any(said in n.message for n in app._notifications)
+                    and app.session.params.damping == damping and app.session.params.bounce == bounce)
         assert title in panel_title(app)
         assert any(said in n.message for n in app._notifications)
         assert app.session.params.bounce == bounce
-        assert app.session.params.damping == (0.99 if key == "ctrl+z" else 0.9)
+        assert app.session.params.damping == damping
 
 
 @pytest.mark.parametrize(("keys", "values"), [
