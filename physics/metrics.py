@@ -47,12 +47,20 @@ def potential_energy(world: World) -> float:
 
 def inside_convex(point: tuple[float, float], corners: list[tuple[float, float]]) -> bool:
     """Whether `point` is inside the convex polygon `corners` (in order
-    round it, either way)."""
-    signs = set()
+    round it, either way): strictly, so not on the line of an edge. (Taken
+    as inside, every point lying on the floor was inside each body crushed
+    flat on it, all its corners on the floor's line: of the 123 points the
+    pile at 2 passes a frame seemed to keep inside other bodies, 123.)"""
+    left = right = False
     for (x1, y1), (x2, y2) in zip(corners, corners[1:] + corners[:1]):
         c = (x2 - x1) * (point[1] - y1) - (y2 - y1) * (point[0] - x1)
-        signs.add(c > 0)
-    return len(signs) == 1
+        if c > 0.0:
+            left = True
+        elif c < 0.0:
+            right = True
+        else:
+            return False
+    return left != right
 
 
 def points_inside_other_bodies(world: World) -> int:

@@ -244,6 +244,23 @@ def bar_and_point(x: float, y: float) -> World:
     return world
 
 
+SQUARE = [(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (0.0, 4.0)]
+
+
+@pytest.mark.parametrize("point, corners, inside", [
+    ((2.0, 2.0), SQUARE, True), ((2.0, 2.0), SQUARE[::-1], True), ((5.0, 2.0), SQUARE, False),
+    ((2.0, 0.0), SQUARE, False), ((4.0, 4.0), SQUARE, False),
+    # A triangle crushed flat on the floor, and points lying on the floor
+    # beside it and between its corners: taken as inside, the pile at one
+    # pass seemed to keep 242 points inside other bodies after 300 frames; none was.
+    ((9.0, 18.0), [(2.0, 18.0), (3.5, 18.0), (8.0, 18.0)], False),
+    ((3.0, 18.0), [(2.0, 18.0), (3.5, 18.0), (8.0, 18.0)], False)],
+    ids=["inside", "inside-other-way-round", "outside", "on-an-edge", "on-a-corner", "beside-a-flat-body",
+         "in-a-flat-body"])
+def test_a_point_is_inside_a_body_only_strictly_within_its_outline(point, corners, inside):
+    assert inside_convex(point, corners) is inside
+
+
 @pytest.mark.parametrize("dx, dy", [(2.0, 2.0), (0.5, 2.0), (2.0, 0.4), (3.7, 3.7)],
                          ids=["centre", "near-left", "near-top", "corner"])
 def test_a_point_placed_inside_a_square_is_pushed_out_by_its_nearest_side(dx: float, dy: float):
