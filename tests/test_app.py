@@ -1143,7 +1143,9 @@ async def test_question_mark_opens_the_help_generated_from_the_bindings_and_esc_
         text = str(app.screen.query_one("#help Static", Static).render())
         for key, what in every_binding():
             line = next((line for line in text.splitlines() if f"  {what}" in line), None)
-            assert line is not None and key in line.split(f"  {what}")[0], (key, what)
+            shown = line.split(f"  {what}")[0] if line is not None else ""
+            # Every digit on one line shows as one "0-9" (a digit on a slider begins a value).
+            assert key in shown or (key.isdigit() and "0-9" in shown), (key, what)
         for widget in (Canvas, Slider):
             for action, what in widget.MOUSE_ACTIONS:
                 assert action in text and what in text

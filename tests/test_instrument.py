@@ -280,7 +280,8 @@ async def test_keys_typed_in_the_same_instant_as_enter_reach_the_field():
 def send_burst(app: VerletApp, keys: tuple[str, ...]) -> None:
     """The keys queued at once, as a terminal hands over one read of them."""
     for key in keys:
-        character = {"backspace": "\x7f", "tab": "\t", "escape": "\x1b"}.get(key, key if len(key) == 1 else None)
+        character = {"backspace": "\x7f", "tab": "\t", "escape": "\x1b", "full_stop": ".", "minus": "-"}.get(
+            key, key if len(key) == 1 else None)
         app.post_message(events.Key(key, character))
 
 
@@ -307,6 +308,24 @@ async def test_backspaces_and_characters_in_one_burst_are_applied_in_order():
         await settle(pilot)
         assert not errors(app)
         assert app.focused is slider(app, "damping") and app.session.params.damping == 0.75
+
+
+@pytest.mark.parametrize(("keys", "name", "value"), [
+    (("0", "full_stop", "5"), "damping", 0.5), (("full_stop", "9"), "damping", 0.9),
+    (("minus", "4"), "gravity", -4.0), (("7",), "iterations", 7)])
+async def test_a_digit_point_or_minus_on_a_slider_begins_a_typed_value_and_keeps_the_scene(keys, name, value):
+    # Left to the app, a digit switched scene: "0.5" typed on a slider threw
+    # the square away for the tenth scene, then the fifth, past undoing.
+    app = make_app(overrides={"gravity": 20.0})
+    async with app.run_test(size=SIZE) as pilot:
+        await focus_slider(app, pilot, name)
+        send_burst(app, (*keys, "enter"))
+        await settle(pilot)
+        assert not errors(app)
+        assert app.session.scene == "square"
+        assert getattr(app.session.params, name) == value
+        assert app.focused is slider(app, name)
+        assert panel_title(app).endswith("undo 1/1")
 
 
 async def test_tab_and_arrows_in_one_burst_reach_the_panel_and_esc_and_arrows_the_canvas():

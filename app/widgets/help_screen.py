@@ -23,8 +23,9 @@ from textual.widgets import Static
 # Textual's names for keys that are not their own character.
 _KEY_NAMES = {
     "left": "←", "right": "→", "up": "↑", "down": "↓", "space": "space",
-    "full_stop": ".", "question_mark": "?", "escape": "esc", "pageup": "pgup", "pagedown": "pgdn",
+    "full_stop": ".", "minus": "-", "question_mark": "?", "escape": "esc", "pageup": "pgup", "pagedown": "pgdn",
 }
+DIGITS = [str(digit) for digit in range(10)]
 
 
 def key_label(key: str) -> str:
@@ -49,8 +50,17 @@ def help_sections(owners: Iterable[tuple[str, type]]) -> list[tuple[str, list[tu
             keys += [key_label(key.strip()) for key in binding.key.split(",") if key_label(key.strip()) not in keys]
         unbound.setdefault(title, []).extend((*getattr(owner, "TEXTUAL_KEYS", ()),
                                               *getattr(owner, "MOUSE_ACTIONS", ())))
-    return [(title, [(" ".join(keys), what) for what, keys in lines.items()] + unbound[title])
+    return [(title, [(" ".join(_digits_as_range(keys)), what) for what, keys in lines.items()] + unbound[title])
             for title, lines in sections.items() if lines or unbound[title]]
+
+
+def _digits_as_range(keys: list[str]) -> list[str]:
+    """Every digit among `keys` as one "0-9", where the first stood."""
+    if not set(DIGITS) <= set(keys):
+        return keys
+    first = min(keys.index(digit) for digit in DIGITS)
+    rest = [key for key in keys if key not in DIGITS]
+    return [*rest[:first], "0-9", *rest[first:]]
 
 
 def help_text(owners: Iterable[tuple[str, type]], width: int | None = None) -> str:

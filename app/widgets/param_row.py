@@ -18,6 +18,10 @@ from .slider import Slider
 from .value_input import ValueInput
 
 FOCUS_MARKER = "▸"
+# The keys that begin a typed value on a focused slider, with the character
+# each puts in the field. (Left to the app, a digit switched scene: typing
+# "0.5" on a slider threw the world away for the tenth scene, then the fifth.)
+TYPING_KEYS = {**{digit: digit for digit in "0123456789"}, "full_stop": ".", "minus": "-"}
 # The other world's value beside its letter, "B 3e-4", in a column of 8 (app.tcss).
 OTHER_WIDTH = 5
 
@@ -28,6 +32,9 @@ class ParamRow(Horizontal):
 
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("enter", "edit", "type value"),
+        *(Binding(key, f"edit('{character}')", "type value", show=False,
+                  tooltip="a digit, point or minus starts typing a value")
+          for key, character in TYPING_KEYS.items()),
         # The open field's enter and escape close it here, at once, so that
         # the keys typed after them reach the slider, not the field on its way
         # out (the field's own Submitted, a message later, let "0.5", enter,
@@ -86,7 +93,7 @@ class ParamRow(Horizontal):
         slider.default = default
         log = " on a log scale" if spec.scale == "log" else ""
         slider.tooltip = (f"{spec.help}\n{spec.describe_range()}{log}, scene default {spec.format(default)}"
-                          "\nenter types an exact value")
+                          "\nenter, or a digit, types an exact value")
         with slider.prevent(Slider.Changed):
             slider.value = value
         self._show(value, mine)
@@ -121,7 +128,9 @@ class ParamRow(Horizontal):
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
         return self._field is not None if action in ("submit", "cancel") else True
 
-    async def action_edit(self) -> None:
+    async def action_edit(self, start: str = "") -> None:
+        """Open the field for a typed value: the value in force, selected to
+        be typed over, or `start` with the cursor after it."""
         # Selected now, not as the focus event comes: the keys typed next are
         # handed to the field at once (`ValueInput.take_key`), and selected
         # on focus after them, the field kept only the last.
@@ -133,7 +142,11 @@ class ParamRow(Horizontal):
         self.slider.display = False
         await self.mount(self._field, after=self.slider)
         self.screen.set_focus(self._field)
-        self._field.select_all()
+        if start:
+            self._field.value = start
+            self._field.cursor_position = len(start)
+        else:
+            self._field.select_all()
 
     def typed_value(self, text: str) -> float | int:
         """The typed text as this parameter's value, or ValueError naming the range."""
