@@ -152,6 +152,11 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
         group.add_argument(flag(spec), dest=spec.name, type=_number_parser(spec), metavar="X",
                            default=default(None),
                            help=f"{spec.help} [{spec.describe_range()}, default {spec.format(spec.default)}]")
+        if "_" in spec.name:
+            # Spelt as presets and --compare spell it, unlisted: taken for a
+            # subcommand, --self_collision 1 was "invalid choice: '1'".
+            group.add_argument("--" + spec.name, dest=spec.name, type=_number_parser(spec),
+                               default=argparse.SUPPRESS, help=argparse.SUPPRESS)
 
 
 def _compare_change(text: str) -> tuple[str, float | int]:

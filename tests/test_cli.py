@@ -128,6 +128,17 @@ def test_a_negative_value_in_range_is_taken():
     assert args.gravity == -5.0
 
 
+@pytest.mark.parametrize("argv", [["--self_collision", "1"], ["--self_collision=1"],
+                                  ["record", "--frames", "1", "--out", "out", "--self_collision", "1"]])
+def test_a_parameter_flag_may_be_spelt_as_presets_spell_its_name(argv):
+    # Taken for a subcommand, --self_collision 1 was "invalid choice: '1'".
+    assert resolve(build_parser().parse_args(argv)).overrides == {"self_collision": 1}
+
+
+def test_the_underscore_spellings_stay_out_of_the_help():
+    assert "--self_collision" not in build_parser().format_help()
+
+
 def test_a_flag_after_a_flag_still_wants_its_value(capsys):
     line = run_main_expecting_usage_error(capsys, ["--damping", "--bounce", "1"])
     assert "--damping: expected one argument" in line
