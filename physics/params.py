@@ -64,7 +64,7 @@ class ParamSpec:
     def problem(self, value: Any) -> str | None:
         """What is wrong with `value` for this parameter ("must be ..."), or None."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            return f"must be a number from {self.describe_range()}"
+            return f"must be {'a whole number' if self.kind is int else 'a number'} from {self.describe_range()}"
         # Compare before isfinite(): an int too large for a float would overflow.
         if not self.minimum <= value <= self.maximum or not math.isfinite(value) \
                 or (self.kind is int and value != int(value)):

@@ -104,7 +104,7 @@ def test_files_round_trip(tmp_path):
     ("12 params gravity", "expected params NAME=VALUE ... with NAME one of damping, bounce"),
     ("12 choose gravty=3", "unknown parameter 'gravty' (did you mean 'gravity'?); choose from damping"),
     ("12 choose gravity", "expected choose NAME=VALUE ... with NAME one of damping"),
-    ("12 choose iterations=x", "iterations must be a number from 1 to 50, got 'x'"),
+    ("12 choose iterations=x", "iterations must be a whole number from 1 to 50, got 'x'"),
     ("12 reset nothing", "unknown parameter 'nothing'; choose all or one of damping"),
     ("12 scene moon", "unknown scene 'moon'; choose from square, rope"),
     ("12 restart now", "expected restart"),

@@ -127,8 +127,8 @@ def test_range_ends_accepted(spec):
 @pytest.mark.parametrize(
     ("text", "words"),
     [
-        ("classic_bounce = true\n", ["classic_bounce", "must be a number", "got true (write 1)"]),
-        ("iterations = false\n", ["iterations", "must be a number", "got false"]),
+        ("classic_bounce = true\n", ["classic_bounce", "must be a whole number", "got true (write 1)"]),
+        ("iterations = false\n", ["iterations", "must be a whole number", "got false"]),
         ('damping = "0.5"\n', ["damping", "must be a number"]),
         ("gravity = [1, 2]\n", ["gravity", "must be a number"]),
         ("iterations = 2.5\n", ["iterations", "whole number"]),
