@@ -939,7 +939,9 @@ class VerletApp(App):
     def action_export(self) -> None:
         """Ask how: a TOML preset, or a program in one of the export formats."""
         choices = {"toml": "TOML preset", **{key: module.LABEL for key, module in export.FORMATS.items()}}
-        self.push_screen(ExportChooser(choices), self._export_as)
+        session = self.edited
+        refused = export.refusal(session.scene, session.params, session.world_size)
+        self.push_screen(ExportChooser(choices, frozenset(export.FORMATS), refused), self._export_as)
 
     def _export_as(self, fmt: str | None) -> None:
         if fmt == "toml":

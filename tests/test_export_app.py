@@ -108,3 +108,30 @@ async def test_an_export_in_compare_mode_says_which_world_it_took(tmp_path, monk
         assert "Python program of world B exported" in titles
         (preset,) = tmp_path.glob("*.toml")
         assert "gravity = 30" in preset.read_text()
+
+
+async def test_the_chooser_greys_out_the_programs_a_scene_cannot_be_written_as_and_says_why(tmp_path, monkeypatch):
+    # Offered, they were refused only once chosen (every contact scene).
+    monkeypatch.chdir(tmp_path)
+    app = make_app("ramp")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("e")
+        await pilot.pause()
+        options = app.screen.query_one("#export-chooser").options
+        assert [(option.id, option.disabled) for option in options] == \
+            [("toml", False), ("python", True), ("javascript", True), ("csharp", True)]
+        reason = str(app.screen.query_one("#export-refused").render())
+        assert "segment obstacles" in reason and "cannot express" in reason
+        await pilot.press("down", "enter")     # down skips the greyed out: the preset is still chosen
+        await pilot.pause()
+        assert not isinstance(app.screen, ExportChooser)
+        assert [path.suffix for path in tmp_path.iterdir()] == [".toml"]
+
+
+async def test_the_chooser_offers_every_program_where_the_scene_can_be_written():
+    app = make_app("rope")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("e")
+        await pilot.pause()
+        assert not any(option.disabled for option in app.screen.query_one("#export-chooser").options)
+        assert not app.screen.query("#export-refused")

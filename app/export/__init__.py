@@ -114,6 +114,15 @@ def export(scene: str, params: Params, fmt: str, world_size: tuple[int, int] = (
     return FORMATS[fmt].render(blueprint(scene, params, world_size))
 
 
+def refusal(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)) -> str | None:
+    """Why the scene with these parameters cannot be exported as a program, or None."""
+    try:
+        blueprint(scene, params, world_size)
+    except ExportError as error:
+        return str(error)
+    return None
+
+
 def blueprint(scene: str, params: Params, world_size: tuple[int, int] = (40, 20)) -> Blueprint:
     if scene not in SCENES:
         raise ExportError(f"unknown scene {scene!r}; choose from {', '.join(SCENES)}")
