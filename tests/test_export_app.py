@@ -34,6 +34,8 @@ async def test_e_offers_every_format_and_writes_the_chosen_program(tmp_path, mon
         assert isinstance(app.screen, ExportChooser)
         labels = [str(option.prompt) for option in app.screen.query_one("#export-chooser").options]
         assert labels == ["TOML preset", "Python", "JavaScript", "C#"]
+        assert not any(option.disabled for option in app.screen.query_one("#export-chooser").options)
+        assert not app.screen.query("#export-refused")
         assert "esc cancels" in app.screen.query_one("#export-chooser").border_subtitle
         await pilot.press("down", "enter")
         await pilot.pause()
@@ -126,12 +128,3 @@ async def test_the_chooser_greys_out_the_programs_a_scene_cannot_be_written_as_a
         await pilot.pause()
         assert not isinstance(app.screen, ExportChooser)
         assert [path.suffix for path in tmp_path.iterdir()] == [".toml"]
-
-
-async def test_the_chooser_offers_every_program_where_the_scene_can_be_written():
-    app = make_app("rope")
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.press("e")
-        await pilot.pause()
-        assert not any(option.disabled for option in app.screen.query_one("#export-chooser").options)
-        assert not app.screen.query("#export-refused")
