@@ -86,7 +86,11 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     circles, segments = _obstacle_pairs(world, radius, impacts, hits)
     if circles or segments:
         circles, segments = _dragged_pairs(world, radius, circles, segments)
-    walls = _bound_impacts(world, radius) if bodies else None
+    # With classic_bounce, the bounds are the original's, pass by pass: its
+    # bounce (the square's 1.25) is no restitution, and given to a whole body
+    # as one (`_rebound`), the square with self collision flew up out of the
+    # view, faster at every landing (kinetic energy 282,000 within 20 seconds).
+    walls = _bound_impacts(world, radius) if bodies and world.params.classic_bounce == 0 else None
     if not (pairs or outs or overlaps or circles or segments or ends or walls):
         return None
     whole, alone = _stops(world, impacts, steady)

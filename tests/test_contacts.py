@@ -1321,3 +1321,16 @@ def test_the_pile_at_a_large_radius_looks_at_few_of_its_pairs(monkeypatch):
     for _ in range(100):
         world.step()
     assert sum(looked) < 0.35 * sum(every)
+
+
+def test_the_classic_square_with_self_collision_moves_as_without():
+    # Its bounce of 1.25 is the original's, pass by pass; given to the whole
+    # body as a restitution at the floor, the square flew up out of the view,
+    # faster at every landing.
+    runs = []
+    for self_collision in (0, 1):
+        world = SCENES["square"](SCENES["square"].params().replace(self_collision=self_collision))
+        for _ in range(600):
+            world.step()
+        runs.append(world.positions())
+    assert runs[0] == runs[1]
