@@ -40,7 +40,7 @@ class _Parser(argparse.ArgumentParser):
 
     def parse_known_args(self, args=None, namespace=None):
         args = sys.argv[1:] if args is None else list(args)
-        return super().parse_known_args(self._glue_dash_values(args), namespace)
+        return super().parse_known_args(self._glue_dash_values(_dashed(args)), namespace)
 
     def _glue_dash_values(self, args: list[str]) -> list[str]:
         """`--damping -inf` as `--damping=-inf`: argparse takes a value that starts
@@ -130,6 +130,21 @@ def flag(spec: ParamSpec) -> str:
     return "--" + spec.name.replace("_", "-")
 
 
+# A parameter's flag as presets and --compare spell its name, and as typed.
+_UNDERSCORED = {"--" + spec.name: flag(spec) for spec in PARAM_SPECS if "_" in spec.name}
+
+
+def _dashed(args: list[str]) -> list[str]:
+    """`--self_collision 1` as `--self-collision 1`: taken for a subcommand, it
+    was "invalid choice: '1'". (As a second, hidden flag, `--self` was
+    ambiguous between the two spellings of one.)"""
+    dashed = []
+    for arg in args:
+        name, equals, value = arg.partition("=")
+        dashed.append(_UNDERSCORED[name] + equals + value if name in _UNDERSCORED else arg)
+    return dashed
+
+
 def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: bool = True) -> None:
     """The options of the app and its subcommands. The subcommands' copies get no
     defaults, or they would overwrite what was given before `record`. `export`
@@ -152,11 +167,6 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
         group.add_argument(flag(spec), dest=spec.name, type=_number_parser(spec), metavar="X",
                            default=default(None),
                            help=f"{spec.help} [{spec.describe_range()}, default {spec.format(spec.default)}]")
-        if "_" in spec.name:
-            # Spelt as presets and --compare spell it, unlisted: taken for a
-            # subcommand, --self_collision 1 was "invalid choice: '1'".
-            group.add_argument("--" + spec.name, dest=spec.name, type=_number_parser(spec),
-                               default=argparse.SUPPRESS, help=argparse.SUPPRESS)
 
 
 def _compare_change(text: str) -> tuple[str, float | int]:

@@ -135,8 +135,10 @@ def test_a_parameter_flag_may_be_spelt_as_presets_spell_its_name(argv):
     assert resolve(build_parser().parse_args(argv)).overrides == {"self_collision": 1}
 
 
-def test_the_underscore_spellings_stay_out_of_the_help():
+def test_the_underscore_spellings_stay_out_of_the_help_and_of_abbreviations():
     assert "--self_collision" not in build_parser().format_help()
+    # A hidden second flag made --self ambiguous between the two spellings of one.
+    assert resolve(build_parser().parse_args(["--self", "1"])).overrides == {"self_collision": 1}
 
 
 def test_a_flag_after_a_flag_still_wants_its_value(capsys):
