@@ -34,7 +34,9 @@ class ExportChooser(ModalScreen[str | None]):
         chooser.border_subtitle = "enter chooses · esc cancels"  # a modal screen has no footer
         yield chooser
         if self.refused is not None:
-            yield Static(f"No program: {self.refused}.", id="export-refused")
+            reason = Static(f"{self.refused}.", id="export-refused")
+            reason.border_title = "No program"
+            yield reason
 
     def on_option_list_option_selected(self, event: OptionList.OptionSelected) -> None:
         self.dismiss(event.option.id)
