@@ -40,8 +40,8 @@ class ParamRow(Horizontal):
         # out (the field's own Submitted, a message later, let "0.5", enter,
         # down, enter, "1" put the 1 in the first field). Enter is priority to
         # come before the field's own enter (`ValueInput.take_key`).
-        Binding("enter", "submit", "set value", priority=True),
-        Binding("escape", "cancel", "cancel"),
+        Binding("enter", "submit", "set value", priority=True, tooltip="in the value field: set the value"),
+        Binding("escape", "cancel", "cancel", tooltip="in the value field: leave the value as it was"),
     ]
 
     class Changed(Message):
