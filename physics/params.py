@@ -63,13 +63,14 @@ class ParamSpec:
 
     def problem(self, value: Any) -> str | None:
         """What is wrong with `value` for this parameter ("must be ..."), or None."""
+        # One wording for all a whole-number row refuses: text, out of range, or 2.5.
+        whole = "a whole number " if self.kind is int else ""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            return f"must be {'a whole number' if self.kind is int else 'a number'} from {self.describe_range()}"
+            return f"must be {whole or 'a number '}from {self.describe_range()}"
         # Compare before isfinite(): an int too large for a float would overflow.
         if not self.minimum <= value <= self.maximum or not math.isfinite(value) \
                 or (self.kind is int and value != int(value)):
-            # One wording for all a whole-number row refuses, in range or not.
-            return f"must be {'a whole number ' if self.kind is int else ''}from {self.describe_range()}"
+            return f"must be {whole}from {self.describe_range()}"
         return None
 
     def read(self, text: str) -> float | int:
