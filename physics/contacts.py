@@ -75,9 +75,10 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     if sunk and _separate(world, kept):
         impacts = {}
         pairs, outs, overlaps = _stick_pairs(world, radius, impacts, kept)
-    # Where a segment's end stops a point, kept apart for `_bumps`.
+    # Where a segment's end or a circle stops a stick's point, kept apart for `_bumps`.
     ended: dict[int, float] = {}
     ends = _end_pairs(world, radius, ended) if world.segments and world.stick_a else []
+    circle_sticks = _circle_stick_pairs(world, radius, ended) if world.circles and world.stick_a else []
     for p, u in ended.items():
         _impact(impacts, p, u)
     # What stops a point other than an obstacle, for `_glances`: so far, all of it.
@@ -91,7 +92,7 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     # as one (`_rebound`), the square with self collision flew up out of the
     # view, faster at every landing (kinetic energy 282,000 within 20 seconds).
     walls = _bound_impacts(world, radius) if bodies and world.params.classic_bounce == 0 else None
-    if not (pairs or outs or overlaps or circles or segments or ends or walls):
+    if not (pairs or outs or overlaps or circles or segments or ends or circle_sticks or walls):
         return None
     whole, alone = _stops(world, impacts, steady)
     rebounds = _rebounds(world, whole, walls, steady) if walls else []
@@ -160,6 +161,12 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
                             began, sqrt)
         if ends:
             _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt)
+        if circle_sticks:
+            # Sticks sharing a point move each other back in: swept again
+            # in the last pass, as the pairs between bodies are. Once, the
+            # drape's cloth at one pass ended a frame with a stick 0.3 in.
+            for _ in range(1 if passes_left else LAST_PASS_SWEEPS):
+                _solve_circle_sticks(xs, ys, oxs, oys, w, circle_sticks, friction, sqrt)
 
     return solve
 
@@ -792,15 +799,16 @@ def _slowed(slip: float, limit: float) -> float:
     return 0.0 if -limit <= slip <= limit else slip - limit if slip > 0.0 else slip + limit
 
 
-def _stop(start: float, end: float, length: float, radius: float) -> float | None:
+def _stop(start: float, end: float, length: float, radius: float, past: float | None = None) -> float | None:
     """Where a point that crossed a line stops, as a fraction of its motion:
     `radius` short of the line. `start` and `end` are its cross products with
     the line's direction, of length `length`, before and after the motion:
-    opposite signs. None when it ends less than `radius` past the line (a
-    resting contact sinks that far each step): the solve pushes that back."""
+    opposite signs. None when it ends no more than `past` (by default
+    `radius`: a resting contact sinks that far each step) past the line: the
+    solve pushes that back."""
     d0 = abs(start) / length
     d1 = abs(end) / length
-    if d1 <= radius:
+    if d1 <= (radius if past is None else past):
         return None
     return (d0 - radius) / (d0 + d1) if d0 > radius else 0.0
 
@@ -1478,10 +1486,7 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
             continue
         xa, xb, oxa, oxb = xs[a], xs[b], oxs[a], oxs[b]
         ya, yb, oya, oyb = ys[a], ys[b], oys[a], oys[b]
-        x0 = min(xa, xb, oxa, oxb) - radius
-        x1 = max(xa, xb, oxa, oxb) + radius
-        y0 = min(ya, yb, oya, oyb) - radius
-        y1 = max(ya, yb, oya, oyb) + radius
+        x0, x1, y0, y1 = _motion_box(xa, xb, oxa, oxb, ya, yb, oya, oyb, radius)
         for qx, qy in ends:
             if qx < x0 or qx > x1 or qy < y0 or qy > y1:
                 continue
@@ -1503,24 +1508,118 @@ def _end_pairs(world: World, radius: float, impacts: dict[int, float]) -> list[t
     return pairs
 
 
-def _moved_off(world: World, a: int, b: int, qx: float, qy: float, start: float, end: float,
-               radius: float) -> bool:
-    """Whether the stick a–b, which crossed the end (qx, qy) by `_end_pairs`'
-    test (within its length once it had moved), only moved off it: beyond
-    the stick's ends where its line crossed the end, and left on the side
-    away from the middle of its closed body. Stopped there, a square resting
-    on the ramp's lower end and kicked up the slope stayed where it was (its
-    side, moved 5 cells off, had the end within its length, 4.5 cells out)."""
+def _circle_stick_pairs(world: World, radius: float, impacts: dict[int, float]
+                        ) -> list[tuple[int, int, float, float, float]]:
+    """(a, b, cx, cy, r) for every stick a–b that may reach into the
+    circle (cx, cy, r): points keep a radius out of a circle, and its
+    inside must keep sticks out too. Without, at one pass the drape's
+    cloth, its sticks stretched to six times their length by its fall,
+    slid through the ball on them in ten frames and lay on the floor
+    beneath it; at five passes, kicked up twice, it fell back through it.
+    The side is judged pass by pass (`_solve_circle_sticks`): a stick whose motion
+    carried it across a circle's centre stops short (`_stops`), so its
+    centre stays on the side it was.
+
+    While nothing moves further than a radius and gravity's sink a
+    substep, the passes stretch a stick no more than the most any is
+    stretched now, and the circle's contacts with points keep its ends a
+    radius out: only a stick longer than the chord between two such ends
+    that touches the circle can reach in, and only within that stretch of
+    it. (All within reach kept, the drape's cloth at rest round the ball,
+    none of its sticks in it, cost its frame 60% more.) Faster, a stick's
+    ends may be dragged as far as the furthest motion, further in."""
+    xs, ys, oxs, oys, w = world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass
+    stick_a, stick_b = world.stick_a, world.stick_b
+    # Lengths, stretches and motions in C: most substeps no stick is kept.
+    lengths = list(map(math.hypot, map(sub, [xs[b] for b in stick_b], [xs[a] for a in stick_a]),
+                       map(sub, [ys[b] for b in stick_b], [ys[a] for a in stick_a])))
+    stretch = max(0.0, max(map(sub, lengths, world.rest)))
+    drag = max(max(map(abs, map(sub, xs, oxs))), max(map(abs, map(sub, ys, oys))))
+    h = world.substep_time
+    if drag <= radius + abs(world.params.gravity) * h * h:
+        smallest = min(r for _, _, r in world.circles)
+        chord = 2.0 * math.sqrt(2.0 * smallest * radius + radius * radius)
+        sticks = [k for k, length in enumerate(lengths) if length + stretch > chord]
+        margin = stretch
+    else:
+        sticks = range(len(lengths))
+        margin = stretch + drag
+    pairs = []
+    for k in sticks:
+        a = stick_a[k]
+        b = stick_b[k]
+        if w[a] == 0.0 and w[b] == 0.0:
+            continue
+        xa, xb, oxa, oxb = xs[a], xs[b], oxs[a], oxs[b]
+        ya, yb, oya, oyb = ys[a], ys[b], oys[a], oys[b]
+        x0, x1, y0, y1 = _motion_box(xa, xb, oxa, oxb, ya, yb, oya, oyb, margin)
+        for cx, cy, r in world.circles:
+            if cx < x0 - r or cx > x1 + r or cy < y0 - r or cy > y1 + r:
+                continue
+            if (w[a] == 0.0 and (xa - cx) ** 2 + (ya - cy) ** 2 < r * r) \
+                    or (w[b] == 0.0 and (xb - cx) ** 2 + (yb - cy) ** 2 < r * r):
+                continue    # pinned inside it: no way out for the stick
+            start = (oxb - oxa) * (cy - oya) - (oyb - oya) * (cx - oxa)
+            end = (xb - xa) * (cy - ya) - (yb - ya) * (cx - xa)
+            if start != 0.0 and (end > 0.0) != (start > 0.0) and lengths[k] > 0.0 \
+                    and not _went_round(world, a, b, cx, cy, start, end):
+                # Across the centre at any depth: pushed out on the side it
+                # is on then, it would go on through.
+                stop = _stop(start, end, lengths[k], r, past=0.0)
+                if stop is not None:
+                    _impact(impacts, a, stop)
+                    _impact(impacts, b, stop)
+            elif _distance_to(xa, ya, xb, yb, cx, cy) >= r + margin:
+                continue
+            pairs.append((a, b, cx, cy, r))
+    return pairs
+
+
+def _distance_to(xa: float, ya: float, xb: float, yb: float, qx: float, qy: float) -> float:
+    """How far the point (qx, qy) is from the segment from (xa, ya) to (xb, yb)."""
+    ex, ey = xb - xa, yb - ya
+    length2 = ex * ex + ey * ey
+    t = ((qx - xa) * ex + (qy - ya) * ey) / length2 if length2 > 0.0 else 0.0
+    t = 0.0 if t < 0.0 else 1.0 if t > 1.0 else t
+    return math.hypot(xa + ex * t - qx, ya + ey * t - qy)
+
+
+def _motion_box(xa: float, xb: float, oxa: float, oxb: float, ya: float, yb: float, oya: float, oyb: float,
+                margin: float) -> tuple[float, float, float, float]:
+    """(x0, x1, y0, y1): the box round a stick's ends before and after
+    their motion, `margin` wider on every side."""
+    return (min(xa, xb, oxa, oxb) - margin, max(xa, xb, oxa, oxb) + margin,
+            min(ya, yb, oya, oyb) - margin, max(ya, yb, oya, oyb) + margin)
+
+
+def _went_round(world: World, a: int, b: int, qx: float, qy: float, start: float, end: float) -> bool:
+    """Whether the stick a–b, whose line crossed the point (qx, qy) this
+    substep (`start` and `end`, its cross products before and after, of
+    opposite signs), passed it beyond its ends, turning or sliding past it,
+    rather than across it: judged where the line crossed the point, the
+    stick's ends moving straight."""
     xs, ys, oxs, oys = world.xs, world.ys, world.old_xs, world.old_ys
     u = start / (start - end)
     cxa, cya = oxs[a] + (xs[a] - oxs[a]) * u, oys[a] + (ys[a] - oys[a]) * u
     gx, gy = oxs[b] + (xs[b] - oxs[b]) * u - cxa, oys[b] + (ys[b] - oys[b]) * u - cya
     crossing2 = gx * gx + gy * gy
-    if crossing2 == 0.0 or 0.0 <= ((qx - cxa) * gx + (qy - cya) * gy) / crossing2 <= 1.0:
+    return crossing2 != 0.0 and not 0.0 <= ((qx - cxa) * gx + (qy - cya) * gy) / crossing2 <= 1.0
+
+
+def _moved_off(world: World, a: int, b: int, qx: float, qy: float, start: float, end: float,
+               radius: float) -> bool:
+    """Whether the stick a–b, which crossed the end (qx, qy) by `_end_pairs`'
+    test (within its length once it had moved), only moved off it: went
+    round it (`_went_round`), and left on the side away from the middle of
+    its closed body. Stopped there, a square resting on the ramp's lower
+    end and kicked up the slope stayed where it was (its side, moved 5
+    cells off, had the end within its length, 4.5 cells out)."""
+    if not _went_round(world, a, b, qx, qy, start, end):
         return False
     points = world.loops()[world.bodies()[a]]
     if points is None:
         return False  # an open body (a rope, a cloth) has no middle to be on the side of
+    xs, ys = world.xs, world.ys
     mx = sum(xs[p] for p in points) / len(points)
     my = sum(ys[p] for p in points) / len(points)
     fx, fy = xs[b] - xs[a], ys[b] - ys[a]
@@ -1551,18 +1650,78 @@ def _solve_ends(xs, ys, oxs, oys, w, ends, radius, friction, sqrt) -> None:
         xs[b] -= nx * wb * lam
         ys[b] -= ny * wb * lam
         if friction:
-            # The stick's slip over the end this substep, at the contact.
-            tx = ny * side
-            ty = -nx * side
-            slip = -((1.0 - t) * (xs[a] - oxs[a]) + t * (xs[b] - oxs[b])) * tx \
-                - ((1.0 - t) * (ys[a] - oys[a]) + t * (ys[b] - oys[b])) * ty
-            limit = friction * depth
-            slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
-            mu = slip / denom
-            xs[a] += tx * wa * mu
-            ys[a] += ty * wa * mu
-            xs[b] += tx * wb * mu
-            ys[b] += ty * wb * mu
+            _hold_stick(xs, ys, oxs, oys, a, b, t, wa, wb, denom, ny * side, -nx * side, friction * depth)
+
+
+def _solve_circle_sticks(xs, ys, oxs, oys, w, pairs, friction, sqrt) -> None:
+    """Keep each stick out of its circle (`_circle_stick_pairs`), on the
+    side of the centre it is on, and take friction off its slip round it,
+    as `_solve_ends` does a segment's end.
+
+    The push is no throw: what it moves the stick out by beyond the speed
+    it came in at is taken out of its speed too, as a point's `_surface`
+    takes it. (Thrown, the drape's cloth at one pass, thrown down onto the
+    ball at 5 cells a frame, had its sticks pulled into the ball by the
+    fall pushed out several cells at a time, and a corner thrown off the
+    ball's side came back through it.)"""
+    for a, b, cx, cy, r in pairs:
+        ax = xs[a]
+        ay = ys[a]
+        ex = xs[b] - ax
+        ey = ys[b] - ay
+        length2 = ex * ex + ey * ey
+        cross = ex * (cy - ay) - ey * (cx - ax)
+        if cross * cross >= r * r * length2:
+            continue    # its line is clear of the circle
+        t = ((cx - ax) * ex + (cy - ay) * ey) / length2
+        if t <= 0.0 or t >= 1.0:
+            continue    # beyond its ends: the points' own contacts
+        # Its centre cannot have crossed the stick since the swept test (it
+        # stops short a stick that would), so the side it is on is the way
+        # out. Kept from the substep's start instead, a stick of the drape's
+        # cloth that turned on the ball's top, the centre now on its other
+        # side, was pulled through to that side at once.
+        length = sqrt(length2)
+        side = 1.0 if cross > 0.0 else -1.0
+        nx = -ey / length * side
+        ny = ex / length * side
+        depth = r - cross * side / length
+        wa = w[a] * (1.0 - t)
+        wb = w[b] * t
+        denom = wa * (1.0 - t) + wb * t
+        if denom == 0.0:
+            continue
+        # Its speed in, at the contact, before the push.
+        inward = ((1.0 - t) * (xs[a] - oxs[a]) + t * (xs[b] - oxs[b])) * nx \
+            + ((1.0 - t) * (ys[a] - oys[a]) + t * (ys[b] - oys[b])) * ny
+        lam = depth / denom
+        xs[a] -= nx * wa * lam
+        ys[a] -= ny * wa * lam
+        xs[b] -= nx * wb * lam
+        ys[b] -= ny * wb * lam
+        thrown = depth - inward if inward > 0.0 else depth
+        if thrown > 0.0:
+            mu = thrown / denom
+            oxs[a] -= nx * wa * mu
+            oys[a] -= ny * wa * mu
+            oxs[b] -= nx * wb * mu
+            oys[b] -= ny * wb * mu
+        if friction:
+            _hold_stick(xs, ys, oxs, oys, a, b, t, wa, wb, denom, ny, -nx, friction * depth)
+
+
+def _hold_stick(xs, ys, oxs, oys, a, b, t, wa, wb, denom, tx, ty, limit) -> None:
+    """Take up to `limit` of the stick a–b's slip along (tx, ty) this
+    substep off at its contact, fraction t along it: Coulomb's friction
+    against a static point."""
+    slip = -((1.0 - t) * (xs[a] - oxs[a]) + t * (xs[b] - oxs[b])) * tx \
+        - ((1.0 - t) * (ys[a] - oys[a]) + t * (ys[b] - oys[b])) * ty
+    slip = slip if -limit <= slip <= limit else limit if slip > 0.0 else -limit
+    mu = slip / denom
+    xs[a] += tx * wa * mu
+    ys[a] += ty * wa * mu
+    xs[b] += tx * wb * mu
+    ys[b] += ty * wb * mu
 
 
 def _circle_entry(x: float, y: float, ox: float, oy: float, cx: float, cy: float,

@@ -868,13 +868,60 @@ def test_a_cloth_thrown_down_onto_a_ball_does_not_go_through_it(speed: float, it
     assert not through and not inside
 
 
+@pytest.mark.parametrize("iterations, kicked", [(1, False), (2, False), (5, True)])
+def test_no_stick_of_the_drapes_cloth_cuts_into_the_ball(iterations: int, kicked: bool):
+    # Only its points were kept out of the ball: at one and two passes its
+    # sticks, stretched by the fall, cut into the ball up to its centre
+    # (3.9 cells in, 0.8 at two passes) and the cloth slid through to the
+    # floor beneath; at five, kicked up twice as it lay there, it fell back
+    # through (1.2 in). The floor has the last word in a pass: at one pass
+    # a stick pinched between it and the ball's underside was left 0.3 in
+    # for a frame.
+    world = SCENES["drape"]()
+    world.params = world.params.replace(iterations=iterations)
+    (cx, cy, r), = world.circles
+    deepest = [0.0]
+
+    def watch() -> None:
+        xs, ys = world.xs, world.ys
+        for a, b in zip(world.stick_a, world.stick_b):
+            apart = distance_to_segment(cx, cy, xs[a], ys[a], xs[b], ys[b])
+            deepest[0] = max(deepest[0], r - apart)
+
+    for frame in range(300):
+        if kicked and frame in (100, 101):
+            world.kick(1, vertical=True)
+        world.step(watch)
+    assert deepest[0] < 0.5
+
+
+@pytest.mark.parametrize("iterations", [1, 2])
+@pytest.mark.parametrize("friction", [0.6, 1.0])
+def test_the_drapes_cloth_at_few_passes_stays_over_its_ball_when_friction_holds_it(iterations: int,
+                                                                                  friction: float):
+    # At one pass its sticks, cutting through the ball, let it through to
+    # the floor at any friction. (Below 0.6, stretched as it is, it slides
+    # off the ball to one side: nothing holds a loose sheet balanced there.)
+    world = SCENES["drape"]()
+    world.params = world.params.replace(iterations=iterations, friction=friction)
+    (cx, cy, r), = world.circles
+    for _ in range(600):
+        world.step()
+    over = [i for i, (x, y) in enumerate(world.positions()) if abs(x - cx) < r / 2]
+    assert over and all(world.ys[i] < cy for i in over)
+
+
+def distance_to_segment(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    dx, dy = bx - ax, by - ay
+    length2 = dx * dx + dy * dy
+    t = 0.0 if length2 == 0.0 else min(max(((px - ax) * dx + (py - ay) * dy) / length2, 0.0), 1.0)
+    return math.hypot(ax + dx * t - px, ay + dy * t - py)
+
+
 def comes_within(ax: float, ay: float, bx: float, by: float, cx: float, cy: float, reach: float) -> bool:
     """Whether the straight move from (ax, ay) to (bx, by) comes closer than
     `reach` to (cx, cy)."""
-    dx, dy = bx - ax, by - ay
-    length2 = dx * dx + dy * dy
-    t = 0.0 if length2 == 0.0 else min(max(((cx - ax) * dx + (cy - ay) * dy) / length2, 0.0), 1.0)
-    return math.hypot(ax + dx * t - cx, ay + dy * t - cy) < reach
+    return distance_to_segment(cx, cy, ax, ay, bx, by) < reach
 
 
 def test_a_point_whose_move_ends_past_a_circles_centre_stops_at_it_not_through_it():
