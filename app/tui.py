@@ -102,7 +102,7 @@ def _is_input(event: events.Event) -> bool:
 def help_owners() -> list[tuple[str, type]]:
     """Whose bindings the help screen and `--help` list, under what title."""
     return [("Anywhere", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider)),
-            (Slider.HELP_TITLE, ParamRow)]  # a slider's row: typing a value
+            (Slider.HELP_TITLE, ParamRow), (Slider.HELP_TITLE, ValueInput)]  # typing a value
 
 
 # Columns and rows of the layout that are not the canvas (app.tcss): the

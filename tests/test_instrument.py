@@ -22,6 +22,7 @@ from app.widgets.convergence import ConvergenceView, percent
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
 from app.widgets.slider import THUMB, LogScale, Slider
+from test_footer import footer_row
 from physics import SCENES, SPECS_BY_NAME
 from physics.metrics import watched_step
 
@@ -466,6 +467,32 @@ async def test_a_value_typed_twice_into_one_row_in_one_burst_sets_the_second():
         assert not errors(app)
         assert app.session.params.damping == 0.7
         assert app.focused is slider(app, "damping")
+
+
+async def test_ctrl_z_in_a_value_field_takes_back_its_typing_not_a_parameter_change():
+    # Textual's Input has no undo: ctrl+z went on to the app and undid the
+    # bounce behind the field, the "0.5" typed staying as it was.
+    app = make_app()
+    async with app.run_test(size=(100, 30)) as pilot:
+        await focus_slider(app, pilot, "bounce")
+        await pilot.press("right")
+        await focus_slider(app, pilot, "damping")
+        await pilot.press("enter", "backspace", *"0.5")
+        await pilot.pause()
+        field = app.focused
+        assert "^z^y undo typing" in footer_row(app)
+        await undo(pilot)
+        assert field.value == "0."
+        await undo(pilot, 3)
+        assert field.value == "0.99"  # as it opened: nothing left to take back
+        await redo(pilot, 4)
+        assert field.value == "0.5"
+        assert app.session.params.bounce == 1.3 and panel_title(app).endswith("undo 1/1")
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.session.params.damping == 0.5
+        await undo(pilot)  # back on the slider: the history's
+        assert app.session.params.damping == 0.99 and app.session.params.bounce == 1.3
 
 
 async def test_a_step_then_a_move_in_one_burst_steps_the_slider_left():
