@@ -469,6 +469,18 @@ async def test_a_value_typed_twice_into_one_row_in_one_burst_sets_the_second():
         assert app.focused is slider(app, "damping")
 
 
+@pytest.mark.parametrize("typed", ["", "  "])
+async def test_enter_on_an_empty_value_field_closes_it_and_leaves_the_value(typed):
+    # It said "damping must be a number from 0.00 to 1.00, got ''", and stayed open.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await type_value(app, pilot, "damping", typed)
+        assert not errors(app)
+        assert app.focused is slider(app, "damping") and not app.query(Input)
+        assert app.session.params.damping == 0.99 and value_label(app, "damping") == "0.99"
+        assert app.history.describe() == ""  # no step to undo
+
+
 async def test_ctrl_z_in_a_value_field_takes_back_its_typing_not_a_parameter_change():
     # Textual's Input has no undo: ctrl+z went on to the app and undid the
     # bounce behind the field, the "0.5" typed staying as it was.
@@ -534,7 +546,6 @@ async def test_typed_whole_numbers_and_log_values():
     ("damping", "1.5", "damping must be from 0.00 to 1.00, got '1.5'"),
     ("gravity", "-1e9", "gravity must be from -50 to 100, got '-1e9'"),
     ("damping", "abc", "damping must be a number from 0.00 to 1.00, got 'abc'"),
-    ("damping", "", "damping must be a number from 0.00 to 1.00, got ''"),
     ("iterations", "2.5", "iterations must be a whole number from 1 to 50, got '2.5'"),
     ("compliance", "nan", "compliance must be from 0 to 0.1, got 'nan'"),
 ])

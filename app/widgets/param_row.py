@@ -156,6 +156,10 @@ class ParamRow(Horizontal):
             raise ValueError(f"{self.spec.name} {error}") from None
 
     def action_submit(self) -> None:
+        if not self._field.value.strip():
+            # Nothing typed to set: closed as esc closes it, not refused.
+            self._close_field()
+            return
         try:
             value = self.typed_value(self._field.value)
         except ValueError as error:
