@@ -820,6 +820,23 @@ async def test_every_line_of_the_key_help_fits_beside_the_panels_scrollbar(termi
 
 
 @pytest.mark.parametrize("terminal", [(80, 24), (100, 30)])
+async def test_the_key_help_names_the_scene_keys_as_the_canvass(terminal):
+    # It read "1-9 0 scenes" beside the sliders, where a digit begins a typed value.
+    from app.inputs import SCENE_KEYS_TEXT
+    app = make_app()
+    async with app.run_test(size=terminal) as pilot:
+        panel = app.query_one("#panel")
+        panel.scroll_end(animate=False)
+        await pilot.pause()
+        rows = ["".join(segment.text for segment in line) for line in app.screen._compositor.render_strips()]
+        (scenes,) = [row for row in rows if f"{SCENE_KEYS_TEXT} scenes" in row]
+        assert f"canvas: {SCENE_KEYS_TEXT} scenes" in scenes
+        await pilot.press("5")
+        await pilot.pause()
+        assert app.session.scene == "wheel"  # true on the canvas
+
+
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 30)])
 async def test_a_free_column_parts_the_panels_scrollbar_from_what_the_panel_shows(terminal):
     # At 80x24 the thumb was drawn right after a value ("0.60▂"), as one more digit.
     app = make_app()

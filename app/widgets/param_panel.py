@@ -27,8 +27,9 @@ KEYS_HELP = (
     "tab ↑↓ sliders  ←→ adjust  esc back\n"
     "enter type value  d default  D all\n"
     "^z/^y undo/redo  ^p palette  ? help\n"
-    f"{SCENE_KEYS_TEXT} scenes  e export  drag pulls\n"
-    "right-click pins"
+    # On a slider the digits begin a typed value.
+    f"canvas: {SCENE_KEYS_TEXT} scenes  drag pulls\n"
+    "right-click pins  e export"
 )
 
 TITLE = "parameters"
