@@ -29,7 +29,7 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from physics.metrics import Metrics
+from physics.metrics import Convergence, Metrics
 from physics.world import PHASES as WORLD_PHASES
 
 from .inputs import Input, LoopInput, Pause, Stamped, Step
@@ -65,6 +65,8 @@ class Frame:
     reset: list[int] = field(default_factory=list)  # sessions restarted after going non-finite
     errors: list[str] = field(default_factory=list)  # inputs a session refused, and why
     metrics: list[Metrics] | None = None  # when asked for (`Loop.tick(measure=True)`)
+    # With the metrics: each session's last frame watched (`Session.watched`).
+    convergence: list[Convergence] | None = None
     realtime_factor: float | None = None  # simulated / wall time, set by `Loop.run`
     views: list[View] = field(default_factory=list)  # where each picture sits on its canvas
     taken: int = 0                  # inputs taken from the queue so far, this frame's included
@@ -153,7 +155,7 @@ class Loop:
         if isinstance(item, Pause):
             self.paused = item.paused
         elif isinstance(item, Step) and self.paused:
-            self._step(frame)
+            self._step(frame, measured=True)  # a paused tick is measured
 
     # -- the UI's turn ----------------------------------------------------------------
 
@@ -199,7 +201,7 @@ class Loop:
             # Less any frames a Step stepped, which are counted in their phases.
             phases["inputs"] = (time.perf_counter() - started) * 1000.0 - sum(phases.values())
             if step and not self.paused:
-                self._step(frame)
+                self._step(frame, measured=measure)
             self._give_way()
             started, self._gave_way = time.perf_counter(), 0.0
             frame.views = self.views()
@@ -208,6 +210,7 @@ class Loop:
             phases["render"] = (time.perf_counter() - started - self._gave_way) * 1000.0
             if measure or self.paused:
                 frame.metrics = [session.metrics() for session in self.sessions]
+                frame.convergence = [session.convergence for session in self.sessions]
         frame.frame, frame.taken = self.frame, self._taken
         return frame
 
@@ -233,14 +236,14 @@ class Loop:
         return [View.of(session.world_size, self.canvas_size or session.world_size, self.style, self.fit)
                 for session in self.sessions]
 
-    def _step(self, frame: Frame) -> None:
+    def _step(self, frame: Frame, measured: bool) -> None:
         # The world stepped first after the worker's sleep pays for cold caches
         # (the square 0.09 ms against 0.03, measured): in compare mode the
         # worlds take turns to go first, so A's time is not B's plus that.
         n = len(self.sessions)
         for index in ((self.frame + k) % n for k in range(n)):
             session = self.sessions[index]
-            if not session.step(self._give_way):
+            if not session.step(self._give_way, measured):
                 frame.reset.append(index)
             for name, seconds in zip(WORLD_PHASES, session.world.phase_seconds):
                 if name == "sticks":    # the passes include the time given way

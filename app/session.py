@@ -34,7 +34,10 @@ class Session:
         self.overrides: dict[str, float | int] = {}
         self.params = self.defaults
         self.physics_ms = 0.0
-        self._watch_next = False
+        # Whether its measured frames (`step`'s `measured`) are watched, pass
+        # by pass (`convergence`): while someone looks. Each is replayed on a
+        # copy, so frames nobody looks at cost nothing extra.
+        self.watched = False
         self.gave_way = 0.0
         self.world = self._build()
         if overrides:
@@ -138,20 +141,18 @@ class Session:
 
     # -- running ------------------------------------------------------------
 
-    def watch_next_frame(self) -> None:
-        """Measure the next frame's convergence pass by pass (`convergence`).
-
-        The readout asks at its own rate: the frame is replayed on a copy, so
-        frames nobody looks at cost nothing extra."""
-        self._watch_next = True
-
-    def step(self, give_way: Callable[[], float] | None = None) -> bool:
+    def step(self, give_way: Callable[[], float] | None = None, measured: bool = True) -> bool:
         """One frame. False when the world went non-finite and was restarted.
 
         `give_way` is called between relaxation passes (see `World.step`) and
         returns the seconds it waited for another thread, which are not the
-        physics' (`gave_way`: the last frame's, in the sticks phase)."""
-        before = copy.deepcopy(self.world) if self._watch_next else None
+        physics' (`gave_way`: the last frame's, in the sticks phase).
+        `measured`: whether the frame's metrics are taken (`Loop.tick`); only
+        such a frame is watched, so that the worst error and the readout's
+        strain shown beside it are of one frame. (Watched once asked, the
+        frame after the readout asked, they differed while the world moved:
+        the pile's "strain 0.1%" beside "worst 12.8%".)"""
+        before = copy.deepcopy(self.world) if self.watched and measured else None
         waited = 0.0
 
         def on_pass() -> None:
@@ -168,7 +169,6 @@ class Session:
             self.restart()
             return False
         if before is not None:
-            self._watch_next = False
             self.convergence = watched_step(before, give_way)
         return True
 

@@ -34,6 +34,7 @@ from textual.widgets import Input as TextField, Static
 from textual.worker import get_current_worker
 
 from physics import SCENES, Metrics
+from physics.metrics import Convergence
 
 from . import compare, export, presets, replay
 from .history import Change, History
@@ -241,6 +242,7 @@ class VerletApp(App):
         self._finished: deque[Frame] = deque()  # handed over by the worker, not yet shown
         self._latest: Frame | None = None
         self._latest_metrics: list[Metrics] = []
+        self._latest_convergence: list[Convergence] = []  # of the frame of the metrics
         # (time, frames shown, CPU seconds) of the last second's readouts: the
         # fps and CPU are over a second, steady enough at a few frames a second.
         self._samples: deque[tuple[float, int, float]] = deque(maxlen=READOUT_RATE + 1)
@@ -496,7 +498,7 @@ class VerletApp(App):
             for error in frame.errors:
                 self.notify(error, title="Input refused", severity="error")
             if frame.metrics is not None:
-                self._latest_metrics = frame.metrics
+                self._latest_metrics, self._latest_convergence = frame.metrics, frame.convergence
             self._profile_frame(frame, last=frame is frames[-1])
         self._latest = frames[-1]
         # Entering or leaving compare mode lays the canvases out again and
@@ -604,10 +606,13 @@ class VerletApp(App):
                 apart = compare.divergence(sessions[0].world, sessions[1].world)
             line = self.query_one("#divergence", Line)
             line.show(compare.divergence_text(apart, line.content_size.width))
-        # The panel's convergence readout is of the world the panel edits.
-        edited = self.edited
-        self.query_one(ConvergenceView).convergence = edited.convergence
-        edited.watch_next_frame()
+        # The panel's convergence readout is of the world the panel edits,
+        # taken with the readouts' metrics (a session's own may be of a frame
+        # the worker has stepped since).
+        if self.editing < len(self._latest_convergence):
+            self.query_one(ConvergenceView).convergence = self._latest_convergence[self.editing]
+        for session in sessions:
+            session.watched = session is self.edited
         replaying = "▶ replay · " if self.replaying else ""
         subtitle, panel = f"{replaying}{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
         if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel

@@ -99,33 +99,35 @@ def test_a_world_without_sticks_has_no_error():
     assert convergence.passes == (0.0,) * Params().iterations
 
 
-def test_the_session_watches_only_the_frame_it_is_asked_to():
+def test_the_session_watches_its_measured_frames_only_while_watched():
     watched, plain = Session("cloth"), Session("cloth")
     built = watched.convergence
     assert built.passes == () and built == stick_errors(watched.world)
     watched.step()
-    assert watched.convergence is built  # not asked: no replay
-    watched.watch_next_frame()
+    assert watched.convergence is built  # not watched: no replay
+    watched.watched = True
+    watched.step(measured=False)
+    assert watched.convergence is built  # its metrics not taken: no replay
     before = copy.deepcopy(watched.world)
     watched.step()
-    plain.step(), plain.step()
+    plain.step(), plain.step(), plain.step()
     measured = watched.convergence
     assert measured == watched_step(before)
     assert len(measured.passes) == watched.params.iterations
     # Watching does not disturb the real world.
     assert watched.world.positions() == plain.world.positions()
+    watched.watched = False
     watched.step()
-    assert watched.convergence is measured  # asked once, measured once
+    assert watched.convergence is measured
 
 
 def test_restart_and_scene_switch_forget_the_last_frames_passes():
     session = Session("rope")
-    session.watch_next_frame()
+    session.watched = True
     session.step()
     assert session.convergence.passes
     session.restart()
     assert session.convergence.passes == ()
-    session.watch_next_frame()
     session.step()
     session.switch_scene("cloth")
     assert session.convergence == stick_errors(session.world)

@@ -679,3 +679,30 @@ async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
         screen = app.export_screenshot().replace("&#160;", " ")
         assert "error  mean" in screen and "per pass" in screen
         assert app.screen.region.contains_region(view.region)
+
+
+async def test_the_worst_error_and_the_readouts_strain_are_of_one_frame_while_it_runs_and_steps():
+    # Both are the most strained stick's |length - rest| / rest. The error
+    # was watched on the frame after the readout asked, the strain measured
+    # a quarter of a second on: the falling pile showed "strain 0.1%" beside
+    # "worst 12.8%".
+    app = VerletApp(Launch("pile", {}, "braille", (40, 20)))
+    async with app.run_test(size=(100, 30)) as pilot:
+        readout, view = app.readouts[0], app.query_one(ConvergenceView)
+        pairs = []
+
+        def sample() -> bool:
+            if readout.metrics is not None and view.convergence is not None and view.convergence.passes:
+                pair = (readout.metrics.max_strain, view.convergence.worst)
+                if not pairs or pair != pairs[-1]:
+                    pairs.append(pair)
+            return len(pairs) >= 6
+
+        await until(pilot, sample)
+        assert len(pairs) >= 6
+        assert len({strain for strain, _ in pairs}) > 1  # the pile was moving
+        assert all(strain == worst for strain, worst in pairs), pairs
+        await pilot.press("space")
+        await pilot.press("full_stop")  # a step while paused
+        await until(pilot, lambda: readout.frame > 0 and view.convergence.worst == readout.metrics.max_strain)
+        assert view.convergence.worst == readout.metrics.max_strain

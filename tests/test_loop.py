@@ -123,8 +123,8 @@ def test_the_sessions_take_turns_to_step_first(monkeypatch):
     loop = Loop([Session("square"), Session("square")])
     order = []
     for index, session in enumerate(loop.sessions):
-        monkeypatch.setattr(session, "step", lambda give_way=None, real=session.step, index=index:
-                            order.append(index) or real(give_way))
+        monkeypatch.setattr(session, "step", lambda give_way=None, measured=True, real=session.step, index=index:
+                            order.append(index) or real(give_way, measured))
     for _ in range(4):
         loop.tick()
     assert order == [0, 1, 1, 0, 0, 1, 1, 0]
@@ -162,9 +162,9 @@ def slowed(session: Session, seconds: float, monkeypatch) -> Session:
     """The session, each of its steps taking `seconds` longer."""
     real_step = session.step
 
-    def slow_step(give_way=None) -> bool:
+    def slow_step(give_way=None, measured=True) -> bool:
         time.sleep(seconds)
-        return real_step(give_way)
+        return real_step(give_way, measured)
 
     monkeypatch.setattr(session, "step", slow_step)
     return session
@@ -371,9 +371,9 @@ def run_on_fake_clock(monkeypatch, frame_costs, seconds: float = 1.0) -> list[tu
     real_step = session.step
     costs = iter(frame_costs)
 
-    def step(give_way=None) -> bool:
+    def step(give_way=None, measured=True) -> bool:
         clock.now += next(costs)
-        return real_step(give_way)
+        return real_step(give_way, measured)
 
     monkeypatch.setattr(session, "step", step)
     loop = Loop([session])

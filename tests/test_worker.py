@@ -131,7 +131,7 @@ async def test_slow_motion_shows_the_realtime_factor(monkeypatch):
     app = VerletApp(Launch("square", {}, "braille", (40, 20)))
     step = Session.step
 
-    def slow_step(session: Session, give_way=None) -> bool:
+    def slow_step(session: Session, give_way=None, measured=True) -> bool:
         time.sleep(0.04)
         return step(session)
 

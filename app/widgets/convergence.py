@@ -12,6 +12,10 @@ from physics.metrics import Convergence
 from .line import Line, fitted
 from .sparkline import Sparkline
 
+# The readout's strain is the worst error under another name.
+ERRORS_TOOLTIP = ("error: |length − rest| / rest of the sticks after the frame's solve, their mean and worst "
+                  "(the worst is the readout's strain, of the same frame)")
+
 
 class ConvergenceView(Vertical):
     """The mean and worst stick error after the frame, and the worst error
@@ -21,7 +25,9 @@ class ConvergenceView(Vertical):
     convergence: reactive[Convergence | None] = reactive(None, repaint=False)  # its lines show it
 
     def compose(self) -> ComposeResult:
-        yield Line(id="error-figures")
+        figures = Line(id="error-figures")
+        figures.tooltip = ERRORS_TOOLTIP
+        yield figures
         with Horizontal(id="error-passes"):
             yield Label("per pass ", classes="caption")
             yield Sparkline([], id="error-sparkline")

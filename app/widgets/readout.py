@@ -16,6 +16,9 @@ ENERGY_HISTORY = 48  # samples kept for the sparkline: bounded, so memory stays 
 # Below this real-time factor the simulation is in slow motion, and says so;
 # above it, the difference is the clock's jitter.
 SLOW_MOTION = 0.98
+# The convergence view's worst error is the same figure under another name.
+STRAIN_TOOLTIP = ("strain: the most strained stick's |length − rest| / rest, in the frame these figures are of "
+                  "(for the world the panel edits, its worst error: the same figure, of the same frame)")
 
 
 class Readout(Vertical):
@@ -36,7 +39,9 @@ class Readout(Vertical):
         self._sampled_frame = -1
 
     def compose(self) -> ComposeResult:
-        yield Line(id="readout-speed")
+        speed = Line(id="readout-speed")
+        speed.tooltip = STRAIN_TOOLTIP
+        yield speed
         with Horizontal(id="energy-row"):
             # From zero: at rest, the energy's rounding wobble is no wave.
             yield Sparkline([], zero_based=True, id="energy")
