@@ -22,6 +22,7 @@ from app.widgets.convergence import ConvergenceView, percent
 from app.widgets.param_panel import ParamPanel
 from app.widgets.param_row import ParamRow
 from app.widgets.slider import THUMB, LogScale, Slider
+from test_footer import footer_row
 from physics import SCENES, SPECS_BY_NAME
 from physics.metrics import watched_step
 
@@ -468,6 +469,44 @@ async def test_a_value_typed_twice_into_one_row_in_one_burst_sets_the_second():
         assert app.focused is slider(app, "damping")
 
 
+@pytest.mark.parametrize("typed", ["", "  "])
+async def test_enter_on_an_empty_value_field_closes_it_and_leaves_the_value(typed):
+    # It said "damping must be a number from 0.00 to 1.00, got ''", and stayed open.
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await type_value(app, pilot, "damping", typed)
+        assert not errors(app)
+        assert app.focused is slider(app, "damping") and not app.query(Input)
+        assert app.session.params.damping == 0.99 and value_label(app, "damping") == "0.99"
+        assert app.history.describe() == ""  # no step to undo
+
+
+async def test_ctrl_z_in_a_value_field_takes_back_its_typing_not_a_parameter_change():
+    # Textual's Input has no undo: ctrl+z went on to the app and undid the
+    # bounce behind the field, the "0.5" typed staying as it was.
+    app = make_app()
+    async with app.run_test(size=(100, 30)) as pilot:
+        await focus_slider(app, pilot, "bounce")
+        await pilot.press("right")
+        await focus_slider(app, pilot, "damping")
+        await pilot.press("enter", "backspace", *"0.5")
+        await pilot.pause()
+        field = app.focused
+        assert "^z^y undo typing" in footer_row(app)
+        await undo(pilot)
+        assert field.value == "0."
+        await undo(pilot, 3)
+        assert field.value == "0.99"  # as it opened: nothing left to take back
+        await redo(pilot, 4)
+        assert field.value == "0.5"
+        assert app.session.params.bounce == 1.3 and panel_title(app).endswith("undo 1/1")
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.session.params.damping == 0.5
+        await undo(pilot)  # back on the slider: the history's
+        assert app.session.params.damping == 0.99 and app.session.params.bounce == 1.3
+
+
 async def test_a_step_then_a_move_in_one_burst_steps_the_slider_left():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
@@ -507,7 +546,6 @@ async def test_typed_whole_numbers_and_log_values():
     ("damping", "1.5", "damping must be from 0.00 to 1.00, got '1.5'"),
     ("gravity", "-1e9", "gravity must be from -50 to 100, got '-1e9'"),
     ("damping", "abc", "damping must be a number from 0.00 to 1.00, got 'abc'"),
-    ("damping", "", "damping must be a number from 0.00 to 1.00, got ''"),
     ("iterations", "2.5", "iterations must be a whole number from 1 to 50, got '2.5'"),
     ("compliance", "nan", "compliance must be from 0 to 0.1, got 'nan'"),
 ])
@@ -641,3 +679,30 @@ async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
         screen = app.export_screenshot().replace("&#160;", " ")
         assert "error  mean" in screen and "per pass" in screen
         assert app.screen.region.contains_region(view.region)
+
+
+async def test_the_worst_error_and_the_readouts_strain_are_of_one_frame_while_it_runs_and_steps():
+    # Both are the most strained stick's |length - rest| / rest. The error
+    # was watched on the frame after the readout asked, the strain measured
+    # a quarter of a second on: the falling pile showed "strain 0.1%" beside
+    # "worst 12.8%".
+    app = VerletApp(Launch("pile", {}, "braille", (40, 20)))
+    async with app.run_test(size=(100, 30)) as pilot:
+        readout, view = app.readouts[0], app.query_one(ConvergenceView)
+        pairs = []
+
+        def sample() -> bool:
+            if readout.metrics is not None and view.convergence is not None and view.convergence.passes:
+                pair = (readout.metrics.max_strain, view.convergence.worst)
+                if not pairs or pair != pairs[-1]:
+                    pairs.append(pair)
+            return len(pairs) >= 6
+
+        await until(pilot, sample)
+        assert len(pairs) >= 6
+        assert len({strain for strain, _ in pairs}) > 1  # the pile was moving
+        assert all(strain == worst for strain, worst in pairs), pairs
+        await pilot.press("space")
+        await pilot.press("full_stop")  # a step while paused
+        await until(pilot, lambda: readout.frame > 0 and view.convergence.worst == readout.metrics.max_strain)
+        assert view.convergence.worst == readout.metrics.max_strain
