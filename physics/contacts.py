@@ -827,48 +827,15 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     cell = max(2.0 * radius, sum(world.rest) / len(world.rest), 0.5)
     inv = 1.0 / cell
     floor = math.floor
-    grid: dict[int, list[int]] = {}
-    # The body whose sticks alone a cell holds, or -1 when it holds several
-    # bodies': a point skips a cell of its own body's sticks whole, so an
-    # untorn stretch of cloth costs a lookup, not a look at every stick.
-    owner: dict[int, int] = {}
     near = world.near() if self_collision else None
-    boxes = []
     # Boxes around each motion this substep, widened by a radius more than
     # contact needs: the relaxation moves points a little further.
     margin = 2.0 * radius
     ends_x, ends_y, long = _broad_ends(xs, ys, oxs, oys, w, cell)
-    for k, (a, b) in enumerate(zip(stick_a, stick_b)):
-        xa, xb, oxa, oxb = ends_x[a], ends_x[b], oxs[a], oxs[b]
-        ya, yb, oya, oyb = ends_y[a], ends_y[b], oys[a], oys[b]
-        x0 = min(xa, xb, oxa, oxb) - margin
-        x1 = max(xa, xb, oxa, oxb) + margin
-        y0 = min(ya, yb, oya, oyb) - margin
-        y1 = max(ya, yb, oya, oyb) + margin
-        boxes.append((x0, x1, y0, y1))
-        stick_body = body[a]
-        cover = long and _swept_cover(inv, margin, cell, oxa, oya, xa, ya, oxb, oyb, xb, yb)
-        for cx0, cx1, cy0, cy1 in cover or ((floor(x0 * inv), floor(x1 * inv), floor(y0 * inv), floor(y1 * inv)),):
-            for cx in range(cx0, cx1 + 1):
-                base = cx * _ROW
-                for cy in range(cy0, cy1 + 1):
-                    key = base + cy
-                    found = grid.get(key)
-                    if found is None:
-                        grid[key] = [k]
-                        owner[key] = stick_body
-                    else:
-                        found.append(k)
-                        if owner[key] != stick_body:
-                            owner[key] = -1
-    # With self_collision, the points of each cell's sticks: a point skips a
-    # cell of its own body whose sticks all lie near it (`World.near`).
-    ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
-            for key, found in grid.items()} if self_collision else None
+    boxes, grid = _stick_grid(world, ends_x, ends_y, margin, cell, long, self_collision)
     knotted = _knotted(world, near) if self_collision else {}
     pairs = []
     overlaps = _Overlaps(world, radius)
-    get = grid.get
     n = len(xs)
     sides: dict[int, float] = {}
     joined = world.joined()
@@ -889,72 +856,51 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
         px1 = (ox if x < ox else x) + margin
         py0 = (y if y < oy else oy) - margin
         py1 = (oy if y < oy else y) + margin
-        cover = long and _swept_cover(inv, margin, cell, ox, oy, x, y, ox, oy, x, y)
-        if cover:
-            seen: set[int] | None = set()
-        else:
-            cx0, cx1 = floor(px0 * inv), floor(px1 * inv)
-            cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
-            cover = ((cx0, cx1, cy0, cy1),)
-            seen = None if cx0 == cx1 and cy0 == cy1 else set()
+        cover = (long and _swept_cover(inv, margin, cell, ox, oy, x, y, ox, oy, x, y)
+                 or ((floor(px0 * inv), floor(px1 * inv), floor(py0 * inv), floor(py1 * inv)),))
         mine = body[p]
         mine_near = near[p] if near is not None else ()
         loose = knotted.get(p, ())
         wp = w[p]
         last = -1       # the body of the last stick looked at, and whether p is inside it
         out = None
-        for cx0, cx1, cy0, cy1 in cover:
-            for cx in range(cx0, cx1 + 1):
-                base = cx * _ROW
-                for cy in range(cy0, cy1 + 1):
-                    found = get(base + cy)
-                    if found is None or (owner[base + cy] == mine
-                                         and (ends is None or ends[base + cy] <= mine_near)):
-                        continue
-                    for k in found:
-                        if seen is not None:
-                            # A stick in several of the point's cells: what follows
-                            # decides the same for it each time, so once will do
-                            # (of the pile's 11,800 looks at a radius of 1.2, 9,600).
-                            if k in seen:
-                                continue
-                            seen.add(k)
-                        a = stick_a[k]
-                        b = stick_b[k]
-                        if body[a] == mine and (not self_collision or a in mine_near or b in mine_near
-                                                or a in loose or b in loose):
-                            continue
-                        if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
-                            continue
-                        x0, x1, y0, y1 = boxes[k]
-                        if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
-                            continue
-                        other = body[a]
-                        if other != last:
-                            # A point inside another closed body is pushed out of
-                            # it, and no stick of that body holds it in. (A cell
-                            # lists a body's sticks together: looked up once a run.)
-                            last = other
-                            out = None
-                            if closed[other] and other != mine:
-                                box = shells.get(other)
-                                if box is None:
-                                    box = shells[other] = _start_box(oxs, oys, loops[other])
-                                if box[0] < ox < box[1] and box[2] < oy < box[3]:
-                                    key = other * n + p
-                                    if key in insides:
-                                        out = insides[key]
-                                    else:
-                                        out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
-                                                                      edges, sunk if closed[mine] else None)
-                                        if out is not None:
-                                            outs.append(out)
-                        if out is not None:
-                            continue
-                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, impacts, joined,
-                                               kept, sides, k * n + p, overlaps)
-                        if side:
-                            pairs.append((p, a, b, side, len(pairs)))
+        for k in grid.walk(p, cover, mine, mine_near):
+            a = stick_a[k]
+            b = stick_b[k]
+            if body[a] == mine and (not self_collision or a in mine_near or b in mine_near
+                                    or a in loose or b in loose):
+                continue
+            if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
+                continue
+            x0, x1, y0, y1 = boxes[k]
+            if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
+                continue
+            other = body[a]
+            if other != last:
+                # A point inside another closed body is pushed out of
+                # it, and no stick of that body holds it in. (A cell
+                # lists a body's sticks together: looked up once a run.)
+                last = other
+                out = None
+                if closed[other] and other != mine:
+                    box = shells.get(other)
+                    if box is None:
+                        box = shells[other] = _start_box(oxs, oys, loops[other])
+                    if box[0] < ox < box[1] and box[2] < oy < box[3]:
+                        key = other * n + p
+                        if key in insides:
+                            out = insides[key]
+                        else:
+                            out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
+                                                          edges, sunk if closed[mine] else None)
+                            if out is not None:
+                                outs.append(out)
+            if out is not None:
+                continue
+            side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, impacts, joined,
+                                   kept, sides, k * n + p, overlaps)
+            if side:
+                pairs.append((p, a, b, side, len(pairs)))
     world.contact_sides = sides
     if sunk is not None:
         sunk.extend(p for p, a in overlaps.crossed if body[p] != body[a] and closed[body[p]] and closed[body[a]])
@@ -1085,6 +1031,101 @@ def _swept_cover(inv: float, margin: float, cell: float, oxa: float, oya: float,
                     span[1] = high
         left, right, top, bottom = new_left, new_right, new_top, new_bottom
     return [(cx, cx, low, high) for cx, (low, high) in columns.items()]
+
+
+def _stick_grid(world: World, ends_x: list[float], ends_y: list[float], margin: float, cell: float,
+                long: bool, self_collision: bool) -> tuple[list[tuple[float, float, float, float]], _Grid]:
+    """Each stick's box round its motion this substep (`margin` round it),
+    and the grid of the cells the sticks cover: the last substep's
+    (`World.stick_grid`), with the walks it kept, while every stick covers
+    the cells it covered then (in a heap at rest, 199 substeps in 200)."""
+    oxs, oys = world.old_xs, world.old_ys
+    inv = 1.0 / cell
+    floor = math.floor
+    boxes = []
+    covers = []
+    for a, b in zip(world.stick_a, world.stick_b):
+        xa, xb, oxa, oxb = ends_x[a], ends_x[b], oxs[a], oxs[b]
+        ya, yb, oya, oyb = ends_y[a], ends_y[b], oys[a], oys[b]
+        x0 = min(xa, xb, oxa, oxb) - margin
+        x1 = max(xa, xb, oxa, oxb) + margin
+        y0 = min(ya, yb, oya, oyb) - margin
+        y1 = max(ya, yb, oya, oyb) + margin
+        boxes.append((x0, x1, y0, y1))
+        covers.append(long and _swept_cover(inv, margin, cell, oxa, oya, xa, ya, oxb, oyb, xb, yb)
+                      or ((floor(x0 * inv), floor(x1 * inv), floor(y0 * inv), floor(y1 * inv)),))
+    grid = world.stick_grid
+    if grid is None or grid.covers != covers or grid.self_collision != self_collision:
+        grid = world.stick_grid = _Grid(world, covers, self_collision)
+    return boxes, grid
+
+
+class _Grid:
+    """The broad phase's uniform grid (`_stick_pairs`): the sticks in each
+    cell, built from `covers`, each stick's cells; and each point's last
+    walk over its own cells, taken again only once those change."""
+
+    def __init__(self, world: World, covers: list, self_collision: bool) -> None:
+        body = world.bodies()
+        stick_a, stick_b = world.stick_a, world.stick_b
+        cells: dict[int, list[int]] = {}
+        # The body whose sticks alone a cell holds, or -1 when it holds several
+        # bodies': a point skips a cell of its own body's sticks whole, so an
+        # untorn stretch of cloth costs a lookup, not a look at every stick.
+        owner: dict[int, int] = {}
+        for k, cover in enumerate(covers):
+            stick_body = body[stick_a[k]]
+            for cx0, cx1, cy0, cy1 in cover:
+                for cx in range(cx0, cx1 + 1):
+                    base = cx * _ROW
+                    for cy in range(cy0, cy1 + 1):
+                        key = base + cy
+                        found = cells.get(key)
+                        if found is None:
+                            cells[key] = [k]
+                            owner[key] = stick_body
+                        else:
+                            found.append(k)
+                            if owner[key] != stick_body:
+                                owner[key] = -1
+        self.covers = covers
+        self.self_collision = self_collision
+        self.cells = cells
+        self.owner = owner
+        # With self_collision, the points of each cell's sticks: a point skips a
+        # cell of its own body whose sticks all lie near it (`World.near`).
+        self.ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
+                     for key, found in cells.items()} if self_collision else None
+        # By point: the cells it walked last, and the sticks it found there.
+        self.walks: dict[int, tuple[Any, list[int]]] = {}
+
+    def walk(self, p: int, cover, mine: int, mine_near) -> list[int]:
+        """The sticks in point p's cells `cover`, each once, in the order of
+        its cells, but for cells of its own body's sticks alone (`mine`),
+        all near it (`mine_near`, with self_collision)."""
+        last = self.walks.get(p)
+        if last is not None and last[0] == cover:
+            return last[1]
+        get, owner, ends = self.cells.get, self.owner, self.ends
+        found = []
+        # A stick in several of the point's cells: what `_stick_pairs` decides
+        # is the same each time, so once will do (of the pile's 11,800 looks
+        # at a radius of 1.2, 9,600).
+        seen = set()
+        for cx0, cx1, cy0, cy1 in cover:
+            for cx in range(cx0, cx1 + 1):
+                base = cx * _ROW
+                for cy in range(cy0, cy1 + 1):
+                    sticks = get(base + cy)
+                    if sticks is None or (owner[base + cy] == mine
+                                          and (ends is None or ends[base + cy] <= mine_near)):
+                        continue
+                    for k in sticks:
+                        if k not in seen:
+                            seen.add(k)
+                            found.append(k)
+        self.walks[p] = cover, found
+        return found
 
 
 def _start_box(oxs: list[float], oys: list[float], loop: list[int]) -> tuple[float, float, float, float]:

@@ -126,6 +126,8 @@ class World:
         # lasts, so a contact still unresolved at a frame's end is pushed
         # back out the way it came in. Keys: stick * point_count + point.
         self.contact_sides: dict[int, float] = {}
+        # The broad phase's grid of sticks, kept while they cover the same cells (`contacts._stick_grid`).
+        self.stick_grid = None
         self._held: int | None = None
         self._held_mass = 0.0
         self._target = (0.0, 0.0)
@@ -213,6 +215,7 @@ class World:
         self._shapes = None
         self._near = None
         self.contact_sides = {}
+        self.stick_grid = None
 
     def _changed_masses(self) -> None:
         self._plan = None
