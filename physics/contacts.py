@@ -822,7 +822,7 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     """(point, a, b, side, index in the list) for every point that may
     touch the stick a–b this substep: a stick of another body (or of its
     own, not its own stick, with self_collision). Crossings go into `impacts`. `kept`: the sides the last
-    substep kept (`_side_and_sweep`). And, apart, the same for every point
+    substep kept (`_sides_and_sweeps`). And, apart, the same for every point
     inside another body, with the edge it is to leave it by (`_way_out`).
     `sunk`, when given, gets each point of a closed body that began the
     substep inside another closed body (`_separate`)."""
@@ -835,51 +835,17 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
     cell = max(2.0 * radius, sum(world.rest) / len(world.rest), 0.5)
     inv = 1.0 / cell
     floor = math.floor
-    grid: dict[int, list[int]] = {}
-    # The body whose sticks alone a cell holds, or -1 when it holds several
-    # bodies': a point skips a cell of its own body's sticks whole, so an
-    # untorn stretch of cloth costs a lookup, not a look at every stick.
-    owner: dict[int, int] = {}
     near = world.near() if self_collision else None
-    boxes = []
     # Boxes around each motion this substep, widened by a radius more than
     # contact needs: the relaxation moves points a little further.
     margin = 2.0 * radius
     ends_x, ends_y, long = _broad_ends(xs, ys, oxs, oys, w, cell)
-    for k, (a, b) in enumerate(zip(stick_a, stick_b)):
-        xa, xb, oxa, oxb = ends_x[a], ends_x[b], oxs[a], oxs[b]
-        ya, yb, oya, oyb = ends_y[a], ends_y[b], oys[a], oys[b]
-        x0 = min(xa, xb, oxa, oxb) - margin
-        x1 = max(xa, xb, oxa, oxb) + margin
-        y0 = min(ya, yb, oya, oyb) - margin
-        y1 = max(ya, yb, oya, oyb) + margin
-        boxes.append((x0, x1, y0, y1))
-        stick_body = body[a]
-        cover = long and _swept_cover(inv, margin, cell, oxa, oya, xa, ya, oxb, oyb, xb, yb)
-        for cx0, cx1, cy0, cy1 in cover or ((floor(x0 * inv), floor(x1 * inv), floor(y0 * inv), floor(y1 * inv)),):
-            for cx in range(cx0, cx1 + 1):
-                base = cx * _ROW
-                for cy in range(cy0, cy1 + 1):
-                    key = base + cy
-                    found = grid.get(key)
-                    if found is None:
-                        grid[key] = [k]
-                        owner[key] = stick_body
-                    else:
-                        found.append(k)
-                        if owner[key] != stick_body:
-                            owner[key] = -1
-    # With self_collision, the points of each cell's sticks: a point skips a
-    # cell of its own body whose sticks all lie near it (`World.near`).
-    ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
-            for key, found in grid.items()} if self_collision else None
+    boxes, grid = _stick_grid(world, ends_x, ends_y, margin, cell, long, self_collision)
     knotted = _knotted(world, near) if self_collision else {}
-    pairs = []
+    # (p, stick, key in the sides) for each pair left to `_sides_and_sweeps`.
+    candidates = []
     overlaps = _Overlaps(world, radius)
-    get = grid.get
     n = len(xs)
-    sides: dict[int, float] = {}
-    joined = world.joined()
     loops = world.loops()
     closed = [loop is not None for loop in loops]
     # For each point and closed body near it (key body * n + point): the
@@ -897,72 +863,51 @@ def _stick_pairs(world: World, radius: float, impacts: dict[int, float], kept: d
         px1 = (ox if x < ox else x) + margin
         py0 = (y if y < oy else oy) - margin
         py1 = (oy if y < oy else y) + margin
-        cover = long and _swept_cover(inv, margin, cell, ox, oy, x, y, ox, oy, x, y)
-        if cover:
-            seen: set[int] | None = set()
-        else:
-            cx0, cx1 = floor(px0 * inv), floor(px1 * inv)
-            cy0, cy1 = floor(py0 * inv), floor(py1 * inv)
-            cover = ((cx0, cx1, cy0, cy1),)
-            seen = None if cx0 == cx1 and cy0 == cy1 else set()
+        cover = (long and _swept_cover(inv, margin, cell, ox, oy, x, y, ox, oy, x, y)
+                 or ((floor(px0 * inv), floor(px1 * inv), floor(py0 * inv), floor(py1 * inv)),))
         mine = body[p]
         mine_near = near[p] if near is not None else ()
         loose = knotted.get(p, ())
         wp = w[p]
         last = -1       # the body of the last stick looked at, and whether p is inside it
         out = None
-        for cx0, cx1, cy0, cy1 in cover:
-            for cx in range(cx0, cx1 + 1):
-                base = cx * _ROW
-                for cy in range(cy0, cy1 + 1):
-                    found = get(base + cy)
-                    if found is None or (owner[base + cy] == mine
-                                         and (ends is None or ends[base + cy] <= mine_near)):
-                        continue
-                    for k in found:
-                        if seen is not None:
-                            # A stick in several of the point's cells: what follows
-                            # decides the same for it each time, so once will do
-                            # (of the pile's 11,800 looks at a radius of 1.2, 9,600).
-                            if k in seen:
-                                continue
-                            seen.add(k)
-                        a = stick_a[k]
-                        b = stick_b[k]
-                        if body[a] == mine and (not self_collision or a in mine_near or b in mine_near
-                                                or a in loose or b in loose):
-                            continue
-                        if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
-                            continue
-                        x0, x1, y0, y1 = boxes[k]
-                        if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
-                            continue
-                        other = body[a]
-                        if other != last:
-                            # A point inside another closed body is pushed out of
-                            # it, and no stick of that body holds it in. (A cell
-                            # lists a body's sticks together: looked up once a run.)
-                            last = other
-                            out = None
-                            if closed[other] and other != mine:
-                                box = shells.get(other)
-                                if box is None:
-                                    box = shells[other] = _start_box(oxs, oys, loops[other])
-                                if box[0] < ox < box[1] and box[2] < oy < box[3]:
-                                    key = other * n + p
-                                    if key in insides:
-                                        out = insides[key]
-                                    else:
-                                        out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
-                                                                      edges, sunk if closed[mine] else None)
-                                        if out is not None:
-                                            outs.append(out)
-                        if out is not None:
-                            continue
-                        side = _side_and_sweep(xs, ys, oxs, oys, p, a, b, radius, impacts, joined,
-                                               kept, sides, k * n + p, overlaps)
-                        if side:
-                            pairs.append((p, a, b, side, len(pairs)))
+        for k in grid.walk(p, cover, mine, mine_near):
+            a = stick_a[k]
+            b = stick_b[k]
+            if body[a] == mine and (not self_collision or a in mine_near or b in mine_near
+                                    or a in loose or b in loose):
+                continue
+            if wp == 0.0 and w[a] == 0.0 and w[b] == 0.0:
+                continue
+            x0, x1, y0, y1 = boxes[k]
+            if px1 < x0 or px0 > x1 or py1 < y0 or py0 > y1:
+                continue
+            other = body[a]
+            if other != last:
+                # A point inside another closed body is pushed out of
+                # it, and no stick of that body holds it in. (A cell
+                # lists a body's sticks together: looked up once a run.)
+                last = other
+                out = None
+                if closed[other] and other != mine:
+                    box = shells.get(other)
+                    if box is None:
+                        box = shells[other] = _start_box(oxs, oys, loops[other])
+                    if box[0] < ox < box[1] and box[2] < oy < box[3]:
+                        key = other * n + p
+                        if key in insides:
+                            out = insides[key]
+                        else:
+                            out = insides[key] = _way_out(xs, ys, oxs, oys, p, loops[other], kept, n,
+                                                          edges, sunk if closed[mine] else None)
+                            if out is not None:
+                                outs.append(out)
+            if out is not None:
+                continue
+            candidates.append((p, k, k * n + p))
+    sides: dict[int, float] = {}
+    pairs = _sides_and_sweeps(xs, ys, oxs, oys, stick_a, stick_b, candidates, radius, impacts, world.joined(), kept,
+                              sides, overlaps)
     world.contact_sides = sides
     if sunk is not None:
         sunk.extend(p for p, a in overlaps.crossed if body[p] != body[a] and closed[body[p]] and closed[body[a]])
@@ -1095,6 +1040,101 @@ def _swept_cover(inv: float, margin: float, cell: float, oxa: float, oya: float,
     return [(cx, cx, low, high) for cx, (low, high) in columns.items()]
 
 
+def _stick_grid(world: World, ends_x: list[float], ends_y: list[float], margin: float, cell: float,
+                long: bool, self_collision: bool) -> tuple[list[tuple[float, float, float, float]], _Grid]:
+    """Each stick's box round its motion this substep (`margin` round it),
+    and the grid of the cells the sticks cover: the last substep's
+    (`World.stick_grid`), with the walks it kept, while every stick covers
+    the cells it covered then (in a heap at rest, 199 substeps in 200)."""
+    oxs, oys = world.old_xs, world.old_ys
+    inv = 1.0 / cell
+    floor = math.floor
+    boxes = []
+    covers = []
+    for a, b in zip(world.stick_a, world.stick_b):
+        xa, xb, oxa, oxb = ends_x[a], ends_x[b], oxs[a], oxs[b]
+        ya, yb, oya, oyb = ends_y[a], ends_y[b], oys[a], oys[b]
+        x0 = min(xa, xb, oxa, oxb) - margin
+        x1 = max(xa, xb, oxa, oxb) + margin
+        y0 = min(ya, yb, oya, oyb) - margin
+        y1 = max(ya, yb, oya, oyb) + margin
+        boxes.append((x0, x1, y0, y1))
+        covers.append(long and _swept_cover(inv, margin, cell, oxa, oya, xa, ya, oxb, oyb, xb, yb)
+                      or ((floor(x0 * inv), floor(x1 * inv), floor(y0 * inv), floor(y1 * inv)),))
+    grid = world.stick_grid
+    if grid is None or grid.covers != covers or grid.self_collision != self_collision:
+        grid = world.stick_grid = _Grid(world, covers, self_collision)
+    return boxes, grid
+
+
+class _Grid:
+    """The broad phase's uniform grid (`_stick_pairs`): the sticks in each
+    cell, built from `covers`, each stick's cells; and each point's last
+    walk over its own cells, taken again only once those change."""
+
+    def __init__(self, world: World, covers: list, self_collision: bool) -> None:
+        body = world.bodies()
+        stick_a, stick_b = world.stick_a, world.stick_b
+        cells: dict[int, list[int]] = {}
+        # The body whose sticks alone a cell holds, or -1 when it holds several
+        # bodies': a point skips a cell of its own body's sticks whole, so an
+        # untorn stretch of cloth costs a lookup, not a look at every stick.
+        owner: dict[int, int] = {}
+        for k, cover in enumerate(covers):
+            stick_body = body[stick_a[k]]
+            for cx0, cx1, cy0, cy1 in cover:
+                for cx in range(cx0, cx1 + 1):
+                    base = cx * _ROW
+                    for cy in range(cy0, cy1 + 1):
+                        key = base + cy
+                        found = cells.get(key)
+                        if found is None:
+                            cells[key] = [k]
+                            owner[key] = stick_body
+                        else:
+                            found.append(k)
+                            if owner[key] != stick_body:
+                                owner[key] = -1
+        self.covers = covers
+        self.self_collision = self_collision
+        self.cells = cells
+        self.owner = owner
+        # With self_collision, the points of each cell's sticks: a point skips a
+        # cell of its own body whose sticks all lie near it (`World.near`).
+        self.ends = {key: {stick_a[k] for k in found} | {stick_b[k] for k in found}
+                     for key, found in cells.items()} if self_collision else None
+        # By point: the cells it walked last, and the sticks it found there.
+        self.walks: dict[int, tuple[Any, list[int]]] = {}
+
+    def walk(self, p: int, cover, mine: int, mine_near) -> list[int]:
+        """The sticks in point p's cells `cover`, each once, in the order of
+        its cells, but for cells of its own body's sticks alone (`mine`),
+        all near it (`mine_near`, with self_collision)."""
+        last = self.walks.get(p)
+        if last is not None and last[0] == cover:
+            return last[1]
+        get, owner, ends = self.cells.get, self.owner, self.ends
+        found = []
+        # A stick in several of the point's cells: what `_stick_pairs` decides
+        # is the same each time, so once will do (of the pile's 11,800 looks
+        # at a radius of 1.2, 9,600).
+        seen = set()
+        for cx0, cx1, cy0, cy1 in cover:
+            for cx in range(cx0, cx1 + 1):
+                base = cx * _ROW
+                for cy in range(cy0, cy1 + 1):
+                    sticks = get(base + cy)
+                    if sticks is None or (owner[base + cy] == mine
+                                          and (ends is None or ends[base + cy] <= mine_near)):
+                        continue
+                    for k in sticks:
+                        if k not in seen:
+                            seen.add(k)
+                            found.append(k)
+        self.walks[p] = cover, found
+        return found
+
+
 def _start_box(oxs: list[float], oys: list[float], loop: list[int]) -> tuple[float, float, float, float]:
     xs = [oxs[i] for i in loop]
     ys = [oys[i] for i in loop]
@@ -1193,17 +1233,23 @@ def _way_out(xs: list[float], ys: list[float], oxs: list[float], oys: list[float
     return p, loop[nearest - 1], loop[nearest], out
 
 
-def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
-                    p: int, a: int, b: int, radius: float, impacts: dict[int, float],
-                    joined: list[bool], kept: dict[int, float], sides: dict[int, float], key: int,
-                    overlaps: _Overlaps) -> float:
-    """The side of stick a–b (+1 or -1) point p is to be kept on, and the
-    swept test: if p's motion relative to the stick crossed it, p and the
-    stick's ends are to stop short of it (into `impacts`, for `_stops`). 0
-    when there is no side to keep (the three were in line at the start),
-    and 0 for a pair that overlapped by more than `overlaps.slop` as the
+def _sides_and_sweeps(xs: list[float], ys: list[float], oxs: list[float], oys: list[float],
+                      stick_a: list[int], stick_b: list[int],
+                      candidates: list[tuple[int, int, int]], radius: float, impacts: dict[int, float],
+                      joined: list[bool], kept: dict[int, float], sides: dict[int, float],
+                      overlaps: _Overlaps) -> list[tuple[int, int, int, float, int]]:
+    """The pairs (p, a, b, side, index in the list) of the `candidates` (p,
+    k, key: the stick k joins a and b), each with the side of stick a–b
+    (+1 or -1) point p is to be kept on, and the swept test: if p's motion
+    relative to the stick crossed it, p and the stick's ends are to stop
+    short of it (into `impacts`, for `_stops`). No
+    pair when there is no side to keep (the three were in line at the start),
+    nor for one that overlapped by more than `overlaps.slop` as the
     substep began: that one goes into `overlaps` instead, for
     `_solve_overlaps`. The side is remembered in `sides` under `key`.
+    One loop over them all, each stick's own terms worked out once for its
+    pairs (the pile at a radius of 1.2: 2,200 pairs a substep, 18 a stick;
+    a call a pair, and each stick's terms worked out for each, took 30% more).
 
     The side is the one p started the substep on, as the substep's start
     left the three, not as this substep's motion leaves them: the relaxation
@@ -1217,66 +1263,85 @@ def _side_and_sweep(xs: list[float], ys: list[float], oxs: list[float], oys: lis
     iterations ran out, or the solve at a corner pushed it round) is pushed
     back out, not on through. Beyond a free end, which a point may go round,
     it is not remembered."""
-    oax, oay, obx, oby = oxs[a], oys[a], oxs[b], oys[b]
-    ex, ey = obx - oax, oby - oay
-    started2 = ex * ex + ey * ey
-    opx, opy = oxs[p], oys[p]
-    t = ((opx - oax) * ex + (opy - oay) * ey) / started2 if started2 > 0.0 else 0.0
-    came = ex * (opy - oay) - ey * (opx - oax)
-    beside = 0.0 <= t <= 1.0
-    if beside:
-        side = kept.get(key, 0.0)
-        if side and came * side <= 0.0:
-            # On the wrong side already (or on the line): nothing to sweep.
-            sides[key] = side
-            overlaps.crossed.append((p, a))
-            return side
-        remember = True
-    else:
-        remember = joined[a] if t < 0.0 else joined[b]
-        t = 0.0 if t < 0.0 else 1.0
-    if came == 0.0:
-        return 0.0
-    side = 1.0 if came > 0.0 else -1.0
-    # Where the point started, carried along with the stick's nearest point:
-    # its motion in the stick's frame runs from there to where it is now.
-    sx = opx + (1.0 - t) * (xs[a] - oax) + t * (xs[b] - obx)
-    sy = opy + (1.0 - t) * (ys[a] - oay) + t * (ys[b] - oby)
-    ax, ay, bx, by = xs[a], ys[a], xs[b], ys[b]
-    ex, ey = bx - ax, by - ay
-    start = ex * (sy - ay) - ey * (sx - ax)
-    if start == 0.0:
-        return 0.0
-    px, py = xs[p], ys[p]
-    end = ex * (py - ay) - ey * (px - ax)
-    if (end > 0.0) != (start > 0.0):
-        # Crossed the stick's line: on the stick itself, or beside it?
-        mx, my = px - sx, py - sy
-        u = start / (start - end)
-        cx, cy = sx + mx * u, sy + my * u
-        length2 = ex * ex + ey * ey
-        s = ((cx - ax) * ex + (cy - ay) * ey) / length2 if length2 > 0.0 else -1.0
-        if 0.0 <= s <= 1.0:
-            stop = _stop(start, end, math.sqrt(length2), radius)
-            if stop is not None:
-                _impact(impacts, p, stop)
-                _impact(impacts, a, stop)
-                _impact(impacts, b, stop)
-                overlaps.struck.append((stop if stop > 0.0 else 0.0, p, a, b, s, ex, ey, start))
-    if remember:
-        sides[key] = side
+    pairs = []
+    crossed, struck = overlaps.crossed, overlaps.struck
     reach = overlaps.reach
-    if reach <= 0.0:
-        return side
-    if beside:
-        return overlaps.beside(p, a, b, side, came * side, started2)
-    q = a if t == 0.0 else b
-    dx, dy = opx - oxs[q], opy - oys[q]
-    d2 = dx * dx + dy * dy
-    if d2 >= reach * reach:
-        return side
-    overlaps.add(p, a, b, side, overlaps.radius - math.sqrt(d2))
-    return 0.0
+    reach2 = reach * reach
+    remembered = kept.get
+    sqrt = math.sqrt
+    # Each stick as the substep began, (a, b, oax, oay, ex, ey, started2): its
+    # first end, its direction and its squared length; then as it is, (ax, ay,
+    # fx, fy); then the motion of each end.
+    sticks = []
+    for a, b in zip(stick_a, stick_b):
+        oax, oay, ax, ay = oxs[a], oys[a], xs[a], ys[a]
+        ex, ey = oxs[b] - oax, oys[b] - oay
+        sticks.append((a, b, oax, oay, ex, ey, ex * ex + ey * ey, ax, ay, xs[b] - ax, ys[b] - ay,
+                       ax - oax, ay - oay, xs[b] - oxs[b], ys[b] - oys[b]))
+    for p, k, key in candidates:
+        a, b, oax, oay, ex, ey, started2, ax, ay, fx, fy, dax, day, dbx, dby = sticks[k]
+        opx = oxs[p]
+        opy = oys[p]
+        t = ((opx - oax) * ex + (opy - oay) * ey) / started2 if started2 > 0.0 else 0.0
+        came = ex * (opy - oay) - ey * (opx - oax)
+        beside = 0.0 <= t <= 1.0
+        if beside:
+            side = remembered(key, 0.0)
+            if side and came * side <= 0.0:
+                # On the wrong side already (or on the line): nothing to sweep.
+                sides[key] = side
+                crossed.append((p, a))
+                pairs.append((p, a, b, side, len(pairs)))
+                continue
+            remember = True
+        else:
+            remember = joined[a] if t < 0.0 else joined[b]
+            t = 0.0 if t < 0.0 else 1.0
+        if came == 0.0:
+            continue
+        side = 1.0 if came > 0.0 else -1.0
+        # Where the point started, carried along with the stick's nearest point:
+        # its motion in the stick's frame runs from there to where it is now.
+        sx = opx + (1.0 - t) * dax + t * dbx
+        sy = opy + (1.0 - t) * day + t * dby
+        start = fx * (sy - ay) - fy * (sx - ax)
+        if start == 0.0:
+            continue
+        px = xs[p]
+        py = ys[p]
+        end = fx * (py - ay) - fy * (px - ax)
+        if (end > 0.0) != (start > 0.0):
+            # Crossed the stick's line: on the stick itself, or beside it?
+            mx, my = px - sx, py - sy
+            u = start / (start - end)
+            cx, cy = sx + mx * u, sy + my * u
+            length2 = fx * fx + fy * fy
+            s = ((cx - ax) * fx + (cy - ay) * fy) / length2 if length2 > 0.0 else -1.0
+            if 0.0 <= s <= 1.0:
+                stop = _stop(start, end, sqrt(length2), radius)
+                if stop is not None:
+                    _impact(impacts, p, stop)
+                    _impact(impacts, a, stop)
+                    _impact(impacts, b, stop)
+                    struck.append((stop if stop > 0.0 else 0.0, p, a, b, s, fx, fy, start))
+        if remember:
+            sides[key] = side
+        if reach > 0.0:
+            if beside:
+                # Started the substep beside the stick, on its side, less than `reach` out from it?
+                cross = came * side
+                if started2 != 0.0 and cross * cross < reach2 * started2:
+                    overlaps.add(p, a, b, side, overlaps.radius - cross / sqrt(started2))
+                    continue
+            else:
+                q = a if t == 0.0 else b
+                dx, dy = opx - oxs[q], opy - oys[q]
+                d2 = dx * dx + dy * dy
+                if d2 < reach2:
+                    overlaps.add(p, a, b, side, overlaps.radius - sqrt(d2))
+                    continue
+        pairs.append((p, a, b, side, len(pairs)))
+    return pairs
 
 
 class _Overlaps(list):
@@ -1307,17 +1372,6 @@ class _Overlaps(list):
         # crushed itself in a frame or two (at 4 times gravity's sink a
         # substep, 629% strain); the floor moves it in zero gravity.
         self.cap = max(self.slop, 0.05 * radius)
-
-    def beside(self, p: int, a: int, b: int, side: float, cross: float, length2: float) -> float:
-        """`side`, or 0 with the pair added when point p started the
-        substep beside the stick a–b (of squared length `length2`), on its
-        side, less than `reach` out from it (`cross`: the cross product of
-        the stick with the way to p, times `side`: positive)."""
-        reach = self.reach
-        if length2 == 0.0 or cross * cross >= reach * reach * length2:
-            return side
-        self.add(p, a, b, side, self.radius - cross / math.sqrt(length2))
-        return 0.0
 
     def add(self, p: int, a: int, b: int, side: float, depth: float) -> None:
         """The pair, overlapping by `depth` as the substep began: all but
@@ -1978,7 +2032,7 @@ def _push_out(xs, ys, oxs, oys, w, outs, radius, sqrt) -> None:
 
 def _solve_overlaps(xs, ys, oxs, oys, w, overlaps, unmoved, radius, sqrt) -> None:
     """Solve each point against a stick it overlapped as the substep began
-    (`_side_and_sweep`), as `_solve_sticks` does, except that the first
+    (`_sides_and_sweeps`), as `_solve_sticks` does, except that the first
     `unmoved[k]` of the depth pushed out of contact k moves the old
     positions along, so it is moved out, not thrown: an overlap this
     substep's motion did not make (bodies spawned overlapping, the radius
