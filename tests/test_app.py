@@ -1202,6 +1202,18 @@ async def test_a_new_binding_shows_up_in_the_help_by_itself(monkeypatch):
     assert "w  " in help_text(help_owners()) and "ring a bell" in help_text(help_owners())
 
 
+def test_the_help_says_a_focused_sliders_keys_come_before_the_apps():
+    # It listed the digits' scenes and "." under "Anywhere", while on a
+    # focused slider they begin a typed value.
+    from app.widgets.help_screen import help_sections
+    from app.tui import help_owners
+
+    sections = dict(help_sections(help_owners()))
+    anywhere = next(title for title in sections if title.startswith("Anywhere"))
+    assert "slider" in anywhere
+    assert ("1", "scene: square") in sections[anywhere]
+
+
 def test_dash_dash_help_lists_the_keys(capsys):
     from app.cli import main
 
