@@ -469,9 +469,10 @@ async def test_a_value_typed_twice_into_one_row_in_one_burst_sets_the_second():
         assert app.focused is slider(app, "damping")
 
 
-@pytest.mark.parametrize("typed", ["", "  "])
+@pytest.mark.parametrize("typed", ["", "  ", "0.99", "0.990"])
 async def test_enter_on_an_empty_value_field_closes_it_and_leaves_the_value(typed):
-    # It said "damping must be a number from 0.00 to 1.00, got ''", and stayed open.
+    # It said "damping must be a number from 0.00 to 1.00, got ''", and stayed
+    # open. The value in force typed again was a step to undo that undid nothing.
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await type_value(app, pilot, "damping", typed)

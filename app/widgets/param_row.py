@@ -168,6 +168,9 @@ class ParamRow(Horizontal):
             return
         slider = self.slider
         self._close_field()
+        if value == slider.value:
+            # The value in force, typed again: no change, and no step to undo.
+            return
         with slider.prevent(Slider.Changed):
             slider.value = value
         self._shown = None
