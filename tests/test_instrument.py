@@ -660,6 +660,23 @@ async def test_passes_left_at_rounding_draw_no_bars():
         assert set(line) <= {"▁"}
 
 
+async def test_at_one_pass_a_frame_the_passes_row_says_so_instead_of_one_full_bar():
+    # One pass's one bar, stretched from least to greatest, filled the row
+    # whatever the error (a newcomer's report).
+    app = make_app("drape")
+    async with app.run_test(size=SIZE) as pilot:
+        caption = app.query_one("#error-passes .caption", Label)
+        sparkline = app.query_one("#error-sparkline", Sparkline)
+        for iterations, single in ((1, True), (2, False)):
+            await type_value(app, pilot, "iterations", str(iterations))
+            for _ in range(3):
+                app.advance()
+            await pilot.pause()
+            assert len(app.query_one(ConvergenceView).convergence.passes) == iterations
+            assert (str(caption.render()) == "one pass a frame: no curve") is single
+            assert sparkline.display is not single
+
+
 async def test_the_readout_shows_the_last_frames_errors_and_its_passes():
     app = make_app("cloth")
     async with app.run_test(size=SIZE) as pilot:

@@ -29,7 +29,7 @@ class ConvergenceView(Vertical):
         figures.tooltip = ERRORS_TOOLTIP
         yield figures
         with Horizontal(id="error-passes"):
-            yield Label("per pass ", classes="caption")
+            yield Label(PER_PASS, classes="caption")
             yield Sparkline([], id="error-sparkline")
 
     def watch_convergence(self, convergence: Convergence | None) -> None:
@@ -37,10 +37,20 @@ class ConvergenceView(Vertical):
             return
         self.query_one("#error-figures", Line).show(
             f"error  mean {percent(convergence.mean)}  worst {percent(convergence.worst)}")
+        # One pass a frame has no curve to show: its one bar, stretched from
+        # least to greatest, filled the row whatever the error.
+        single = len(convergence.passes) < 2
+        sparkline = self.query_one(Sparkline)
+        if sparkline.display == single:
+            sparkline.display = not single
+            self.query_one("#error-passes .caption", Label).update(ONE_PASS if single else PER_PASS)
         # Stretched from least to greatest, passes all left at rounding drew
         # full bars beside "worst 0%" (a newcomer's report): rounding is none.
-        self.query_one(Sparkline).data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
+        sparkline.data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
 
+
+PER_PASS = "per pass "
+ONE_PASS = "one pass a frame: no curve"
 
 # A relative error below this is the rounding of floats, not the solver's:
 # a rigid square's sticks come out 8.88e-15% off.
