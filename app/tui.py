@@ -104,7 +104,8 @@ def help_owners() -> list[tuple[str, type]]:
     """Whose bindings the help screen and `--help` list, under what title."""
     # The app's keys yield to a focused slider's: there a digit, "." or "-"
     # begins a typed value rather than switching scene or stepping.
-    return [("Anywhere (a focused slider's own keys, below, come first)", VerletApp), *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider)),
+    return [("Anywhere (a focused slider's own keys, below, come first)", VerletApp),
+            *((widget.HELP_TITLE, widget) for widget in (Canvas, Slider)),
             (Slider.HELP_TITLE, ParamRow), (Slider.HELP_TITLE, ValueInput)]  # typing a value
 
 

@@ -1054,11 +1054,8 @@ def _stick_grid(world: World, ends_x: list[float], ends_y: list[float], margin: 
     for a, b in zip(world.stick_a, world.stick_b):
         xa, xb, oxa, oxb = ends_x[a], ends_x[b], oxs[a], oxs[b]
         ya, yb, oya, oyb = ends_y[a], ends_y[b], oys[a], oys[b]
-        x0 = min(xa, xb, oxa, oxb) - margin
-        x1 = max(xa, xb, oxa, oxb) + margin
-        y0 = min(ya, yb, oya, oyb) - margin
-        y1 = max(ya, yb, oya, oyb) + margin
-        boxes.append((x0, x1, y0, y1))
+        box = x0, x1, y0, y1 = _motion_box(xa, xb, oxa, oxb, ya, yb, oya, oyb, margin)
+        boxes.append(box)
         covers.append(long and _swept_cover(inv, margin, cell, oxa, oya, xa, ya, oxb, oyb, xb, yb)
                       or ((floor(x0 * inv), floor(x1 * inv), floor(y0 * inv), floor(y1 * inv)),))
     grid = world.stick_grid

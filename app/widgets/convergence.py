@@ -15,6 +15,9 @@ from .sparkline import Sparkline
 # The readout's strain is the worst error under another name.
 ERRORS_TOOLTIP = ("error: |length − rest| / rest of the sticks after the frame's solve, their mean and worst "
                   "(the worst is the readout's strain, of the same frame)")
+# The caption of the row of passes, and what the row says with one pass a frame.
+PER_PASS = "per pass "
+ONE_PASS = "one pass a frame: no curve"
 
 
 class ConvergenceView(Vertical):
@@ -48,9 +51,6 @@ class ConvergenceView(Vertical):
         # full bars beside "worst 0%" (a newcomer's report): rounding is none.
         sparkline.data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
 
-
-PER_PASS = "per pass "
-ONE_PASS = "one pass a frame: no curve"
 
 # A relative error below this is the rounding of floats, not the solver's:
 # a rigid square's sticks come out 8.88e-15% off.
