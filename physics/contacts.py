@@ -52,6 +52,20 @@ IMPACT_ROUNDS = 8
 # clear (`_Sweeps`) cost the stack (32 pairs, settling) 4% of its frame.
 NOTED_PAIRS = 64
 
+# The most a sweep pushes a point of a closed body back across a stick of
+# another, in cells, unless its radius is more. Pushed back the whole way in
+# one sweep, the points a heap crushed at few passes left across sticks
+# threw it about: the pile at a radius of 1, 3 passes and no friction
+# stirred at a mean kinetic energy of 5,400 over frames 400 to 600 (median
+# of 6 runs), 2 with a radius a sweep. What a sweep leaves of a point in
+# the other body comes back over the sweeps that follow, and from the next
+# substep on is moved out as one that began inside (`_way_out`), not
+# thrown. Not less than half a cell: at a radius of 0.1 a sweep, a square
+# dropped on another at 2 to 5 passes ended with a corner inside it (13 of
+# 90 drops). Not for a body with no inside: capped, a cloth strip folding
+# onto itself went through itself.
+DEEPEST_PUSH = 0.5
+
 # How many times `_bumps` goes over the strikes: a push at one may send a
 # body on into another it struck.
 BUMP_PASSES = 4
@@ -140,8 +154,10 @@ def prepare(world: World, bodies: bool, steady: int | None = None) -> Solve | No
     # What of each overlap's depth at the substep's start is still to be
     # moved out rather than thrown (`_solve_overlaps`).
     unmoved = [overlap[5] for overlap in overlaps]
-    sweep = (None if not pairs else _Sweeps(world, pairs, radius, friction).sweep if len(pairs) >= NOTED_PAIRS
-             else partial(_solve_sticks, xs, ys, oxs, oys, w, pairs, radius, friction, None, math.inf))
+    capped = _capped_pushes(world) if pairs else []
+    sweep = (None if not pairs
+             else _Sweeps(world, pairs, radius, friction, capped).sweep if len(pairs) >= NOTED_PAIRS
+             else partial(_solve_sticks, xs, ys, oxs, oys, w, pairs, radius, friction, capped, None, math.inf))
 
     def solve() -> None:
         nonlocal passes_left
@@ -1838,11 +1854,12 @@ class _Sweeps:
     every pair (`_solve_sticks` stops where the budget ran out)."""
 
     def __init__(self, world: World, pairs: list[tuple[int, int, int, float, int]], radius: float,
-                 friction: float) -> None:
+                 friction: float, capped: list[bool]) -> None:
         self.world = world
         self.pairs = pairs
         self.radius = radius
         self.friction = friction
+        self.capped = capped
         # As wide as contact, but at most half a typical stick, so that such a stick is not short (`_near`).
         self.skin = min(radius, 0.5 * sum(world.rest) / len(world.rest))
         # The pairs not clear as last noted, and where every point was then.
@@ -1859,14 +1876,15 @@ class _Sweeps:
         args = (world.xs, world.ys, world.old_xs, world.old_ys, world.inv_mass)
         since = self._since_noted() if self.noting else None
         if since is None:
-            _solve_sticks(*args, self.pairs, self.radius, self.friction, None, math.inf)
+            _solve_sticks(*args, self.pairs, self.radius, self.friction, self.capped, None, math.inf)
             return
         moved = [0.0] * len(world.xs)
-        stopped = _solve_sticks(*args, self.near, self.radius, self.friction, moved, 0.5 * self.skin - since)
+        stopped = _solve_sticks(*args, self.near, self.radius, self.friction, self.capped, moved,
+                                0.5 * self.skin - since)
         self.swept += 1
         self.last_moved = max(moved)
         if stopped >= 0:
-            _solve_sticks(*args, self.pairs[stopped + 1:], self.radius, self.friction, None, math.inf)
+            _solve_sticks(*args, self.pairs[stopped + 1:], self.radius, self.friction, self.capped, None, math.inf)
 
     def _since_noted(self) -> float | None:
         """How far a point may have moved since the note, noting afresh
@@ -1929,14 +1947,32 @@ def _near(xs, ys, pairs, radius, skin) -> list[tuple[int, int, int, float, int]]
     return near
 
 
-def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, moved, budget) -> int:
+def _capped_pushes(world: World) -> list[bool]:
+    """Whether each point's pushes back across a stick are capped
+    (`DEEPEST_PUSH`): a point of a closed body, unless it is of the body
+    held. The hand drives its body through others at its own pace, and
+    what it leaves across their sticks is pushed out at once: capped, the
+    held point fell up to 3.35 cells behind the cursor in slow drags into
+    the heap, against 2.62 uncapped and 2.56 with the held body's pushes
+    left whole (the most of 32 drags)."""
+    closed = world.closed_points()
+    if world.held is None:
+        return closed
+    held = world.bodies()[world.held]
+    return [shut and body != held for shut, body in zip(closed, world.bodies())]
+
+
+def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, capped, moved, budget) -> int:
     """Solve the `pairs`, in turn (`_Sweeps`): each point kept
-    `radius` out from the stick on its side. Each correction is added to
+    `radius` out from the stick on its side, a point of a closed body
+    (`capped`, by point) pushed back across another's stick by at most
+    `DEEPEST_PUSH` a sweep. Each correction is added to
     what its points have `moved` (unless None); once one has moved more
     than `budget`, stops and returns the pair's index (-1 when all are
     solved)."""
     sqrt = math.sqrt
     radius2 = radius * radius
+    deepest = radius if radius > DEEPEST_PUSH else DEEPEST_PUSH
     for p, a, b, side, i in pairs:
         ax = xs[a]
         ay = ys[a]
@@ -1969,6 +2005,8 @@ def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, moved, budget) -
             # round an end, not through. Pushed back the whole way, through
             # whatever lay between, a radius of 3 threw a pile apart.
             continue
+        if depth > deepest and capped[p] and capped[a]:
+            depth = deepest     # across the stick (`DEEPEST_PUSH`)
         wp = w[p]
         wa = w[a] * (1.0 - t)
         wb = w[b] * t

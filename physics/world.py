@@ -117,6 +117,7 @@ class World:
         self._bodies: list[int] | None = None
         self._body_count = 0
         self._joined: list[bool] | None = None
+        self._closed_points: list[bool] | None = None
         self._loops: list[list[int] | None] | None = None
         self._shapes: list[tuple[list[int], list[float], list[float]]] | None = None
         self._plan: tuple | None = None
@@ -212,6 +213,7 @@ class World:
         self._bodies = None
         self._joined = None
         self._loops = None
+        self._closed_points = None
         self._shapes = None
         self._near = None
         self.contact_sides = {}
@@ -296,6 +298,13 @@ class World:
                 count[b] += 1
             self._joined = [c > 1 for c in count]
         return self._joined
+
+    def closed_points(self) -> list[bool]:
+        """Whether each point is of a closed body (`loops`)."""
+        if self._closed_points is None:
+            loops = self.loops()
+            self._closed_points = [loops[body] is not None for body in self.bodies()]
+        return self._closed_points
 
     def near(self) -> list[frozenset[int]]:
         """For every point, the points joined to it by a path of sticks at

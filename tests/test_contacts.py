@@ -369,6 +369,27 @@ def test_a_pile_crushed_at_one_pass_comes_apart_when_the_passes_are_raised(radiu
     assert kinetic_energy(world) < 1.0
 
 
+@pytest.mark.parametrize(("iterations", "substeps"), [(3, 1), (1, 2)])
+def test_a_pile_of_wide_points_at_few_passes_without_friction_is_not_thrown_about(iterations: int,
+                                                                                   substeps: int):
+    # At a radius of 1, a heap crushed at few passes leaves points across
+    # other bodies' sticks; pushed back the whole way in one sweep, they
+    # threw it about for good: a mean kinetic energy of 5,400 (3 passes) and
+    # 8,300 (2 substeps of 1) over frames 400 to 600, the median of 6 runs,
+    # points flying a cell or two a frame. Capped (`DEEPEST_PUSH`): 2 and 6.
+    scene = SCENES["pile"]
+    world = scene(params=scene.params().replace(radius=1.0, friction=0.0, iterations=iterations,
+                                                substeps=substeps))
+    for _ in range(400):
+        world.step()
+    energies = []
+    for _ in range(200):
+        world.step()
+        energies.append(kinetic_energy(world))
+    assert sum(energies) / len(energies) < 50.0
+    assert points_inside_other_bodies(world) == 0
+
+
 def test_a_pile_of_wide_points_at_five_passes_settles_rather_than_blowing_up():
     # A radius of 3 cells, at 5 passes: one sweep of contacts pushed a
     # point 13 cells (on through the body it was kept out of, to a stick
@@ -488,7 +509,11 @@ def test_a_drag_through_the_whole_heap_leaves_no_point_inside_another_body(name:
     # floor no longer bounces the bodies the heap presses into it).
     result = drag_through_pile(DRAGS[name], SCENES["pile"].params().replace(radius=radius))
     assert (result.held_inside, result.let_go_inside) == (0, 0)
-    assert result.miss == 0.0       # out of the heap, it is on the cursor again
+    # Out of the heap, it is on the cursor again, but for bodies carried up
+    # with it that wedge between it and the left wall, 4 cells off, and press
+    # it off by a little (right to left: 0.0003 at a radius of 0.3, 0.007
+    # at 0.65; it was 8.7 when a drag wedged the held point in the heap).
+    assert result.miss < 0.01
     assert result.strain < 0.2
     if DRAGS[name].steady:
         assert result.trail < 2.8
@@ -1310,7 +1335,7 @@ def test_a_pair_noted_clear_stays_clear_while_no_point_moves_half_a_skin(radius,
         xs[q] += fraction * skin * math.cos(angle)
         ys[q] += fraction * skin * math.sin(angle)
     moved_xs, moved_ys = xs[:], ys[:]
-    contacts._solve_sticks(xs, ys, moved_xs[:], moved_ys[:], [1.0] * 3, pairs, radius, friction, [0.0] * 3,
+    contacts._solve_sticks(xs, ys, moved_xs[:], moved_ys[:], [1.0] * 3, pairs, radius, friction, [True] * 3, [0.0] * 3,
                            math.inf)
     assert (xs, ys) == (moved_xs, moved_ys)
 
