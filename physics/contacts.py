@@ -53,7 +53,8 @@ IMPACT_ROUNDS = 8
 NOTED_PAIRS = 64
 
 # The most a sweep pushes a point of a closed body back across a stick of
-# another, in cells, unless its radius is more. Pushed back the whole way in
+# a closed body (another, or with self_collision its own), in cells, unless
+# its radius is more. Pushed back the whole way in
 # one sweep, the points a heap crushed at few passes left across sticks
 # threw it about: the pile at a radius of 1, 3 passes and no friction
 # stirred at a mean kinetic energy of 5,400 over frames 400 to 600 (median
@@ -1964,9 +1965,9 @@ def _capped_pushes(world: World) -> list[bool]:
 
 def _solve_sticks(xs, ys, oxs, oys, w, pairs, radius, friction, capped, moved, budget) -> int:
     """Solve the `pairs`, in turn (`_Sweeps`): each point kept
-    `radius` out from the stick on its side, a point of a closed body
-    (`capped`, by point) pushed back across another's stick by at most
-    `DEEPEST_PUSH` a sweep. Each correction is added to
+    `radius` out from the stick on its side, a point `capped` (by point)
+    pushed back across a capped point's stick by at most `DEEPEST_PUSH`
+    a sweep. Each correction is added to
     what its points have `moved` (unless None); once one has moved more
     than `budget`, stops and returns the pair's index (-1 when all are
     solved)."""
