@@ -805,7 +805,7 @@ async def test_the_panel_made_larger_is_the_panel_launched_at_that_size():
     assert await panel_at((100, 30), launched=(80, 24)) == await panel_at((100, 30), launched=(100, 30))
 
 
-@pytest.mark.parametrize("terminal", [(80, 24), (100, 30)])
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 27)])
 async def test_every_line_of_the_key_help_fits_beside_the_panels_scrollbar(terminal):
     # The panel scrolls at both sizes; a line wider than what the scrollbar
     # leaves was cut with an ellipsis ("? he…").
@@ -836,7 +836,30 @@ async def test_the_key_help_names_the_scene_keys_as_the_canvass(terminal):
         assert app.session.scene == "wheel"  # true on the canvas
 
 
-@pytest.mark.parametrize("terminal", [(80, 24), (100, 30)])
+async def test_at_100x30_the_panel_shows_every_row_and_the_whole_key_help_unscrolled():
+    # Its last key-help line, "right-click pins  e export", was behind the scrollbar.
+    from app.widgets.param_panel import KEYS_HELP
+    app = make_app()
+    async with app.run_test(size=(100, 30)) as pilot:
+        await pilot.pause()
+        assert not app.query_one("#panel").show_vertical_scrollbar
+        rows = ["".join(segment.text for segment in line) for line in app.screen._compositor.render_strips()]
+        assert all(any(line in row for row in rows) for line in KEYS_HELP.splitlines())
+
+
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 30), (120, 40)])
+async def test_a_toast_leaves_the_error_it_may_have_changed_in_view(terminal):
+    # A scene's toast stood over the panel's error line and its curve of passes.
+    app = make_app()
+    async with app.run_test(size=terminal, notifications=True) as pilot:
+        await pilot.press("0")
+        await pilot.pause()
+        (toast,) = app.query("Toast")
+        for shown in ("#error-figures", "#error-passes"):
+            assert not toast.region.overlaps(app.query_one(shown).region)
+
+
+@pytest.mark.parametrize("terminal", [(80, 24), (100, 27)])
 async def test_a_free_column_parts_the_panels_scrollbar_from_what_the_panel_shows(terminal):
     # At 80x24 the thumb was drawn right after a value ("0.60▂"), as one more digit.
     app = make_app()
