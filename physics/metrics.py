@@ -100,13 +100,25 @@ class Convergence:
     mean: float
     worst: float
     passes: tuple[float, ...]
+    # False when the passes left stiff sticks out of shape (`OUT_OF_SHAPE`);
+    # compliant sticks (XPBD) stretch as asked, so they are held.
+    held: bool = True
+
+
+# A mean error above this is bodies visibly out of shape (a pile's 2-cell
+# square 0.24 cells off). Every scene at its defaults stays under it, the
+# rope's 20 passes nearest at 9.6%, and so does every scene kicked but for a
+# moment; the pile at one pass a frame lies crushed at 35%, the stack at one
+# pass at 24%, the rope at 5 passes at 28%.
+OUT_OF_SHAPE = 0.12
 
 
 def stick_errors(world: World) -> Convergence:
     """The mean and worst error of the world as it stands, with no passes."""
     errors = world.strains()
     mean = math.fsum(errors) / len(errors) if errors else 0.0
-    return Convergence(mean, max(errors, default=0.0), ())
+    held = mean <= OUT_OF_SHAPE or world.params.compliance > 0.0
+    return Convergence(mean, max(errors, default=0.0), (), held)
 
 
 def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> Convergence:
@@ -125,4 +137,4 @@ def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> C
 
     world.step(on_pass=watch)
     after = stick_errors(world)
-    return Convergence(after.mean, after.worst, tuple(passes))
+    return Convergence(after.mean, after.worst, tuple(passes), after.held)

@@ -11,7 +11,7 @@ import pytest
 from app.session import Session
 from physics import SCENES, Params, World
 from physics.constraints import ROPE, STRUT
-from physics.metrics import stick_errors, watched_step
+from physics.metrics import OUT_OF_SHAPE, stick_errors, watched_step
 
 
 def scene_world(name: str, frames: int, **changes) -> World:
@@ -131,3 +131,33 @@ def test_restart_and_scene_switch_forget_the_last_frames_passes():
     session.step()
     session.switch_scene("cloth")
     assert session.convergence == stick_errors(session.world)
+
+
+def settled(name: str, frames: int = 300, **changes) -> World:
+    world = SCENES[name](SCENES[name].params().replace(**changes))
+    for _ in range(frames):
+        world.step()
+    return world
+
+
+@pytest.mark.parametrize("scene", list(SCENES))
+def test_every_scene_at_its_defaults_holds_its_shapes(scene):
+    assert watched_step(settled(scene)).held
+
+
+@pytest.mark.parametrize(("scene", "changes"), [
+    ("pile", {"iterations": 1, "substeps": 1}),     # crushed flat on the floor
+    ("stack", {"iterations": 1}),                   # the lower squares squashed
+    ("rope", {"iterations": 5}),                    # stretched a quarter long
+])
+def test_too_few_passes_leave_stiff_sticks_not_held(scene, changes):
+    world = settled(scene, **changes)
+    convergence = watched_step(world)
+    assert convergence.mean > OUT_OF_SHAPE and not convergence.held
+
+
+def test_compliant_sticks_stretched_as_asked_are_held():
+    # The rope at 5 passes is as stretched when it is soft: by design then.
+    world = settled("rope", iterations=5, compliance=0.01)
+    convergence = watched_step(world)
+    assert convergence.mean > OUT_OF_SHAPE and convergence.held

@@ -724,3 +724,45 @@ async def test_the_worst_error_and_the_readouts_strain_are_of_one_frame_while_it
         await pilot.press("full_stop")  # a step while paused
         await until(pilot, lambda: readout.frame > 0 and view.convergence.worst == readout.metrics.max_strain)
         assert view.convergence.worst == readout.metrics.max_strain
+
+
+async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_and_goes_after_a_second_held(
+        monkeypatch):
+    from app.widgets import convergence
+    now = [0.0]
+    monkeypatch.setattr(convergence, "clock", lambda: now[0])
+    app = make_app("pile", {"iterations": 1, "substeps": 1})
+    async with app.run_test(size=(100, 30)) as pilot:
+        view, advice = app.query_one(ConvergenceView), app.query_one("#error-advice", Label)
+
+        async def advance_until(held: bool) -> None:
+            for _ in range(300):
+                app.advance()
+                await pilot.pause()
+                if view.convergence.held is held:
+                    return
+            raise AssertionError(f"never held={held}")
+
+        await advance_until(held=False)          # the heap landed, crushed
+        assert not advice.display
+        now[0] = 0.9
+        app.advance()
+        await pilot.pause()
+        assert not view.convergence.held and not advice.display   # a landing's moment, maybe
+        now[0] = 1.0
+        app.advance()
+        await pilot.pause()
+        assert advice.display and str(advice.render()) == convergence.ADVICE
+        assert app.screen.region.contains_region(advice.region)
+        await type_value(app, pilot, "substeps", "4")
+        await type_value(app, pilot, "iterations", "10")
+        await advance_until(held=True)
+        assert advice.display                     # held for a moment only, so far
+        now[0] = 1.9
+        app.advance()
+        await pilot.pause()
+        assert view.convergence.held and advice.display
+        now[0] = 2.0
+        app.advance()
+        await pilot.pause()
+        assert not advice.display

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import time
+
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
 from textual.widgets import Label
 
-from physics.metrics import Convergence
+from physics.metrics import OUT_OF_SHAPE, Convergence
 
 from .line import Line, fitted
 from .sparkline import Sparkline
@@ -18,6 +20,17 @@ ERRORS_TOOLTIP = ("error: |length − rest| / rest of the sticks after the frame
 # The caption of the row of passes, and what the row says with one pass a frame.
 PER_PASS = "per pass "
 ONE_PASS = "one pass a frame: no curve"
+# Shown once the passes have left the bodies out of shape for `SETTLE_SECONDS`.
+ADVICE = "too few passes: raise substeps"
+ADVICE_TOOLTIP = (f"the sticks' mean error has been over {OUT_OF_SHAPE:.0%} for a second: the passes a frame "
+                  "(iterations × substeps) cannot hold the bodies' shapes against gravity and the contacts. "
+                  "Substeps help most, as each also cuts gravity's pull in a substep by its square; iterations "
+                  "next. Compliant sticks (compliance above 0) stretch as asked and are not judged.")
+# A kick or a landing puts bodies out of shape for a moment: a second of it
+# in a row shows the advice, and a second held takes it back, so that it
+# does not flicker at the edge.
+SETTLE_SECONDS = 1.0
+clock = time.monotonic
 
 
 class ConvergenceView(Vertical):
@@ -27,6 +40,10 @@ class ConvergenceView(Vertical):
 
     convergence: reactive[Convergence | None] = reactive(None, repaint=False)  # its lines show it
 
+    def __init__(self, *, id: str | None = None) -> None:
+        super().__init__(id=id)
+        self._disagreeing_since: float | None = None  # the advice shown or not, against the readings
+
     def compose(self) -> ComposeResult:
         figures = Line(id="error-figures")
         figures.tooltip = ERRORS_TOOLTIP
@@ -34,6 +51,10 @@ class ConvergenceView(Vertical):
         with Horizontal(id="error-passes"):
             yield Label(PER_PASS, classes="caption")
             yield Sparkline([], id="error-sparkline")
+        advice = Line(ADVICE, id="error-advice")
+        advice.tooltip = ADVICE_TOOLTIP
+        advice.display = False
+        yield advice
 
     def watch_convergence(self, convergence: Convergence | None) -> None:
         if convergence is None:
@@ -50,6 +71,19 @@ class ConvergenceView(Vertical):
         # Stretched from least to greatest, passes all left at rounding drew
         # full bars beside "worst 0%" (a newcomer's report): rounding is none.
         sparkline.data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
+        self._advise(convergence.held)
+
+    def _advise(self, held: bool) -> None:
+        advice = self.query_one("#error-advice", Line)
+        if held != advice.display:
+            self._disagreeing_since = None
+            return
+        now = clock()
+        if self._disagreeing_since is None:
+            self._disagreeing_since = now
+        if now - self._disagreeing_since >= SETTLE_SECONDS:
+            advice.display = not held
+            self._disagreeing_since = None
 
 
 # A relative error below this is the rounding of floats, not the solver's:
