@@ -30,7 +30,7 @@ ADVICE_TOOLTIP = (f"the sticks' mean error has been over {OUT_OF_SHAPE:.0%} for 
 # in a row shows the advice, and a second held takes it back, so that it
 # does not flicker at the edge.
 SETTLE_SECONDS = 1.0
-clock = time.monotonic
+clock = time.monotonic  # a name of its own, so that a test can set the time
 
 
 class ConvergenceView(Vertical):
