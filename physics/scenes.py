@@ -278,8 +278,13 @@ SCENES: dict[str, Scene] = {
         # (Macklin et al. 2019, "Small steps"), at half the cost.
         Scene("ragdoll", "A stick figure whose joints bend within limits", layout_ragdoll,
               {"classic_bounce": 0, "bounce": 0.6, "iterations": 1, "substeps": 3}),
+        # At 10 passes a frame its bottom square stood visibly skewed (8.9%
+        # strain at rest, a newcomer's report). 30 hold it to 1.3% for 0.81 ms
+        # a frame, and to 1.6% after kicks (3 substeps of 10: 1.0% and 4.3%
+        # for 1.05 ms, and the stack kicked twice into the wall left a point
+        # inside another square for a frame).
         Scene("stack", "Three squares dropped on each other settle into a stack", layout_stack,
-              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.6, "iterations": 10}),
+              {"classic_bounce": 0, "bounce": 0.1, "friction": 0.6, "iterations": 30}),
         Scene("drape", "A cloth falls over a ball and drapes", layout_drape,
               {"classic_bounce": 0, "bounce": 0.1, "friction": 0.3, "iterations": 10}),
         Scene("ramp", "A square on a slope of 0.2: friction decides whether it slides", layout_ramp,
