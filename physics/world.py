@@ -122,6 +122,7 @@ class World:
         self._shapes: list[tuple[list[int], list[float], list[float]]] | None = None
         self._plan: tuple | None = None
         self._near: list[frozenset[int]] | None = None
+        self._folds: bool | None = None
         # The side of a stick each point near it is kept on, by
         # physics.contacts: carried from substep to substep while the pair
         # lasts, so a contact still unresolved at a frame's end is pushed
@@ -216,6 +217,7 @@ class World:
         self._closed_points = None
         self._shapes = None
         self._near = None
+        self._folds = None
         self.contact_sides = {}
         self.stick_grid = None
 
@@ -369,6 +371,37 @@ class World:
                     cx, cy = sum(hxs) / len(points), sum(hys) / len(points)
                     self._shapes.append((points, [x - cx for x in hxs], [y - cy for y in hys]))
         return self._shapes
+
+    def folds(self) -> bool:
+        """Whether a body reaches round further than `SELF_REACH` from some
+        point of its own: a point meets its own body's sticks only beyond
+        those it is near, so without one `self_collision` has nothing to do."""
+        if self._folds is None:
+            near, bodies = self.near(), self.bodies()
+            sizes = [0] * self.body_count
+            for body in bodies:
+                sizes[body] += 1
+            self._folds = any(len(near[p]) < sizes[body] for p, body in enumerate(bodies))
+        return self._folds
+
+    def idle_params(self) -> dict[str, str]:
+        """The parameters with nothing in this world to act on, each with
+        what is missing: the panel dims them (a newcomer tuned `pressure` in
+        the pile, `self_collision` in the pile and the drape at rest, and
+        saw nothing change, nor anything saying why)."""
+        idle: dict[str, str] = {}
+        if not self.areas:
+            idle["pressure"] = "no closed loop here has air (the wheel's tyre has)"
+        if not self.shapes():
+            idle["shape"] = "no closed body here (a square, a triangle, the tyre) to keep in shape"
+        if not self.folds():
+            idle["self_collision"] = (f"no body here reaches more than {self.SELF_REACH:g} cells of sticks "
+                                      "round itself, to fold onto itself (a cloth, a rope)")
+            if self.body_count < 2:
+                idle["collisions"] = "one body here, and no other for it to meet"
+                if not self.circles and not self.segments:
+                    idle["radius"] = "one body here and no obstacle: nothing to keep a radius from"
+        return idle
 
     @property
     def body_count(self) -> int:
@@ -722,7 +755,10 @@ class World:
         return bool(self.areas) and params.pressure > 0.0
 
     def _bodies_collide(self, params: Params) -> bool:
-        return params.collisions == 1 and (params.self_collision == 1 or self.body_count > 1)
+        # A lone body that cannot fold has no pair to solve: with
+        # self_collision it took the bodies' way at the walls all the same,
+        # and the ramp's square kicked into the wall went elsewhere, 24 cells.
+        return params.collisions == 1 and (self.body_count > 1 or (params.self_collision == 1 and self.folds()))
 
     def _one_sided_sticks(self) -> list[tuple[int, int, float, int]]:
         """(a, b, length, ROPE or STRUT) for every rope and strut."""

@@ -1079,3 +1079,49 @@ def test_a_bounce_mode_switched_mid_run_bounces_as_a_world_made_in_that_mode():
             world.step()
         assert state(switched) == state(made), frame
     assert state(switched) != state(kept)
+
+
+# Another value for each parameter a scene may have nothing for (World.idle_params).
+OTHER_VALUES = {"pressure": 0.0, "shape": 0.8, "self_collision": 1, "collisions": 0, "radius": 2.0}
+
+
+def kicked_positions(name: str, **changes) -> list:
+    world = SCENES[name](SCENES[name].params().replace(**changes))
+    for frame in range(150):
+        if frame in (40, 41, 90):
+            world.kick(1 if frame < 90 else -1, vertical=frame == 90)
+        world.step()
+    return world.positions()
+
+
+@pytest.mark.parametrize("name", list(SCENES))
+def test_a_parameter_a_scene_has_nothing_for_changes_nothing_in_it(name):
+    idle = SCENES[name]().idle_params()
+    assert set(idle) <= set(OTHER_VALUES)
+    plain = kicked_positions(name)
+    for param in idle:
+        assert kicked_positions(name, **{param: OTHER_VALUES[param]}) == plain, param
+
+
+@pytest.mark.parametrize(("name", "idle"), [
+    ("square", {"pressure"}),          # a square 10 cells wide may fold onto itself
+    ("rope", {"pressure", "shape"}),
+    ("wheel", set()),
+    ("stack", {"pressure", "self_collision"}),
+    ("drape", {"pressure", "shape"}),
+    ("ramp", {"pressure", "self_collision", "collisions"}),
+    ("pile", {"pressure", "self_collision"}),
+])
+def test_the_parameters_each_scene_has_nothing_for(name, idle):
+    assert set(SCENES[name]().idle_params()) == idle
+
+
+def test_a_lone_square_away_from_obstacles_has_no_use_for_collisions_or_a_radius():
+    world = World(40, 20)
+    corners = [world.add_point(x, y) for x, y in ((5, 5), (7, 5), (7, 7), (5, 7))]
+    for a, b in zip(corners, corners[1:] + corners[:1]):
+        world.add_stick(a, b)
+    world.add_stick(corners[0], corners[2])
+    assert {"collisions", "radius", "self_collision"} <= set(world.idle_params())
+    world.add_circle(20, 15, 2)
+    assert "radius" not in world.idle_params()
