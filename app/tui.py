@@ -252,6 +252,7 @@ class VerletApp(App):
         self._painted = 0.0  # the canvas's paint time already given to the profile
         self._slider_before_profile = False  # whether a slider had focus as the profile showed
         self._scene_toast: Notification | None = None
+        self._idle_for: tuple | None = None  # (world, sticks) whose idle parameters the panel shows
         self._focus_before_small: Widget | None = None
         self._unbound_on_arrival: weakref.WeakSet[events.Key] = weakref.WeakSet()
 
@@ -620,6 +621,18 @@ class VerletApp(App):
         subtitle, panel = f"{replaying}{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
         if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel
             panel.border_subtitle = subtitle
+        self._show_idle(panel)
+
+    def _show_idle(self, panel: ParamPanel) -> None:
+        # A scene, a restart, the other world or a tear may give the
+        # parameters more or less to act on. The world itself is kept, not
+        # its id: a new world may be given a dropped one's.
+        world = self.edited.world
+        if self._idle_for is None or self._idle_for[0] is not world or self._idle_for[1] != world.stick_count:
+            self._idle_for = (world, world.stick_count)
+            with self.loop.lock:  # the worker may be tearing it
+                idle = world.idle_params()
+            panel.show_idle(idle)
 
     def _sync_panel(self) -> None:
         panel = self.query_one(ParamPanel)

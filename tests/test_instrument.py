@@ -766,3 +766,31 @@ async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_an
         app.advance()
         await pilot.pause()
         assert not advice.display
+
+
+async def test_the_rows_of_parameters_a_scene_has_nothing_for_are_dimmed_and_say_why():
+    # A newcomer moved pressure in the pile, and self collision there, and
+    # nothing changed, nor did anything say why.
+    app = make_app("pile")
+    async with app.run_test(size=(100, 30)) as pilot:
+        app.advance()
+        await pilot.pause()
+
+        def idle() -> set[str]:
+            return {row.spec.name for row in app.query(ParamRow) if row.has_class("-idle")}
+
+        assert idle() == {"pressure", "self_collision"}
+        tooltip = str(slider(app, "pressure").tooltip)
+        assert "no effect in this scene: no closed loop here has air" in tooltip
+        assert "no effect" not in str(slider(app, "friction").tooltip)
+        await pilot.press("5")                # the wheel has air, and a rim that folds
+        app.advance()
+        await pilot.pause()
+        assert idle() == set()
+        assert "no effect" not in str(slider(app, "pressure").tooltip)
+        await type_value(app, pilot, "pressure", "0.5")   # settable all the same, dimmed or not
+        await pilot.press("escape", "9")          # the ramp: one square, a segment
+        app.advance()
+        await pilot.pause()
+        assert idle() == {"pressure", "self_collision", "collisions"}
+        assert app.session.params.pressure == 0.5

@@ -4,7 +4,7 @@ well the solve converged with them."""
 
 from __future__ import annotations
 
-from collections.abc import Collection
+from collections.abc import Collection, Mapping
 
 from typing import Self
 
@@ -93,6 +93,12 @@ class ParamPanel(VerticalScroll, can_focus=False):
                            (other[0], getattr(other[1], name)) if other else None)
         for derived in DERIVED:
             self.query_one(f"#derived-{derived.name}", Line).show(derived_text(derived, params))  # one row
+
+    def show_idle(self, idle: Mapping[str, str]) -> None:
+        """Dim the rows of the parameters with nothing to act on in the world
+        edited (`World.idle_params`: name → what is missing)."""
+        for row in self.query(ParamRow):
+            row.show_idle(idle.get(row.spec.name))
 
     def show_history(self, where: str) -> None:
         """Where the user is in the undo history ("undo 3/12"), in the title."""

@@ -64,6 +64,7 @@ class ParamRow(Horizontal):
         self._value = value
         self._field: ValueInput | None = None
         self._shown: tuple | None = None  # show_value's arguments, last time
+        self._idle: str | None = None     # what this world lacks for the parameter to act on
 
     def compose(self) -> ComposeResult:
         spec = self.spec
@@ -89,17 +90,32 @@ class ParamRow(Horizontal):
         if self._shown == (value, default, mine, other):
             return  # the panel shows every row after any change: most stay as they are
         self._shown = (value, default, mine, other)
-        spec, slider = self.spec, self.slider
+        slider = self.slider
         slider.default = default
-        log = " on a log scale" if spec.scale == "log" else ""
-        slider.tooltip = (f"{spec.help}\n{spec.describe_range()}{log}, scene default {spec.format(default)}"
-                          "\nenter, or a digit, types an exact value")
+        self._show_tooltip()
         with slider.prevent(Slider.Changed):
             slider.value = value
         self._show(value, mine)
         differs = other is not None and other[1] != value
         self.set_class(differs, "-differs")
         self.query_one(".param-other", Line).show(f"{other[0]} {self._other_text(other[1])}" if differs else "")
+
+    def show_idle(self, missing: str | None) -> None:
+        """Dim the row while the world has nothing for the parameter to act
+        on (`missing` says what), so that a slider moved without effect is
+        known for one; its value stays settable, for the next scene."""
+        if missing == self._idle:
+            return
+        self._idle = missing
+        self.set_class(missing is not None, "-idle")
+        self._show_tooltip()
+
+    def _show_tooltip(self) -> None:
+        spec, slider = self.spec, self.slider
+        log = " on a log scale" if spec.scale == "log" else ""
+        idle = f"\nno effect in this scene: {self._idle}" if self._idle else ""
+        slider.tooltip = (f"{spec.help}{idle}\n{spec.describe_range()}{log}, scene default "
+                          f"{spec.format(slider.default)}\nenter, or a digit, types an exact value")
 
     def _other_text(self, value: float | int) -> str:
         """The other world's value, in at most OTHER_WIDTH characters (app.tcss)."""
