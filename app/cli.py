@@ -160,7 +160,9 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
                             help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
     parser.add_argument("--world", type=_world_size, default=default((40, 20)), metavar="WxH",
                         help="world size in cells, 40x20 (the original's view, the default) or larger")
-    parser.add_argument("--params", type=Path, default=default(None), metavar="FILE.toml",
+    # The README and the app call the file a preset: a newcomer's --preset
+    # was refused as a subcommand ("invalid choice: 'x.toml'").
+    parser.add_argument("--params", "--preset", type=Path, default=default(None), metavar="FILE.toml",
                         help="preset file: a scene and any parameters")
     group = parser.add_argument_group("parameters (the scene's recommendations apply to any not given)")
     for spec in PARAM_SPECS:
@@ -189,7 +191,7 @@ def _add_compare(parser: argparse.ArgumentParser, defaults: bool = True) -> None
     parser.add_argument("--compare", action="append", type=_compare_change,
                         default=[] if defaults else argparse.SUPPRESS, metavar="NAME=VALUE",
                         help="start in compare mode, world B being A with this change (repeatable)")
-    parser.add_argument("--compare-params", type=Path, default=None if defaults else argparse.SUPPRESS,
+    parser.add_argument("--compare-params", "--compare-preset", type=Path, default=None if defaults else argparse.SUPPRESS,
                         metavar="FILE.toml", help="start in compare mode, world B taking a preset's parameters")
 
 

@@ -411,3 +411,14 @@ def test_the_app_repaints_a_new_frame_within_half_a_frame_of_the_last_repaint():
     result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True,
                             timeout=120, check=True)
     assert 2 * float(result.stdout) <= 0.5 / FRAME_RATE
+
+
+@pytest.mark.parametrize("command", [[], ["record", "--frames", "5", "--out", "shots"],
+                                     ["sweep", "--vary", "gravity=10,20", "--frames", "5", "--out", "s.svg"]])
+def test_a_preset_may_be_given_as_a_preset(tmp_path, command):
+    # The README calls it a preset; `--preset x.toml` was refused as a subcommand.
+    path = tmp_path / "mine.toml"
+    path.write_text('scene = "cloth"\ngravity = 12.0\n')
+    assert build_parser().parse_args([*command, "--preset", str(path)]).params == path
+    other = build_parser().parse_args(["--compare-preset", str(path)])
+    assert other.compare_params == path
