@@ -287,7 +287,7 @@ def resolve(args: argparse.Namespace) -> Launch:
         try:
             preset = presets.load(args.params)
         except presets.PresetError as error:
-            raise UsageError(f"argument --params: {error}") from None
+            raise UsageError(f"argument --params/--preset: {error}") from None
         scene = preset.scene or scene
         style = preset.style or style
         overrides.update(preset.params)
@@ -307,9 +307,9 @@ def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | N
         try:
             preset = presets.load(args.compare_params)
         except presets.PresetError as error:
-            raise UsageError(f"argument --compare-params: {error}") from None
+            raise UsageError(f"argument --compare-params/--compare-preset: {error}") from None
         if preset.scene not in (None, scene):
-            raise UsageError(f"argument --compare-params: {args.compare_params} is for the {preset.scene} "
+            raise UsageError(f"argument --compare-params/--compare-preset: {args.compare_params} is for the {preset.scene} "
                              f"scene, and world A shows {scene}: A and B show one scene")
         changes.update(preset.params)
     names = [name for name, _ in args.compare or ()]

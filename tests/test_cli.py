@@ -422,3 +422,12 @@ def test_a_preset_may_be_given_as_a_preset(tmp_path, command):
     assert build_parser().parse_args([*command, "--preset", str(path)]).params == path
     other = build_parser().parse_args(["--compare-preset", str(path)])
     assert other.compare_params == path
+
+
+@pytest.mark.parametrize("flag", ["--preset", "--compare-preset"])
+def test_a_bad_preset_names_the_flag_under_both_its_names(capsys, tmp_path, flag):
+    # Typed as --preset, the refusal named only --params.
+    path = tmp_path / "preset.toml"
+    path.write_text("gravty = 3.0\n")
+    line = run_main_expecting_usage_error(capsys, [flag, str(path)])
+    assert f"/{flag}:" in line and "did you mean 'gravity'" in line
