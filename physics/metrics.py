@@ -111,14 +111,20 @@ class Convergence:
 # moment; the pile at one pass a frame lies crushed at 35%, the stack at one
 # pass at 24%, the rope at 5 passes at 28%.
 OUT_OF_SHAPE = 0.12
+# A worst error above this is a body crushed, whatever the mean: the pile
+# crushed at one pass, then given 3 substeps, lay crushed for good at a mean
+# of 9.8% to 10.2% and a worst of 37% to 66% (a newcomer's report; at 4,
+# 3.2% and 13%). At its defaults the drape's 20% is the worst of any scene.
+CRUSHED = 0.3
 
 
 def stick_errors(world: World) -> Convergence:
     """The mean and worst error of the world as it stands, with no passes."""
     errors = world.strains()
     mean = math.fsum(errors) / len(errors) if errors else 0.0
-    held = mean <= OUT_OF_SHAPE or world.params.compliance > 0.0
-    return Convergence(mean, max(errors, default=0.0), (), held)
+    worst = max(errors, default=0.0)
+    held = (mean <= OUT_OF_SHAPE and worst <= CRUSHED) or world.params.compliance > 0.0
+    return Convergence(mean, worst, (), held)
 
 
 def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> Convergence:

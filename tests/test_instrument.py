@@ -15,7 +15,7 @@ from textual.widgets import Input, Label, Sparkline
 
 from app.commands import VerletCommands
 from app.history import CAPACITY
-from app.inputs import SetParams, SwitchScene
+from app.inputs import SCENE_KEYS, SetParams, SwitchScene
 from app.launch import Launch
 from app.tui import VerletApp
 from app.widgets.convergence import ConvergenceView, percent
@@ -754,6 +754,9 @@ async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_an
         await pilot.pause()
         assert advice.display and str(advice.render()) == convergence.ADVICE
         assert app.screen.region.contains_region(advice.region)
+        # In place of the row of passes: the panel neither grows nor scrolls.
+        assert not app.query_one("#error-passes").display
+        assert not app.query_one(ParamPanel).show_vertical_scrollbar
         await type_value(app, pilot, "substeps", "4")
         await type_value(app, pilot, "iterations", "10")
         await advance_until(held=True)
@@ -765,7 +768,36 @@ async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_an
         now[0] = 2.0
         app.advance()
         await pilot.pause()
-        assert not advice.display
+        assert not advice.display and app.query_one("#error-passes").display
+
+
+def test_a_heap_crushed_at_one_pass_is_not_held_at_three_substeps_but_is_at_four():
+    # At three the newcomer saw the advice go, the heap still crushed: a mean
+    # of 9.8%, a worst of 66%.
+    from physics.metrics import stick_errors
+    for substeps, held in ((3, False), (4, True)):
+        world = SCENES["pile"](SCENES["pile"].params().replace(iterations=1, substeps=1))
+        for _ in range(300):
+            world.step()
+        world.params = world.params.replace(substeps=substeps)
+        for _ in range(600):
+            world.step()
+        assert stick_errors(world).held is held, substeps
+
+
+@pytest.mark.parametrize("scene", ["cloth", "stack"])
+async def test_a_new_scene_not_yet_stepped_is_not_said_to_have_one_pass(scene):
+    # Paused, a switch to the cloth (10 passes) said "one pass a frame: no curve".
+    app = make_app("square")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("space", next(key for key, name in SCENE_KEYS.items() if name == scene))
+        await pilot.pause()
+        caption = str(app.query_one("#error-passes .caption", Label).render())
+        assert caption != "one pass a frame: no curve" and caption.startswith("per pass")
+        await pilot.press(".")
+        await pilot.pause()
+        assert len(app.query_one(ConvergenceView).convergence.passes) == app.session.params.iterations
+        assert app.query_one("#error-sparkline", Sparkline).display
 
 
 async def test_the_rows_of_parameters_a_scene_has_nothing_for_are_dimmed_and_say_why():

@@ -9,7 +9,7 @@ from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
 from textual.widgets import Label
 
-from physics.metrics import OUT_OF_SHAPE, Convergence
+from physics.metrics import CRUSHED, OUT_OF_SHAPE, Convergence
 
 from .line import Line, fitted
 from .sparkline import Sparkline
@@ -20,12 +20,18 @@ ERRORS_TOOLTIP = ("error: |length − rest| / rest of the sticks after the frame
 # The caption of the row of passes, and what the row says with one pass a frame.
 PER_PASS = "per pass "
 ONE_PASS = "one pass a frame: no curve"
-# Shown once the passes have left the bodies out of shape for `SETTLE_SECONDS`.
+PASSES_TOOLTIP = ("the worst stick error after each relaxation pass of the frame, substep after substep: "
+                  "each substep begins with its own move under gravity, so with substeps the curve is a saw, "
+                  "a tooth a substep. Where a tooth flattens, more iterations stop helping")
+# Shown in place of the row of passes once the passes have left the bodies
+# out of shape for `SETTLE_SECONDS`: a row of its own grew the panel past
+# 100×30 and narrowed every slider as it came and went (a newcomer's report).
 ADVICE = "too few passes: raise substeps"
-ADVICE_TOOLTIP = (f"the sticks' mean error has been over {OUT_OF_SHAPE:.0%} for a second: the passes a frame "
-                  "(iterations × substeps) cannot hold the bodies' shapes against gravity and the contacts. "
-                  "Substeps help most, as each also cuts gravity's pull in a substep by its square; iterations "
-                  "next. Compliant sticks (compliance above 0) stretch as asked and are not judged.")
+ADVICE_TOOLTIP = (f"for a second the sticks' mean error has been over {OUT_OF_SHAPE:.0%}, or the worst over "
+                  f"{CRUSHED:.0%}: the passes a frame (iterations × substeps) cannot hold the bodies' shapes "
+                  "against gravity and the contacts. Substeps help most, as each also cuts gravity's pull in a "
+                  "substep by its square; iterations next. Compliant sticks (compliance above 0) stretch as "
+                  "asked and are not judged.")
 # A kick or a landing puts bodies out of shape for a moment: a second of it
 # in a row shows the advice, and a second held takes it back, so that it
 # does not flicker at the edge.
@@ -48,7 +54,8 @@ class ConvergenceView(Vertical):
         figures = Line(id="error-figures")
         figures.tooltip = ERRORS_TOOLTIP
         yield figures
-        with Horizontal(id="error-passes"):
+        with Horizontal(id="error-passes") as passes:
+            passes.tooltip = PASSES_TOOLTIP
             yield Label(PER_PASS, classes="caption")
             yield Sparkline([], id="error-sparkline")
         advice = Line(ADVICE, id="error-advice")
@@ -62,8 +69,9 @@ class ConvergenceView(Vertical):
         self.query_one("#error-figures", Line).show(
             f"error  mean {percent(convergence.mean)}  worst {percent(convergence.worst)}")
         # One pass a frame has no curve to show: its one bar, stretched from
-        # least to greatest, filled the row whatever the error.
-        single = len(convergence.passes) < 2
+        # least to greatest, filled the row whatever the error. (No pass at
+        # all is a world not stepped yet: a new scene, paused.)
+        single = len(convergence.passes) == 1
         sparkline = self.query_one(Sparkline)
         if sparkline.display == single:
             sparkline.display = not single
@@ -83,6 +91,7 @@ class ConvergenceView(Vertical):
             self._disagreeing_since = now
         if now - self._disagreeing_since >= SETTLE_SECONDS:
             advice.display = not held
+            self.query_one("#error-passes").display = held
             self._disagreeing_since = None
 
 
