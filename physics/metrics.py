@@ -100,8 +100,8 @@ class Convergence:
     mean: float
     worst: float
     passes: tuple[float, ...]
-    # False when the passes left stiff sticks out of shape (`OUT_OF_SHAPE`);
-    # compliant sticks (XPBD) stretch as asked, so they are held.
+    # False when the passes left stiff sticks out of shape (`OUT_OF_SHAPE`,
+    # `CRUSHED`); compliant sticks (XPBD) stretch as asked, so they are held.
     held: bool = True
 
 

@@ -1116,12 +1116,29 @@ def test_the_parameters_each_scene_has_nothing_for(name, idle):
     assert set(SCENES[name]().idle_params()) == idle
 
 
-def test_a_lone_square_away_from_obstacles_has_no_use_for_collisions_or_a_radius():
-    world = World(40, 20)
+def lone_square(params: Params) -> World:
+    world = World(40, 20, params)
     corners = [world.add_point(x, y) for x, y in ((5, 5), (7, 5), (7, 7), (5, 7))]
     for a, b in zip(corners, corners[1:] + corners[:1]):
         world.add_stick(a, b)
     world.add_stick(corners[0], corners[2])
-    assert {"collisions", "radius", "self_collision"} <= set(world.idle_params())
+    return world
+
+
+def test_a_lone_square_away_from_obstacles_has_no_use_for_collisions_or_a_radius():
+    def kicked(**changes) -> list:
+        world = lone_square(Params(classic_bounce=0, **changes))
+        for frame in range(150):
+            if frame in (30, 31, 80):
+                world.kick(1 if frame < 80 else -1, vertical=frame == 80)
+            world.step()
+        return world.positions()
+
+    idle = lone_square(Params()).idle_params()
+    assert set(idle) == {"collisions", "radius", "self_collision", "pressure"}
+    plain = kicked()
+    for param in idle:
+        assert kicked(**{param: OTHER_VALUES[param]}) == plain, param
+    world = lone_square(Params())
     world.add_circle(20, 15, 2)
     assert "radius" not in world.idle_params()
