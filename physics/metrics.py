@@ -103,6 +103,7 @@ class Convergence:
     # False when the passes left stiff sticks out of shape (`OUT_OF_SHAPE`,
     # `CRUSHED`); compliant sticks (XPBD) stretch as asked, so they are held.
     held: bool = True
+    frame: int = 0      # the world's, as measured
 
 
 # A mean error above this is bodies visibly out of shape (a pile's 2-cell
@@ -111,10 +112,12 @@ class Convergence:
 # moment; the pile at one pass a frame lies crushed at 35%, the stack at one
 # pass at 24%, the rope at 5 passes at 28%.
 OUT_OF_SHAPE = 0.12
-# A worst error above this is a body crushed, whatever the mean: the pile
-# crushed at one pass, then given 3 substeps, lay crushed for good at a mean
-# of 9.8% to 10.2% and a worst of 37% to 66% (a newcomer's report; at 4,
-# 3.2% and 13%). At its defaults the drape's 20% is the worst of any scene.
+# A closed body's stick off by more than this is the body crushed, whatever
+# the mean: the pile crushed at one pass, then given 3 substeps, lay crushed
+# for good at a mean of 9.8% to 10.2% and a worst of 37% to 66% (a
+# newcomer's report; at 4, 3.2% and 13%). An open body's stretch is left to
+# the mean: a cloth yanked or kicked stretches half again for seconds,
+# tearing as asked at `tear`.
 CRUSHED = 0.3
 
 
@@ -122,9 +125,16 @@ def stick_errors(world: World) -> Convergence:
     """The mean and worst error of the world as it stands, with no passes."""
     errors = world.strains()
     mean = math.fsum(errors) / len(errors) if errors else 0.0
-    worst = max(errors, default=0.0)
-    held = (mean <= OUT_OF_SHAPE and worst <= CRUSHED) or world.params.compliance > 0.0
-    return Convergence(mean, worst, (), held)
+    return Convergence(mean, max(errors, default=0.0), (), _held(world, errors, mean), world.frame)
+
+
+def _held(world: World, errors: list[float], mean: float) -> bool:
+    if world.params.compliance > 0.0:
+        return True
+    if mean > OUT_OF_SHAPE:
+        return False
+    closed = world.closed_points()
+    return all(error <= CRUSHED or not closed[a] for error, a in zip(errors, world.stick_a))
 
 
 def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> Convergence:
@@ -143,4 +153,4 @@ def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> C
 
     world.step(on_pass=watch)
     after = stick_errors(world)
-    return Convergence(after.mean, after.worst, tuple(passes), after.held)
+    return Convergence(after.mean, after.worst, tuple(passes), after.held, after.frame)

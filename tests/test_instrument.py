@@ -726,32 +726,31 @@ async def test_the_worst_error_and_the_readouts_strain_are_of_one_frame_while_it
         assert view.convergence.worst == readout.metrics.max_strain
 
 
-async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_and_goes_after_a_second_held(
-        monkeypatch):
+async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_and_goes_after_a_second_held():
     from app.widgets import convergence
-    now = [0.0]
-    monkeypatch.setattr(convergence, "clock", lambda: now[0])
     app = make_app("pile", {"iterations": 1, "substeps": 1})
     async with app.run_test(size=(100, 30)) as pilot:
         view, advice = app.query_one(ConvergenceView), app.query_one("#error-advice", Label)
 
-        async def advance_until(held: bool) -> None:
-            for _ in range(300):
+        async def advance(frames: int = 1) -> None:
+            for _ in range(frames):
                 app.advance()
-                await pilot.pause()
+            await pilot.pause()
+
+        async def advance_until(held: bool) -> int:
+            for _ in range(300):
+                await advance()
                 if view.convergence.held is held:
-                    return
+                    return view.convergence.frame
             raise AssertionError(f"never held={held}")
 
-        await advance_until(held=False)          # the heap landed, crushed
+        since = await advance_until(held=False)          # the heap landed, crushed
         assert not advice.display
-        now[0] = 0.9
-        app.advance()
-        await pilot.pause()
-        assert not view.convergence.held and not advice.display   # a landing's moment, maybe
-        now[0] = 1.0
-        app.advance()
-        await pilot.pause()
+        for _ in range(convergence.SETTLE_FRAMES - 1):    # a second of frames, less one
+            await advance()
+            assert not view.convergence.held and not advice.display
+        assert view.convergence.frame == since + convergence.SETTLE_FRAMES - 1
+        await advance()
         assert advice.display and str(advice.render()) == convergence.ADVICE
         assert app.screen.region.contains_region(advice.region)
         # In place of the row of passes: the panel neither grows nor scrolls.
@@ -759,16 +758,42 @@ async def test_the_advice_to_raise_substeps_shows_after_a_second_out_of_shape_an
         assert not app.query_one(ParamPanel).show_vertical_scrollbar
         await type_value(app, pilot, "substeps", "4")
         await type_value(app, pilot, "iterations", "10")
-        await advance_until(held=True)
-        assert advice.display                     # held for a moment only, so far
-        now[0] = 1.9
-        app.advance()
-        await pilot.pause()
-        assert view.convergence.held and advice.display
-        now[0] = 2.0
-        app.advance()
-        await pilot.pause()
+        since = await advance_until(held=True)
+        await advance(convergence.SETTLE_FRAMES - 1)
+        assert view.convergence.held and advice.display   # held for less than a second, so far
+        await advance()
+        assert view.convergence.frame == since + convergence.SETTLE_FRAMES
         assert not advice.display and app.query_one("#error-passes").display
+
+
+def test_a_kicked_cloth_stretched_half_again_is_held_and_a_crushed_square_is_not():
+    # The cloth flipbook showed the advice in 8 of 20 frames: kicked, the
+    # cloth's sticks stretch up to 85%, tearing at its 0.9 as asked, while
+    # their mean stays under 6%.
+    from physics import World
+    from physics.metrics import CRUSHED, stick_errors
+    from app.widgets.convergence import SETTLE_FRAMES
+    world = SCENES["cloth"]()
+    worst, unheld, longest = 0.0, 0, 0
+    for frame in range(200):
+        if frame in (40, 41, 100, 101):
+            world.kick(1 if frame < 100 else -1)
+        world.step()
+        errors = stick_errors(world)
+        worst = max(worst, errors.worst)
+        unheld = 0 if errors.held else unheld + 1
+        longest = max(longest, unheld)
+    assert worst > CRUSHED
+    assert longest < SETTLE_FRAMES / 2     # a kick's moment: a few frames over the mean
+    # A square with one side squashed by a third: closed, so crushed.
+    square = World(40, 20)
+    corners = [square.add_point(x, y) for x, y in ((5, 5), (9, 5), (9, 9), (5, 9))]
+    for a, b in zip(corners, corners[1:] + corners[:1]):
+        square.add_stick(a, b)
+    square.add_stick(corners[0], corners[2])
+    square.xs[corners[1]] = 7.6
+    errors = stick_errors(square)
+    assert errors.mean < 0.12 < errors.worst and not errors.held
 
 
 def test_a_heap_crushed_at_one_pass_is_not_held_at_three_substeps_but_is_at_four():

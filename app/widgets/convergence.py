@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 from textual.app import ComposeResult
 from textual.containers import Horizontal, Vertical
 from textual.reactive import reactive
@@ -11,6 +9,7 @@ from textual.widgets import Label
 
 from physics.metrics import CRUSHED, OUT_OF_SHAPE, Convergence
 
+from ..launch import FRAME_RATE
 from .line import Line, fitted
 from .sparkline import Sparkline
 
@@ -24,19 +23,20 @@ PASSES_TOOLTIP = ("the worst stick error after each relaxation pass of the frame
                   "each substep begins with its own move under gravity, so with substeps the curve is a saw, "
                   "a tooth a substep. Where a tooth flattens, more iterations stop helping")
 # Shown in place of the row of passes once the passes have left the bodies
-# out of shape for `SETTLE_SECONDS`: a row of its own grew the panel past
+# out of shape for `SETTLE_FRAMES`: a row of its own grew the panel past
 # 100×30 and narrowed every slider as it came and went (a newcomer's report).
 ADVICE = "too few passes: raise substeps"
-ADVICE_TOOLTIP = (f"for a second the sticks' mean error has been over {OUT_OF_SHAPE:.0%}, or the worst over "
-                  f"{CRUSHED:.0%}: the passes a frame (iterations × substeps) cannot hold the bodies' shapes "
+ADVICE_TOOLTIP = (f"for a second the sticks' mean error has been over {OUT_OF_SHAPE:.0%}, or a closed body's "
+                  f"worst over {CRUSHED:.0%}: the passes a frame (iterations × substeps) cannot hold the bodies' shapes "
                   "against gravity and the contacts. Substeps help most, as each also cuts gravity's pull in a "
                   "substep by its square; iterations next. Compliant sticks (compliance above 0) stretch as "
                   "asked and are not judged.")
 # A kick or a landing puts bodies out of shape for a moment: a second of it
 # in a row shows the advice, and a second held takes it back, so that it
-# does not flicker at the edge.
-SETTLE_SECONDS = 1.0
-clock = time.monotonic  # a name of its own, so that a test can set the time
+# does not flicker at the edge. A second of the world's frames, not of the
+# clock: a recording, faster than real time, showed the advice by the speed
+# of the machine.
+SETTLE_FRAMES = FRAME_RATE
 
 
 class ConvergenceView(Vertical):
@@ -48,7 +48,7 @@ class ConvergenceView(Vertical):
 
     def __init__(self, *, id: str | None = None) -> None:
         super().__init__(id=id)
-        self._disagreeing_since: float | None = None  # the advice shown or not, against the readings
+        self._disagreeing_since: int | None = None  # the frame since which the readings gainsay the advice
 
     def compose(self) -> ComposeResult:
         figures = Line(id="error-figures")
@@ -79,17 +79,16 @@ class ConvergenceView(Vertical):
         # Stretched from least to greatest, passes all left at rounding drew
         # full bars beside "worst 0%" (a newcomer's report): rounding is none.
         sparkline.data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
-        self._advise(convergence.held)
+        self._advise(convergence.held, convergence.frame)
 
-    def _advise(self, held: bool) -> None:
+    def _advise(self, held: bool, frame: int) -> None:
         advice = self.query_one("#error-advice", Line)
         if held != advice.display:
             self._disagreeing_since = None
             return
-        now = clock()
-        if self._disagreeing_since is None:
-            self._disagreeing_since = now
-        if now - self._disagreeing_since >= SETTLE_SECONDS:
+        if self._disagreeing_since is None or frame < self._disagreeing_since:  # a restart
+            self._disagreeing_since = frame
+        if frame - self._disagreeing_since >= SETTLE_FRAMES:
             advice.display = not held
             self.query_one("#error-passes").display = held
             self._disagreeing_since = None
