@@ -312,27 +312,17 @@ class World:
         """For every point, the points joined to it by a path of sticks at
         most SELF_REACH cells long at rest, itself among them."""
         if self._near is None:
-            links: list[list[tuple[int, float]]] = [[] for _ in self.xs]
-            for a, b, r in zip(self.stick_a, self.stick_b, self.rest):
-                links[a].append((b, r))
-                links[b].append((a, r))
-            reach = self.SELF_REACH
-            near = []
-            for p in range(len(self.xs)):
-                found = {p: 0.0}
-                heap = [(0.0, p)]
-                while heap:
-                    d, q = heapq.heappop(heap)
-                    if d > found[q]:
-                        continue
-                    for e, r in links[q]:
-                        de = d + r
-                        if de <= reach and de < found.get(e, math.inf):
-                            found[e] = de
-                            heapq.heappush(heap, (de, e))
-                near.append(frozenset(found))
-            self._near = near
+            links = self._links()
+            self._near = [frozenset(_within(p, links, self.SELF_REACH)) for p in range(len(self.xs))]
         return self._near
+
+    def _links(self) -> list[list[tuple[int, float]]]:
+        """For every point, (the point at a stick's other end, its rest length)."""
+        links: list[list[tuple[int, float]]] = [[] for _ in self.xs]
+        for a, b, r in zip(self.stick_a, self.stick_b, self.rest):
+            links[a].append((b, r))
+            links[b].append((a, r))
+        return links
 
     def loops(self) -> list[list[int] | None]:
         """For every body, its outline if it is closed, else None. A body is
@@ -375,13 +365,18 @@ class World:
     def folds(self) -> bool:
         """Whether a body reaches round further than `SELF_REACH` from some
         point of its own: a point meets its own body's sticks only beyond
-        those it is near, so without one `self_collision` has nothing to do."""
+        those it is near, so without one `self_collision` has nothing to do.
+        (An upper bound: a braced square 10 cells wide counts, though its
+        sticks out of a corner's reach all end at points within it.) The
+        search stops at the first such point, and leaves `near` alone: read
+        after a tear, all of it cost 34.5 ms for a cloth of 120×60."""
         if self._folds is None:
-            near, bodies = self.near(), self.bodies()
+            bodies, links = self.bodies(), self._links()
             sizes = [0] * self.body_count
             for body in bodies:
                 sizes[body] += 1
-            self._folds = any(len(near[p]) < sizes[body] for p, body in enumerate(bodies))
+            reach = self.SELF_REACH
+            self._folds = any(len(_within(p, links, reach)) < sizes[body] for p, body in enumerate(bodies))
         return self._folds
 
     def idle_params(self) -> dict[str, str]:
@@ -998,6 +993,24 @@ def _toward(x: float, y: float, to_x: float, to_y: float, limit: float) -> tuple
     if d <= limit:
         return to_x, to_y
     return x + dx * limit / d, y + dy * limit / d
+
+
+
+def _within(p: int, links: list[list[tuple[int, float]]], reach: float) -> dict[int, float]:
+    """The points joined to p by a path of sticks at most `reach` long at
+    rest, each with its distance along them (p itself at 0)."""
+    found = {p: 0.0}
+    heap = [(0.0, p)]
+    while heap:
+        d, q = heapq.heappop(heap)
+        if d > found[q]:
+            continue
+        for e, r in links[q]:
+            de = d + r
+            if de <= reach and de < found.get(e, math.inf):
+                found[e] = de
+                heapq.heappush(heap, (de, e))
+    return found
 
 
 def _hull(xs: list[float], ys: list[float], points: list[int]) -> list[int]:

@@ -1142,3 +1142,23 @@ def test_a_lone_square_away_from_obstacles_has_no_use_for_collisions_or_a_radius
     world = lone_square(Params())
     world.add_circle(20, 15, 2)
     assert "radius" not in world.idle_params()
+
+
+def test_a_tear_that_parts_a_body_in_two_gives_collisions_something_to_do():
+    # Two squares joined by one stick are one body: nothing to meet.
+    world = World(40, 20, Params(classic_bounce=0, tear=0.5, gravity=0.0, iterations=1))
+    squares = [[world.add_point(x, y) for x, y in ((left, 5), (left + 2, 5), (left + 2, 7), (left, 7))]
+               for left in (5.0, 8.0)]
+    # Solved first in the pass, the link is left the most strained.
+    world.add_stick(squares[0][1], squares[1][0])
+    for corners in squares:
+        for a, b in zip(corners, corners[1:] + corners[:1]):
+            world.add_stick(a, b)
+        world.add_stick(corners[0], corners[2])
+    assert "collisions" in world.idle_params()
+    for p in squares[1]:                # the second square two cells further off, at rest
+        world.xs[p] += 2.0
+        world.old_xs[p] += 2.0
+    world.step()
+    assert world.broken == 1 and world.stick_count == 10 and world.body_count == 2   # the link went
+    assert "collisions" not in world.idle_params()
