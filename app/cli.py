@@ -104,6 +104,10 @@ _terminal_size = _size_parser((1000, 500), "100x30")
 # A record of MAX_FRAMES takes a few minutes headless (about 1.2 ms a cloth
 # frame, plus 30 ms for each SVG written); more is almost surely a typo.
 MAX_FRAMES = 100_000
+# The README and the app call the file a preset: a newcomer's --preset was
+# refused as a subcommand ("invalid choice: 'x.toml'").
+PRESET_FLAGS = ("--params", "--preset")
+COMPARE_PRESET_FLAGS = ("--compare-params", "--compare-preset")
 
 
 def _frame_count(text: str) -> int:
@@ -160,9 +164,7 @@ def _add_common(parser: argparse.ArgumentParser, defaults: bool = True, style: b
                             help=f"canvas style: {', '.join(STYLES)} (default {STYLES[0]})")
     parser.add_argument("--world", type=_world_size, default=default((40, 20)), metavar="WxH",
                         help="world size in cells, 40x20 (the original's view, the default) or larger")
-    # The README and the app call the file a preset: a newcomer's --preset
-    # was refused as a subcommand ("invalid choice: 'x.toml'").
-    parser.add_argument("--params", "--preset", type=Path, default=default(None), metavar="FILE.toml",
+    parser.add_argument(*PRESET_FLAGS, type=Path, default=default(None), metavar="FILE.toml",
                         help="preset file: a scene and any parameters")
     group = parser.add_argument_group("parameters (the scene's recommendations apply to any not given)")
     for spec in PARAM_SPECS:
@@ -191,7 +193,7 @@ def _add_compare(parser: argparse.ArgumentParser, defaults: bool = True) -> None
     parser.add_argument("--compare", action="append", type=_compare_change,
                         default=[] if defaults else argparse.SUPPRESS, metavar="NAME=VALUE",
                         help="start in compare mode, world B being A with this change (repeatable)")
-    parser.add_argument("--compare-params", "--compare-preset", type=Path, default=None if defaults else argparse.SUPPRESS,
+    parser.add_argument(*COMPARE_PRESET_FLAGS, type=Path, default=None if defaults else argparse.SUPPRESS,
                         metavar="FILE.toml", help="start in compare mode, world B taking a preset's parameters")
 
 
@@ -287,7 +289,7 @@ def resolve(args: argparse.Namespace) -> Launch:
         try:
             preset = presets.load(args.params)
         except presets.PresetError as error:
-            raise UsageError(f"argument --params/--preset: {error}") from None
+            raise UsageError(f"argument {'/'.join(PRESET_FLAGS)}: {error}") from None
         scene = preset.scene or scene
         style = preset.style or style
         overrides.update(preset.params)
@@ -307,9 +309,9 @@ def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | N
         try:
             preset = presets.load(args.compare_params)
         except presets.PresetError as error:
-            raise UsageError(f"argument --compare-params/--compare-preset: {error}") from None
+            raise UsageError(f"argument {'/'.join(COMPARE_PRESET_FLAGS)}: {error}") from None
         if preset.scene not in (None, scene):
-            raise UsageError(f"argument --compare-params/--compare-preset: {args.compare_params} is for the {preset.scene} "
+            raise UsageError(f"argument {'/'.join(COMPARE_PRESET_FLAGS)}: {args.compare_params} is for the {preset.scene} "
                              f"scene, and world A shows {scene}: A and B show one scene")
         changes.update(preset.params)
     names = [name for name, _ in args.compare or ()]

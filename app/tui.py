@@ -252,7 +252,7 @@ class VerletApp(App):
         self._painted = 0.0  # the canvas's paint time already given to the profile
         self._slider_before_profile = False  # whether a slider had focus as the profile showed
         self._scene_toast: Notification | None = None
-        self._idle_for: tuple | None = None  # (world, sticks) whose idle parameters the panel shows
+        self._idle_for: tuple | None = None  # (world, sticks) the panel's idle rows and advice are of
         self._focus_before_small: Widget | None = None
         self._unbound_on_arrival: weakref.WeakSet[events.Key] = weakref.WeakSet()
 
@@ -610,6 +610,8 @@ class VerletApp(App):
                 apart = compare.divergence(sessions[0].world, sessions[1].world)
             line = self.query_one("#divergence", Line)
             line.show(compare.divergence_text(apart, line.content_size.width))
+        panel = self.query_one(ParamPanel)
+        self._follow_world(panel)
         # The panel's convergence readout is of the world the panel edits,
         # taken with the readouts' metrics (a session's own may be of a frame
         # the worker has stepped since).
@@ -618,21 +620,24 @@ class VerletApp(App):
         for session in sessions:
             session.watched = session is self.edited
         replaying = "▶ replay · " if self.replaying else ""
-        subtitle, panel = f"{replaying}{self.session.scene} · {self.style_name}", self.query_one(ParamPanel)
+        subtitle = f"{replaying}{self.session.scene} · {self.style_name}"
         if str(panel.border_subtitle) != subtitle:  # setting it repaints the whole panel
             panel.border_subtitle = subtitle
-        self._show_idle(panel)
 
-    def _show_idle(self, panel: ParamPanel) -> None:
-        # A scene, a restart, the other world or a tear may give the
-        # parameters more or less to act on. The world itself is kept, not
-        # its id: a new world may be given a dropped one's.
-        world = self.edited.world
-        if self._idle_for is None or self._idle_for[0] is not world or self._idle_for[1] != world.stick_count:
-            self._idle_for = (world, world.stick_count)
-            with self.loop.lock:  # the worker may be tearing it
-                idle = world.idle_params()
-            panel.show_idle(idle)
+    def _follow_world(self, panel: ParamPanel) -> None:
+        # A scene, a restart or the other world is another world, whose
+        # passes the convergence view's advice has not judged; it, or a tear,
+        # may give the parameters more or less to act on. The world itself
+        # is kept, not its id: a new world may be given a dropped one's.
+        world, known = self.edited.world, self._idle_for
+        if known is not None and known[0] is world and known[1] == world.stick_count:
+            return
+        if known is None or known[0] is not world:
+            self.query_one(ConvergenceView).forget()
+        self._idle_for = (world, world.stick_count)
+        with self.loop.lock:  # the worker may be tearing it
+            idle = world.idle_params()
+        panel.show_idle(idle)
 
     def _sync_panel(self) -> None:
         panel = self.query_one(ParamPanel)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -102,8 +103,8 @@ class Convergence:
     passes: tuple[float, ...]
     # False when the passes left stiff sticks out of shape (`OUT_OF_SHAPE`,
     # `CRUSHED`); compliant sticks (XPBD) stretch as asked, so they are held.
-    held: bool = True
-    frame: int = 0      # the world's, as measured
+    held: bool
+    frame: int          # the world's, as measured
 
 
 # A mean error above this is bodies visibly out of shape (a pile's 2-cell
@@ -129,7 +130,9 @@ def stick_errors(world: World) -> Convergence:
 
 
 def _held(world: World, errors: list[float], mean: float) -> bool:
-    if world.params.compliance > 0.0:
+    # A hand may pull a body further than its sticks reach: a rope's end held
+    # out of its reach lay 34% off at 1, 4 and 20 substeps alike.
+    if world.params.compliance > 0.0 or world.held is not None:
         return True
     if mean > OUT_OF_SHAPE:
         return False
@@ -153,4 +156,4 @@ def watched_step(world: World, on_pass: Callable[[], object] | None = None) -> C
 
     world.step(on_pass=watch)
     after = stick_errors(world)
-    return Convergence(after.mean, after.worst, tuple(passes), after.held, after.frame)
+    return dataclasses.replace(after, passes=tuple(passes))

@@ -771,7 +771,7 @@ def test_a_kicked_cloth_stretched_half_again_is_held_and_a_crushed_square_is_not
     # cloth's sticks stretch up to 85%, tearing at its 0.9 as asked, while
     # their mean stays under 6%.
     from physics import World
-    from physics.metrics import CRUSHED, stick_errors
+    from physics.metrics import CRUSHED, OUT_OF_SHAPE, stick_errors
     from app.widgets.convergence import SETTLE_FRAMES
     world = SCENES["cloth"]()
     worst, unheld, longest = 0.0, 0, 0
@@ -793,7 +793,7 @@ def test_a_kicked_cloth_stretched_half_again_is_held_and_a_crushed_square_is_not
     square.add_stick(corners[0], corners[2])
     square.xs[corners[1]] = 7.6
     errors = stick_errors(square)
-    assert errors.mean < 0.12 < errors.worst and not errors.held
+    assert errors.mean < OUT_OF_SHAPE < errors.worst and not errors.held
 
 
 def test_a_heap_crushed_at_one_pass_is_not_held_at_three_substeps_but_is_at_four():
@@ -813,12 +813,13 @@ def test_a_heap_crushed_at_one_pass_is_not_held_at_three_substeps_but_is_at_four
 @pytest.mark.parametrize("scene", ["cloth", "stack"])
 async def test_a_new_scene_not_yet_stepped_is_not_said_to_have_one_pass(scene):
     # Paused, a switch to the cloth (10 passes) said "one pass a frame: no curve".
+    from app.widgets import convergence
     app = make_app("square")
     async with app.run_test(size=SIZE) as pilot:
         await pilot.press("space", next(key for key, name in SCENE_KEYS.items() if name == scene))
         await pilot.pause()
         caption = str(app.query_one("#error-passes .caption", Label).render())
-        assert caption != "one pass a frame: no curve" and caption.startswith("per pass")
+        assert caption != convergence.ONE_PASS and caption == convergence.PER_PASS
         await pilot.press(".")
         await pilot.pause()
         assert len(app.query_one(ConvergenceView).convergence.passes) == app.session.params.iterations
@@ -851,3 +852,40 @@ async def test_the_rows_of_parameters_a_scene_has_nothing_for_are_dimmed_and_say
         await pilot.pause()
         assert idle() == {"pressure", "self_collision", "collisions"}
         assert app.session.params.pressure == 0.5
+
+
+async def test_the_advice_is_forgotten_with_its_world():
+    # Restarted with the defaults, paused, a new heap standing at frame 1 kept
+    # "too few passes" for good: the advice was of the crushed world.
+    from app.widgets import convergence
+    app = make_app("pile", {"iterations": 1, "substeps": 1})
+    async with app.run_test(size=(100, 30)) as pilot:
+        advice = app.query_one("#error-advice", Label)
+        for _ in range(60):
+            app.advance()
+        for _ in range(convergence.SETTLE_FRAMES + 5):
+            app.advance()
+            await pilot.pause()
+        assert advice.display
+        await pilot.press("space", "D", "r", ".")
+        await pilot.pause()
+        assert app.session.world.frame <= 1 and app.query_one(ConvergenceView).convergence.held
+        assert not advice.display and app.query_one("#error-passes").display
+
+
+def test_a_body_held_out_of_its_reach_is_not_judged():
+    # No number of passes holds a rope whose end the hand holds out of reach
+    # (34% off at 1, 4 and 20 substeps alike): "raise substeps" never went.
+    from physics.metrics import OUT_OF_SHAPE, stick_errors
+    world = SCENES["rope"]()
+    free = max(range(world.point_count), key=lambda p: world.ys[p] if world.inv_mass[p] else -1.0)
+    world.grab(free)
+    world.drag_to(0.5, 17.5)
+    for _ in range(120):
+        world.step()
+    errors = stick_errors(world)
+    assert errors.mean > OUT_OF_SHAPE and errors.held
+    world.release()
+    for _ in range(300):
+        world.step()
+    assert stick_errors(world).held

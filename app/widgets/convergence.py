@@ -30,7 +30,7 @@ ADVICE_TOOLTIP = (f"for a second the sticks' mean error has been over {OUT_OF_SH
                   f"worst over {CRUSHED:.0%}: the passes a frame (iterations × substeps) cannot hold the bodies' shapes "
                   "against gravity and the contacts. Substeps help most, as each also cuts gravity's pull in a "
                   "substep by its square; iterations next. Compliant sticks (compliance above 0) stretch as "
-                  "asked and are not judged.")
+                  "asked, and a body held by the mouse as the hand pulls it: neither is judged.")
 # A kick or a landing puts bodies out of shape for a moment: a second of it
 # in a row shows the advice, and a second held takes it back, so that it
 # does not flicker at the edge. A second of the world's frames, not of the
@@ -81,12 +81,18 @@ class ConvergenceView(Vertical):
         sparkline.data = [error if error >= ROUNDING else 0.0 for error in convergence.passes]
         self._advise(convergence.held, convergence.frame)
 
+    def forget(self) -> None:
+        """Drop the advice and its count: they were of another world."""
+        self._disagreeing_since = None
+        self.query_one("#error-advice", Line).display = False
+        self.query_one("#error-passes").display = True
+
     def _advise(self, held: bool, frame: int) -> None:
         advice = self.query_one("#error-advice", Line)
         if held != advice.display:
             self._disagreeing_since = None
             return
-        if self._disagreeing_since is None or frame < self._disagreeing_since:  # a restart
+        if self._disagreeing_since is None:
             self._disagreeing_since = frame
         if frame - self._disagreeing_since >= SETTLE_FRAMES:
             advice.display = not held
