@@ -108,6 +108,8 @@ MAX_FRAMES = 100_000
 # refused as a subcommand ("invalid choice: 'x.toml'").
 PRESET_FLAGS = ("--params", "--preset")
 COMPARE_PRESET_FLAGS = ("--compare-params", "--compare-preset")
+# As argparse names a flag of two names in its own refusals.
+PRESET_NAME, COMPARE_PRESET_NAME = "/".join(PRESET_FLAGS), "/".join(COMPARE_PRESET_FLAGS)
 
 
 def _frame_count(text: str) -> int:
@@ -289,7 +291,7 @@ def resolve(args: argparse.Namespace) -> Launch:
         try:
             preset = presets.load(args.params)
         except presets.PresetError as error:
-            raise UsageError(f"argument {'/'.join(PRESET_FLAGS)}: {error}") from None
+            raise UsageError(f"argument {PRESET_NAME}: {error}") from None
         scene = preset.scene or scene
         style = preset.style or style
         overrides.update(preset.params)
@@ -309,9 +311,9 @@ def _compare(args: argparse.Namespace, scene: str) -> dict[str, float | int] | N
         try:
             preset = presets.load(args.compare_params)
         except presets.PresetError as error:
-            raise UsageError(f"argument {'/'.join(COMPARE_PRESET_FLAGS)}: {error}") from None
+            raise UsageError(f"argument {COMPARE_PRESET_NAME}: {error}") from None
         if preset.scene not in (None, scene):
-            raise UsageError(f"argument {'/'.join(COMPARE_PRESET_FLAGS)}: {args.compare_params} is for the {preset.scene} "
+            raise UsageError(f"argument {COMPARE_PRESET_NAME}: {args.compare_params} is for the {preset.scene} "
                              f"scene, and world A shows {scene}: A and B show one scene")
         changes.update(preset.params)
     names = [name for name, _ in args.compare or ()]

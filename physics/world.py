@@ -371,12 +371,9 @@ class World:
         search stops at the first such point, and leaves `near` alone: read
         after a tear, all of it cost 34.5 ms for a cloth of 120×60."""
         if self._folds is None:
-            bodies, links = self.bodies(), self._links()
-            sizes = [0] * self.body_count
-            for body in bodies:
-                sizes[body] += 1
-            reach = self.SELF_REACH
-            self._folds = any(len(_within(p, links, reach)) < sizes[body] for p, body in enumerate(bodies))
+            links, reach = self._links(), self.SELF_REACH
+            self._folds = any(len(_within(p, links, reach)) < len(points)
+                              for points in self.body_points().values() for p in points)
         return self._folds
 
     def idle_params(self) -> dict[str, str]:
@@ -993,7 +990,6 @@ def _toward(x: float, y: float, to_x: float, to_y: float, limit: float) -> tuple
     if d <= limit:
         return to_x, to_y
     return x + dx * limit / d, y + dy * limit / d
-
 
 
 def _within(p: int, links: list[list[tuple[int, float]]], reach: float) -> dict[int, float]:

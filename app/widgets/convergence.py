@@ -83,21 +83,22 @@ class ConvergenceView(Vertical):
 
     def forget(self) -> None:
         """Drop the advice and its count: they were of another world."""
-        self._disagreeing_since = None
-        self.query_one("#error-advice", Line).display = False
-        self.query_one("#error-passes").display = True
+        self._show_advice(False)
 
     def _advise(self, held: bool, frame: int) -> None:
-        advice = self.query_one("#error-advice", Line)
-        if held != advice.display:
+        if held != self.query_one("#error-advice").display:
             self._disagreeing_since = None
             return
         if self._disagreeing_since is None:
             self._disagreeing_since = frame
         if frame - self._disagreeing_since >= SETTLE_FRAMES:
-            advice.display = not held
-            self.query_one("#error-passes").display = held
-            self._disagreeing_since = None
+            self._show_advice(not held)
+
+    def _show_advice(self, shown: bool) -> None:
+        """The advice, or the row of passes it stands in place of."""
+        self.query_one("#error-advice").display = shown
+        self.query_one("#error-passes").display = not shown
+        self._disagreeing_since = None
 
 
 # A relative error below this is the rounding of floats, not the solver's:
